@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.16)
+project(Renka VERSION 0.1.0 LANGUAGES CXX)
+
+option(RENKA_BUILD_TOOLS "Build the renka-smooth command-line tool" ON)
+option(RENKA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RENKA_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(RENKA_CCACHE ccache)
+if(RENKA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${RENKA_CCACHE}")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# CGAL warns about non-Release builds; the project has none of its own to add
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+find_package(CGAL 5.5 REQUIRED)
+
+# CGAL's test meshes from Debian's libcgal-demo, unpacked by scripts/fetch-data.sh
+set(RENKA_DATA_DIR "$ENV{HOME}/.cache/renka/meshes" CACHE PATH "Folder holding CGAL's data/meshes/*.off")
+
+# The header-only library.
+add_library(Renka INTERFACE)
+add_library(Renka::Renka ALIAS Renka)
+target_include_directories(Renka INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(Renka INTERFACE CGAL::CGAL)
+target_compile_features(Renka INTERFACE cxx_std_17)
+
+if(RENKA_BUILD_TOOLS)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(renka-smooth src/renka_smooth.cpp)
+  target_link_libraries(renka-smooth PRIVATE Renka::Renka nlohmann_json::nlohmann_json)
+  # the tool lands at build/renka-smooth
+  set_target_properties(renka-smooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  install(TARGETS renka-smooth RUNTIME DESTINATION bin)
+endif()
+
+if(RENKA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+if(RENKA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# Installation: headers + a CMake package exporting Renka::Renka.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/Renka DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Renka EXPORT RenkaTargets)
+install(EXPORT RenkaTargets NAMESPACE Renka:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Renka)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake.in
+  "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(CGAL 5.5)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/RenkaTargets.cmake\")\n")
+configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Renka)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/RenkaConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Renka)

@@ -1,0 +1,106 @@
+// Lawson's edge-flip queue restoring the Delaunay angle criterion (seed 2.5).
+#ifndef RENKA_INTERNAL_DELAUNAY_FLIPS_H
+#define RENKA_INTERNAL_DELAUNAY_FLIPS_H
+
+#include <Renka/internal/predicates.h>
+#include <Renka/internal/vec3.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace Renka {
+
+/// Which edges Lawson's loop leaves alone besides border, user-constrained and unflippable ones.
+enum class Flip_guard {
+  /// seed 2.5: skip every edge joining two constrained vertices (corner, crease, fixed)
+  seed,
+  /// skip an edge when the two triangles of the pair, before or after the flip,
+  /// meet at a normal deviation above `flip_dihedral_bound`, or when the flip would
+  /// lower the smallest angle of the pair; the edges between feature vertices
+  /// that are not themselves sharp may then flip
+  dihedral
+};
+
+namespace internal {
+
+struct Flip_options {
+  Flip_guard guard = Flip_guard::dihedral;
+  double cos_dihedral_bound = std::cos(20.0 * 3.14159265358979323846 / 180.0);
+  std::size_t max_flips = 0;  // 0: 100 * number of edges
+};
+
+/// Cosine of the angle between the normals of triangles (a, b, c) and (b, a, d),
+/// i.e. the normal deviation across edge ab; 1 for a flat pair.
+inline double normal_deviation_cosine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 n1 = cross(b - a, c - a), n2 = cross(a - b, d - b);
+  const double l = std::sqrt(norm2(n1) * norm2(n2));
+  return l > 0 ? dot(n1, n2) / l : -1.0;
+}
+
+/// Runs Lawson's loop on `tmesh`: all edges queued, each tested with the exact
+/// predicate and flipped with CGAL::Euler::flip_edge when not locally Delaunay,
+/// the four edges of the new pair requeued. `pos(v)` gives a vertex position,
+/// `movable(v)` whether a vertex is free (not corner, crease or fixed),
+/// `edge_constrained(e)` whether the user froze an edge. Returns the number of flips.
+template <typename TriangleMesh, typename Position, typename Movable, typename EdgeConstrained,
+          typename EdgeFlag>
+std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable& movable,
+                         const EdgeConstrained& edge_constrained, EdgeFlag& queued,
+                         const Flip_options& opt) {
+  using GT = boost::graph_traits<TriangleMesh>;
+  using edge_descriptor = typename GT::edge_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+
+  std::vector<edge_descriptor> stack;
+  stack.reserve(num_edges(tmesh));
+  for (edge_descriptor e : edges(tmesh)) {
+    stack.push_back(e);
+    put(queued, e, true);
+  }
+  std::reverse(stack.begin(), stack.end());  // pop in storage order
+  const std::size_t cap = opt.max_flips ? opt.max_flips : 100 * num_edges(tmesh);
+  std::size_t flips = 0;
+  while (!stack.empty() && flips < cap) {
+    const edge_descriptor e = stack.back();
+    stack.pop_back();
+    put(queued, e, false);
+    if (is_border(e, tmesh) || edge_constrained(e)) continue;
+    const halfedge_descriptor h = halfedge(e, tmesh), o = opposite(h, tmesh);
+    const auto va = source(h, tmesh), vb = target(h, tmesh);
+    const auto vc = target(next(h, tmesh), tmesh), vd = target(next(o, tmesh), tmesh);
+    if (opt.guard == Flip_guard::seed && !movable(va) && !movable(vb)) continue;
+    const Vec3 &a = pos(va), &b = pos(vb), &c = pos(vc), &d = pos(vd);
+    if (!should_flip(a, b, c, d)) continue;
+    if (opt.guard == Flip_guard::dihedral) {
+      // before: triangles (a, b, c) and (b, a, d); after: (c, d, b) and (d, c, a)
+      if (normal_deviation_cosine(a, b, c, d) < opt.cos_dihedral_bound) continue;
+      if (normal_deviation_cosine(c, d, b, a) < opt.cos_dihedral_bound) continue;
+      const double before = std::max(max_angle_cosine(a, b, c), max_angle_cosine(b, a, d));
+      const double after = std::max(max_angle_cosine(c, d, b), max_angle_cosine(d, c, a));
+      if (after > before) continue;  // the pair's smallest angle would shrink
+    }
+    if (vc == vd || halfedge(vc, vd, tmesh).second) continue;  // unflippable
+    CGAL::Euler::flip_edge(h, tmesh);
+    ++flips;
+    for (halfedge_descriptor g : {next(h, tmesh), prev(h, tmesh), next(o, tmesh), prev(o, tmesh)}) {
+      const edge_descriptor f = edge(g, tmesh);
+      if (!get(queued, f)) {
+        put(queued, f, true);
+        stack.push_back(f);
+      }
+    }
+  }
+  for (const edge_descriptor& e : stack) put(queued, e, false);
+  return flips;
+}
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif

@@ -1,0 +1,79 @@
+// The exact, filtered "locally Delaunay on a surface" predicate (seed 2.5).
+#ifndef RENKA_INTERNAL_PREDICATES_H
+#define RENKA_INTERNAL_PREDICATES_H
+
+#include <Renka/internal/vec3.h>
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Uncertain.h>
+#include <CGAL/enum.h>
+#include <CGAL/number_type_config.h>
+#ifdef CGAL_HAS_MPZF
+#include <CGAL/Mpzf.h>
+#else
+#include <CGAL/Exact_rational.h>
+#endif
+
+namespace Renka {
+namespace internal {
+
+/// Sign of cot(angle at c) + cot(angle at d) for the edge ab with opposite
+/// vertices c and d, evaluated in the number type NT without square roots:
+/// with u = a - c, v = b - c, w = a - d, z = b - d the sign of
+/// (u.v)|w x z| + (w.z)|u x v| is decided from the signs of its two terms
+/// and, when they differ, from (u.v)^2 |w x z|^2 - (w.z)^2 |u x v|^2.
+/// For intervals every sign() may throw CGAL::Uncertain_conversion_exception.
+template <typename NT>
+CGAL::Sign cotangent_sum_sign(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& pd) {
+  const NT ax(pa.x), ay(pa.y), az(pa.z), bx(pb.x), by(pb.y), bz(pb.z);
+  const NT ux = ax - NT(pc.x), uy = ay - NT(pc.y), uz = az - NT(pc.z);
+  const NT vx = bx - NT(pc.x), vy = by - NT(pc.y), vz = bz - NT(pc.z);
+  const NT wx = ax - NT(pd.x), wy = ay - NT(pd.y), wz = az - NT(pd.z);
+  const NT zx = bx - NT(pd.x), zy = by - NT(pd.y), zz = bz - NT(pd.z);
+  const NT s1 = ux * vx + uy * vy + uz * vz;  // u.v
+  const NT s2 = wx * zx + wy * zy + wz * zz;  // w.z
+  const NT c1x = uy * vz - uz * vy, c1y = uz * vx - ux * vz, c1z = ux * vy - uy * vx;
+  const NT c2x = wy * zz - wz * zy, c2y = wz * zx - wx * zz, c2z = wx * zy - wy * zx;
+  const NT x1 = c1x * c1x + c1y * c1y + c1z * c1z;  // |u x v|^2
+  const NT x2 = c2x * c2x + c2y * c2y + c2z * c2z;  // |w x z|^2
+  // term p = s1 sqrt(x2), term q = s2 sqrt(x1)
+  const CGAL::Sign sp = CGAL::Sign(CGAL::sign(s1) * CGAL::sign(x2));
+  const CGAL::Sign sq = CGAL::Sign(CGAL::sign(s2) * CGAL::sign(x1));
+  if (sp != CGAL::NEGATIVE && sq != CGAL::NEGATIVE)
+    return (sp == CGAL::ZERO && sq == CGAL::ZERO) ? CGAL::ZERO : CGAL::POSITIVE;
+  if (sp != CGAL::POSITIVE && sq != CGAL::POSITIVE) return CGAL::NEGATIVE;
+  // opposite signs: sign(p + q) = sign of the positive term times sign(p^2 - q^2)
+  const CGAL::Sign diff = CGAL::sign(s1 * s1 * x2 - s2 * s2 * x1);
+  return sp == CGAL::POSITIVE ? diff : CGAL::Sign(-diff);
+}
+
+#ifdef CGAL_HAS_MPZF
+using Exact_predicate_nt = CGAL::Mpzf;
+#else
+using Exact_predicate_nt = CGAL::Exact_rational;
+#endif
+
+/// Filtered evaluation: intervals first, the exact number type only when
+/// the interval signs are uncertain (CGAL's filtered-predicate pattern).
+inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, const Vec3& c,
+                                              const Vec3& d) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    try {
+      return cotangent_sum_sign<CGAL::Interval_nt_advanced>(a, b, c, d);
+    } catch (CGAL::Uncertain_conversion_exception&) {
+    }
+  }
+  return cotangent_sum_sign<Exact_predicate_nt>(a, b, c, d);
+}
+
+/// True when edge ab (opposite vertices c, d) violates the Delaunay angle
+/// criterion strictly: the opposite angles sum to more than pi. Ties keep the edge.
+inline bool should_flip(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return cotangent_sum_sign_filtered(a, b, c, d) == CGAL::NEGATIVE;
+}
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif

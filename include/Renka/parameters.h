@@ -1,0 +1,116 @@
+// Named parameters: CGAL's and ours, chainable in any order.
+//
+//   Renka::parameters::method(Renka::Method::hybrid).number_of_iterations(10)
+//   Renka::parameters::vertex_is_constrained_map(m).max_step(0.02)
+//
+// A plain CGAL::parameters:: chain is accepted by every function too.
+#ifndef RENKA_PARAMETERS_H
+#define RENKA_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <type_traits>
+
+// Our own parameters: (tag type, tag value, member / free function name).
+#define RENKA_OWN_NAMED_PARAMETERS(X)                                  \
+  X(method_t, method_tag, method)                                      \
+  X(sweeps_per_iteration_t, sweeps_per_iteration_tag, sweeps_per_iteration) \
+  X(angle_iterations_t, angle_iterations_tag, angle_iterations)        \
+  X(max_step_t, max_step_tag, max_step)                                \
+  X(convergence_tolerance_t, convergence_tolerance_tag, convergence_tolerance) \
+  X(feature_epsilon_t, feature_epsilon_tag, feature_epsilon)           \
+  X(feature_eta_t, feature_eta_tag, feature_eta)                       \
+  X(feature_detection_t, feature_detection_tag, feature_detection)     \
+  X(preserve_volume_t, preserve_volume_tag, preserve_volume)           \
+  X(protect_smallest_angle_t, protect_smallest_angle_tag, protect_smallest_angle) \
+  X(local_step_cap_t, local_step_cap_tag, local_step_cap)              \
+  X(flip_guard_t, flip_guard_tag, flip_guard)                          \
+  X(flip_dihedral_bound_t, flip_dihedral_bound_tag, flip_dihedral_bound) \
+  X(vertex_category_map_t, vertex_category_map_tag, vertex_category_map) \
+  X(vertex_density_map_t, vertex_density_map_tag, vertex_density_map)  \
+  X(density_bounds_t, density_bounds_tag, density_bounds)              \
+  X(iteration_visitor_t, iteration_visitor_tag, iteration_visitor)
+
+namespace Renka {
+namespace internal_np {
+#define RENKA_DECLARE_TAG(X, Y, Z) enum X { Y };
+RENKA_OWN_NAMED_PARAMETERS(RENKA_DECLARE_TAG)
+#undef RENKA_DECLARE_TAG
+}  // namespace internal_np
+
+/// A CGAL named-parameter pack whose members also start our parameters, so
+/// that chains mix CGAL's names and ours in any order. Every CGAL function
+/// accepts it, since it is a CGAL::Named_function_parameters.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
+  using cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;
+  using self = Named_parameters<T, Tag, Base>;
+
+  Named_parameters() = default;
+  explicit Named_parameters(const T& v) : cgal_base(v) {}
+  Named_parameters(const T& v, const Base& b) : cgal_base(v, b) {}
+
+#define CGAL_add_named_parameter(X, Y, Z)                      \
+  template <typename K>                                        \
+  Named_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const { \
+    return Named_parameters<K, CGAL::internal_np::X, self>(k, *this); \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define RENKA_MEMBER(X, Y, Z)                                  \
+  template <typename K>                                        \
+  Named_parameters<K, internal_np::X, self> Z(const K& k) const { \
+    return Named_parameters<K, internal_np::X, self>(k, *this); \
+  }
+  RENKA_OWN_NAMED_PARAMETERS(RENKA_MEMBER)
+#undef RENKA_MEMBER
+};
+
+namespace parameters {
+
+using Default_named_parameters = Named_parameters<bool, CGAL::internal_np::all_default_t>;
+
+/// The empty pack: every parameter takes its default.
+inline Default_named_parameters default_values() { return Default_named_parameters(); }
+
+#define CGAL_add_named_parameter(X, Y, Z)                      \
+  template <typename K>                                        \
+  Named_parameters<K, CGAL::internal_np::X> Z(const K& k) {    \
+    return Named_parameters<K, CGAL::internal_np::X>(k);       \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define RENKA_FREE(X, Y, Z)                                    \
+  template <typename K>                                        \
+  Named_parameters<K, internal_np::X> Z(const K& k) {          \
+    return Named_parameters<K, internal_np::X>(k);             \
+  }
+RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
+#undef RENKA_FREE
+
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::get_parameter;
+using CGAL::parameters::get_parameter_reference;
+using CGAL::parameters::is_default_parameter;
+
+}  // namespace parameters
+
+namespace internal {
+/// True for every CGAL named-parameter pack (ours derive from CGAL's).
+template <typename T>
+struct is_named_parameters {
+ private:
+  template <typename A, typename B, typename C>
+  static std::true_type test(const CGAL::Named_function_parameters<A, B, C>*);
+  static std::false_type test(...);
+
+ public:
+  static constexpr bool value = decltype(test(std::declval<const T*>()))::value;
+};
+}  // namespace internal
+
+}  // namespace Renka
+
+#endif

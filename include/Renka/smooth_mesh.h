@@ -1,0 +1,595 @@
+// Renka::smooth_mesh: improves the triangles of a surface mesh by moving its
+// vertices within their tangent planes or along their creases (R. J. Renka,
+// "Two Simple Methods for Improving a Triangle Mesh Surface", CGF 2015).
+#ifndef RENKA_SMOOTH_MESH_H
+#define RENKA_SMOOTH_MESH_H
+
+#include <Renka/internal/delaunay_flips.h>
+#include <Renka/internal/mesh_arrays.h>
+#include <Renka/internal/relocation.h>
+#include <Renka/internal/vertex_categorization.h>
+#include <Renka/parameters.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/property_map.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace Renka {
+
+/// The smoothing methods (seed sections 2.4 and 3).
+enum class Method {
+  laplacian,            ///< centroid of the 1-ring, projected (baseline)
+  sodt,                 ///< suboptimal Delaunay triangulation smoothing (baseline)
+  angle_based,          ///< weights 1 / |opposite edge|: uniform angles
+  uniform_area,         ///< weights 1: uniform triangle areas
+  hybrid,               ///< uniform area, then `angle_iterations` angle-based iterations
+  curvature_density,    ///< area-based, triangle weights from curvature densities
+  feature_size_density  ///< area-based, triangle weights from 1 / LFS^2 densities
+};
+
+/// Bad input the library cannot smooth (not a triangle mesh, non-finite coordinates, ...).
+class Invalid_input : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Figures of one outer iteration, as passed to the iteration visitor.
+struct Iteration_figures {
+  int iteration = 0;              ///< 1-based
+  double alpha_min = 0;           ///< smallest angle, degrees
+  double gamma_max = 0;           ///< largest angle, degrees
+  double sigma = 0;               ///< 100 std(r) / mean(r), r = area times triangle weight
+  std::size_t corners = 0;        ///< corners found in the iteration's last sweep
+  std::size_t creases = 0;        ///< crease vertices found in the iteration's last sweep
+  std::size_t flips = 0;          ///< edge flips of the iteration
+  double max_displacement = 0;    ///< largest move, relative to the mean triangle diameter
+  std::size_t rejected_moves = 0; ///< moves refused by the guards
+};
+
+/// What a run did.
+struct Smoothing_report {
+  int iterations = 0;             ///< outer iterations run
+  bool converged = false;         ///< the last iteration met the convergence test
+  std::size_t flips = 0;          ///< edge flips in all
+  std::size_t corners = 0;        ///< corners in the last sweep
+  std::size_t creases = 0;        ///< crease vertices in the last sweep
+  std::size_t rejected_moves = 0; ///< moves refused by the guards in all
+  double seconds_density = 0;     ///< computing densities / triangle weights
+  double seconds_smoothing = 0;   ///< sweeps, including categorization
+  double seconds_flips = 0;       ///< Lawson flips and rebuilding the 1-rings
+  double seconds_total = 0;
+  std::vector<Iteration_figures> history;  ///< one entry per outer iteration
+};
+
+namespace internal {
+
+/// Every option of smooth_mesh, with its default. The defaults here are the
+/// ones documented at smooth_mesh() and are checked against it by a test.
+struct Settings {
+  Method method = Method::hybrid;
+  int number_of_iterations = 30;
+  int sweeps_per_iteration = 2;
+  int angle_iterations = 5;
+  double max_step = 0.05;
+  double convergence_tolerance = 0.005;
+  double feature_epsilon = 2.0;
+  double feature_eta = 2.0;
+  Feature_detection feature_detection = Feature_detection::shape_weighted;
+  bool preserve_volume = false;
+  bool use_Delaunay_flips = true;
+  bool use_safety_constraints = true;
+  bool protect_smallest_angle = true;
+  bool local_step_cap = true;
+  Flip_guard flip_guard = Flip_guard::dihedral;
+  double flip_dihedral_bound = 20.0;
+};
+
+template <typename NP>
+Settings read_settings(const NP& np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Settings d, s;
+  s.method = choose_parameter(get_parameter(np, internal_np::method_tag), d.method);
+  s.number_of_iterations = int(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                                                d.number_of_iterations));
+  s.sweeps_per_iteration = int(choose_parameter(get_parameter(np, internal_np::sweeps_per_iteration_tag),
+                                                d.sweeps_per_iteration));
+  s.angle_iterations = int(choose_parameter(get_parameter(np, internal_np::angle_iterations_tag),
+                                            d.angle_iterations));
+  s.max_step = choose_parameter(get_parameter(np, internal_np::max_step_tag), d.max_step);
+  s.convergence_tolerance = choose_parameter(get_parameter(np, internal_np::convergence_tolerance_tag),
+                                             d.convergence_tolerance);
+  s.feature_epsilon = choose_parameter(get_parameter(np, internal_np::feature_epsilon_tag), d.feature_epsilon);
+  s.feature_eta = choose_parameter(get_parameter(np, internal_np::feature_eta_tag), d.feature_eta);
+  s.feature_detection = choose_parameter(get_parameter(np, internal_np::feature_detection_tag),
+                                         d.feature_detection);
+  s.preserve_volume = choose_parameter(get_parameter(np, internal_np::preserve_volume_tag), d.preserve_volume);
+  s.use_Delaunay_flips = choose_parameter(get_parameter(np, CGAL::internal_np::use_Delaunay_flips),
+                                          d.use_Delaunay_flips);
+  s.use_safety_constraints = choose_parameter(get_parameter(np, CGAL::internal_np::use_safety_constraints),
+                                              d.use_safety_constraints);
+  s.protect_smallest_angle = choose_parameter(get_parameter(np, internal_np::protect_smallest_angle_tag),
+                                              d.protect_smallest_angle);
+  s.local_step_cap = choose_parameter(get_parameter(np, internal_np::local_step_cap_tag), d.local_step_cap);
+  s.flip_guard = choose_parameter(get_parameter(np, internal_np::flip_guard_tag), d.flip_guard);
+  s.flip_dihedral_bound = choose_parameter(get_parameter(np, internal_np::flip_dihedral_bound_tag),
+                                           d.flip_dihedral_bound);
+  return s;
+}
+
+inline void check_settings(const Settings& s) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("Renka::smooth_mesh: " + what); };
+  if (s.number_of_iterations < 0) fail("number_of_iterations must be >= 0");
+  if (s.sweeps_per_iteration < 1) fail("sweeps_per_iteration must be >= 1");
+  if (s.angle_iterations < 0) fail("angle_iterations must be >= 0");
+  if (!(s.max_step > 0) || !std::isfinite(s.max_step)) fail("max_step must be positive and finite");
+  if (!(s.convergence_tolerance >= 0)) fail("convergence_tolerance must be >= 0");
+  if (!(s.feature_epsilon >= 0) || !(s.feature_eta >= 0)) fail("feature_epsilon and feature_eta must be >= 0");
+  if (!(s.flip_dihedral_bound >= 0)) fail("flip_dihedral_bound must be >= 0");
+}
+
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Calls the visitor; a visitor returning bool stops the run with false.
+template <typename Visitor>
+bool visit(Visitor& v, const Iteration_figures& f) {
+  if constexpr (std::is_same<Visitor, CGAL::internal_np::Param_not_found>::value) {
+    return true;
+  } else if constexpr (std::is_convertible<decltype(v(f)), bool>::value) {
+    return bool(v(f));
+  } else {
+    v(f);
+    return true;
+  }
+}
+
+/// Weighting of the area functional (seed section 2.4).
+enum class Weighting { none, uniform, angle, density };
+
+/// Shared read-only data of one sweep; the update of one vertex is a pure
+/// function of its 1-ring positions and this (for a later multicolour sweep).
+struct Sweep_context {
+  Method kind = Method::uniform_area;  // laplacian, sodt, or one of the area methods
+  Weighting weighting = Weighting::uniform;
+  Categorization_figures cat;
+  double max_step = 0.05;
+  double step_cap_global = 0;  // max_step times the mean diameter used for capping
+  bool local_cap = true;
+  bool preserve_volume = false;
+  bool safety = true;
+  double floor_cos = 1;  // cosine of the smallest angle a move may leave in the star
+  const double* density = nullptr;
+};
+
+struct Move_result {
+  Vec3 position;
+  Vertex_category category = Vertex_category::smooth;
+  double displacement = 0;
+  bool rejected = false;
+};
+
+/// Relocates vertex i of `m` (seed 2.2, with the guards of smooth_mesh).
+inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_context& ctx) {
+  const Index* ring = m.ring.data() + m.ring_begin[i];
+  const int n = int(m.ring_begin[i + 1] - m.ring_begin[i]);
+  const Vec3 p0 = m.pos[i];
+  Move_result out;
+  out.position = p0;
+  if (n < 3) return out;
+  auto R = [&](int k) -> const Vec3& { return m.pos[ring[k]]; };
+  const Vec3 nsum = area_normal_sum(p0, R, n);
+  const double nlen = norm(nsum);
+  if (!(nlen > 0) || !std::isfinite(nlen)) return out;  // seed 2.2: normal undefined, stay
+  const Vec3 nrm = (1.0 / nlen) * nsum;
+  const Star_category sc = categorize_star(p0, R, n, ctx.cat);
+  out.category = sc.category;
+  if (sc.category == Vertex_category::corner) return out;
+
+  Vec3 dir = sc.crease_direction;
+  const bool crease = sc.category == Vertex_category::crease;
+  if (crease && ctx.preserve_volume) {  // seed 2.1: keep the volume along a crease too
+    dir = dir - dot(dir, nrm) * nrm;
+    const double l = norm(dir);
+    if (!(l > 1e-8)) return out;
+    dir *= 1.0 / l;
+  }
+  auto weight = [&](int k, const Vec3& ek) -> double {
+    switch (ctx.weighting) {
+      case Weighting::angle: {
+        const double l = norm(ek);
+        return l > 0 ? 1.0 / l : 0.0;
+      }
+      case Weighting::density:
+        return (ctx.density[i] + ctx.density[ring[k]] + ctx.density[ring[k + 1 == n ? 0 : k + 1]]) / 3.0;
+      default:
+        return 1.0;
+    }
+  };
+  Vec3 d;
+  if (ctx.kind == Method::laplacian) {
+    d = crease ? laplacian_step_line(p0, R, n, dir) : laplacian_step_plane(p0, R, n, nrm);
+  } else if (ctx.kind == Method::sodt) {
+    d = crease ? sodt_step_line(p0, R, n, nrm, dir) : sodt_step_plane(p0, R, n, nrm);
+  } else if (crease) {
+    d = area_step_line(p0, R, n, dir, weight);
+  } else {
+    Vec3 e1, e2;
+    if (!tangent_basis(p0, R, n, nrm, e1, e2)) return out;
+    d = area_step_plane(p0, R, n, e1, e2, weight);
+  }
+  if (!is_finite(d)) return out;
+
+  // seed section 3: cap the move; the cap also follows the star's own scale
+  double cap = ctx.step_cap_global;
+  if (ctx.local_cap) {
+    double diam = 0;  // mean longest side of the star's triangles
+    for (int k = 0; k < n; ++k) {
+      const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
+      diam += std::sqrt(std::max(norm2(a - p0), std::max(norm2(b - p0), norm2(b - a))));
+    }
+    cap = std::min(cap, ctx.max_step * diam / n);
+  }
+  const double len = norm(d);
+  if (len > cap) d *= cap / len;
+
+  if (!ctx.safety && ctx.floor_cos >= 1) {
+    out.position = p0 + d;
+    out.displacement = norm(d);
+    return out;
+  }
+  // guards: never fold or flatten a triangle of the star, never leave an
+  // angle smaller than the floor; back off by halving, then stay
+  double star_cos = -1;
+  if (ctx.floor_cos < 1)
+    for (int k = 0; k < n; ++k) star_cos = std::max(star_cos, max_angle_cosine(p0, R(k), R(k + 1 == n ? 0 : k + 1)));
+  const double allowed_cos = std::max(ctx.floor_cos, star_cos);
+  double t = 1.0;
+  for (int attempt = 0; attempt < 4; ++attempt, t *= 0.5) {
+    const Vec3 v = p0 + t * d;
+    bool ok = true;
+    for (int k = 0; k < n && ok; ++k) {
+      const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
+      if (ctx.safety) {
+        const Vec3 before = cross(a - p0, b - p0), after = cross(a - v, b - v);
+        // a triangle flat before the move must come out facing along the normal
+        const Vec3& ref = norm2(before) > 0 ? before : nrm;
+        if (!(dot(ref, after) > 0)) ok = false;
+      }
+      if (ok && ctx.floor_cos < 1 && max_angle_cosine(v, a, b) > allowed_cos) ok = false;
+    }
+    if (ok) {
+      out.position = v;
+      out.displacement = t * norm(d);
+      return out;
+    }
+  }
+  out.rejected = true;
+  return out;
+}
+
+}  // namespace internal
+
+/// Smooths the part of `tmesh` made of the faces in `face_range`: a vertex
+/// moves only when all its incident faces are in the range, and only edges
+/// between two faces of the range flip, so the rest of the mesh is unchanged.
+/// One outer iteration (seed section 2): triangle weights for the density
+/// methods, `sweeps_per_iteration` Gauss-Seidel sweeps in storage order
+/// (each vertex categorized, then relocated), then Lawson flips.
+///
+/// @tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::face_descriptor`
+/// @tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
+///         `CGAL::Polyhedron_3`) whose faces are all triangles
+/// @pre `tmesh` is a valid triangle mesh; Invalid_input is thrown otherwise,
+///      and for non-finite coordinates
+/// @throws std::invalid_argument for an out-of-range option, or for a density
+///         method without `vertex_density_map`
+///
+/// Named parameters (name: description; type; default):
+/// - `method`: the smoothing method.
+///   type: `Renka::Method`; default: `Method::hybrid`
+/// - `number_of_iterations`: upper bound on outer iterations (for hybrid: of the area phase).
+///   type: `int`; default: `30`
+/// - `sweeps_per_iteration`: Gauss-Seidel sweeps between two flip phases.
+///   type: `int`; default: `2`
+/// - `angle_iterations`: angle-based iterations that follow the area phase of `Method::hybrid`.
+///   type: `int`; default: `5`
+/// - `max_step`: largest move of a vertex in one sweep, as a fraction of the mean triangle
+///   diameter (longest side); with `local_step_cap` of the input's mean and of the star's own.
+///   type: `double`; default: `0.05`
+/// - `convergence_tolerance`: stop when an iteration flips nothing and moves no vertex farther
+///   than this fraction of the mean triangle diameter.
+///   type: `double`; default: `0.005`
+/// - `feature_epsilon`: the seed's eps: weight of the crease saliency.
+///   type: `double`; default: `2`
+/// - `feature_eta`: the seed's eta: extra weight of the corner saliency.
+///   type: `double`; default: `2`
+/// - `feature_detection`: the structure tensor's triangle weights; `shape_weighted`
+///   discounts badly shaped triangles, `structure_tensor` is the seed's.
+///   type: `Renka::Feature_detection`; default: `Feature_detection::shape_weighted`
+/// - `preserve_volume`: no flips and crease moves projected into the tangent plane,
+///   so the enclosed volume changes only by rounding (seed Theorem 1).
+///   type: `bool`; default: `false`
+/// - `use_Delaunay_flips`: run Lawson's flips after the sweeps.
+///   type: `bool`; default: `true`
+/// - `use_safety_constraints`: refuse a move that folds a triangle of the star
+///   (its normal turns against the normal before the move).
+///   type: `bool`; default: `true`
+/// - `protect_smallest_angle`: refuse a move that leaves an angle of the star below the
+///   mesh's smallest angle at the start of the sweep, so that the result is never worse
+///   than the input in smallest angle (moves are halved up to three times before giving up).
+///   type: `bool`; default: `true`
+/// - `local_step_cap`: cap a move also by `max_step` times the star's mean diameter, and
+///   measure the global cap on the input rather than the current mesh.
+///   type: `bool`; default: `true`
+/// - `flip_guard`: which edges Lawson's loop leaves alone (see Renka::Flip_guard).
+///   type: `Renka::Flip_guard`; default: `Flip_guard::dihedral`
+/// - `flip_dihedral_bound`: with `Flip_guard::dihedral`, the largest normal deviation in
+///   degrees between the two triangles of a pair, before and after, for a flip.
+///   type: `double`; default: `20`
+/// - `vertex_is_constrained_map`: vertices that never move.
+///   type: readable map vertex -> `bool`; default: none
+/// - `edge_is_constrained_map`: edges never flipped; their end vertices never move.
+///   type: readable map edge -> `bool`; default: none
+/// - `vertex_category_map`: receives each vertex's category from the last sweep.
+///   type: writable map vertex -> `Renka::Vertex_category`; default: none
+/// - `vertex_density_map`: per-vertex densities; triangle weight = mean of its three
+///   vertex densities. Required by the density methods.
+///   type: readable map vertex -> `double`; default: none
+/// - `iteration_visitor`: called after each outer iteration with its Iteration_figures;
+///   returning `false` stops the run.
+///   type: callable; default: none
+/// - `vertex_point_map`: the positions.
+///   type: read-write map vertex -> `Point_3`; default: `get(CGAL::vertex_point, tmesh)`
+/// - `geom_traits`: the kernel.
+///   type: a CGAL kernel; default: the kernel of the point type
+template <typename FaceRange, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
+                                      internal::is_named_parameters<NamedParameters>::value>>
+Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
+                             const NamedParameters& np = parameters::default_values()) {
+  using namespace internal;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using edge_descriptor = typename GT::edge_descriptor;
+
+  const auto t_start = std::chrono::steady_clock::now();
+  const Settings st = read_settings(np);
+  check_settings(st);
+  Smoothing_report report;
+
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_property_map(CGAL::vertex_point, tmesh));
+  using VPM = decltype(vpm);
+  using Point = typename boost::property_traits<VPM>::value_type;
+  using Kernel = typename CGAL::Kernel_traits<Point>::Kernel;
+  using GeomTraits = std::remove_cv_t<std::remove_reference_t<decltype(
+      choose_parameter(get_parameter(np, CGAL::internal_np::geom_traits), Kernel()))>>;
+
+  const bool density_method =
+      st.method == Method::curvature_density || st.method == Method::feature_size_density;
+  constexpr bool has_density = !is_default_parameter<NamedParameters, internal_np::vertex_density_map_t>::value;
+  if (density_method && !has_density)
+    throw std::invalid_argument(
+        "Renka::smooth_mesh: the density methods need a vertex_density_map (density support "
+        "is not built into this version)");
+
+  if (!CGAL::is_triangle_mesh(tmesh)) throw Invalid_input("the mesh has a face that is not a triangle");
+  if (num_faces(tmesh) == 0) {
+    report.seconds_total = seconds_since(t_start);
+    return report;
+  }
+
+  // vertex indices: rank in vertices(tmesh)
+  auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
+  std::vector<vertex_descriptor> verts;
+  verts.reserve(num_vertices(tmesh));
+  for (vertex_descriptor v : vertices(tmesh)) {
+    put(vindex, v, verts.size());
+    verts.push_back(v);
+  }
+  const std::size_t nv = verts.size();
+  auto idx = [&](vertex_descriptor v) { return std::size_t(get(vindex, v)); };
+
+  Mesh_arrays m;
+  m.pos.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const Point& p = get(vpm, verts[i]);
+    m.pos[i] = Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    if (!is_finite(m.pos[i]))
+      throw Invalid_input("vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+
+  // which vertices may move: interior, all faces selected, not constrained
+  auto in_range = get(CGAL::dynamic_face_property_t<bool>(), tmesh);
+  for (face_descriptor f : faces(tmesh)) put(in_range, f, false);
+  for (face_descriptor f : face_range) put(in_range, f, true);
+  std::vector<std::uint8_t> free_vertex(nv, 1);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const vertex_descriptor v = verts[i];
+    if (halfedge(v, tmesh) == GT::null_halfedge() || CGAL::is_border(v, tmesh)) {
+      free_vertex[i] = 0;
+      continue;
+    }
+    std::size_t degree = 0, fan = 0;
+    for (auto h : CGAL::halfedges_around_target(v, tmesh)) {
+      ++degree;
+      if (!get(in_range, face(h, tmesh))) free_vertex[i] = 0;
+    }
+    auto h = halfedge(v, tmesh);  // the ring walk must see every face (a single fan)
+    do {
+      ++fan;
+      h = prev(opposite(h, tmesh), tmesh);
+    } while (h != halfedge(v, tmesh) && fan <= degree);
+    if (fan != degree || degree < 3) free_vertex[i] = 0;
+  }
+  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value) {
+    auto vcm = get_parameter(np, CGAL::internal_np::vertex_is_constrained);
+    for (std::size_t i = 0; i < nv; ++i)
+      if (get(vcm, verts[i])) free_vertex[i] = 0;
+  }
+  auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                              CGAL::Constant_property_map<edge_descriptor, bool>(false));
+  constexpr bool has_ecm = !is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value;
+  if (has_ecm)
+    for (edge_descriptor e : edges(tmesh))
+      if (get(ecm, e)) {
+        free_vertex[idx(source(e, tmesh))] = 0;
+        free_vertex[idx(target(e, tmesh))] = 0;
+      }
+  std::vector<Index> movers;
+  for (std::size_t i = 0; i < nv; ++i)
+    if (free_vertex[i]) movers.push_back(Index(i));
+
+  std::vector<double> density;
+  if constexpr (has_density) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto dm = get_parameter(np, internal_np::vertex_density_map_tag);
+    density.resize(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+      density[i] = double(get(dm, verts[i]));
+      if (!(density[i] > 0) || !std::isfinite(density[i]))
+        throw std::invalid_argument("Renka::smooth_mesh: vertex_density_map value at vertex " +
+                                    std::to_string(i) + " is not positive and finite");
+    }
+    report.seconds_density += seconds_since(t0);
+  }
+  const double* dens = has_density ? density.data() : nullptr;
+
+  build_connectivity(tmesh, idx, free_vertex, m);
+  Mesh_figures fig = compute_figures(m, dens);
+  const double input_mean_diameter = fig.mean_diameter;
+
+  std::vector<Vertex_category> category(nv, Vertex_category::fixed);
+  for (Index i : movers) category[i] = Vertex_category::smooth;
+
+  auto queued = get(CGAL::dynamic_edge_property_t<bool>(), tmesh);
+  Flip_options fopt;
+  fopt.guard = st.flip_guard;
+  fopt.cos_dihedral_bound = std::cos(std::min(st.flip_dihedral_bound, 180.0) * 3.14159265358979323846 / 180.0);
+  const bool flips_on = st.use_Delaunay_flips && !st.preserve_volume;
+
+  auto visitor = get_parameter(np, internal_np::iteration_visitor_tag);
+
+  // phases: (method of the sweeps, iteration bound)
+  std::vector<std::pair<Method, int>> phases;
+  if (st.method == Method::hybrid) {
+    phases.push_back({Method::uniform_area, st.number_of_iterations});
+    phases.push_back({Method::angle_based, st.angle_iterations});
+  } else {
+    phases.push_back({st.method, st.number_of_iterations});
+  }
+
+  bool stop = false;
+  for (const auto& phase : phases) {
+    if (stop) break;
+    Sweep_context ctx;
+    ctx.kind = phase.first;
+    ctx.weighting = phase.first == Method::angle_based ? Weighting::angle
+                    : density_method                    ? Weighting::density
+                                                        : Weighting::uniform;
+    ctx.cat.epsilon = st.feature_epsilon;
+    ctx.cat.eta = st.feature_eta;
+    ctx.cat.detection = st.feature_detection;
+    ctx.max_step = st.max_step;
+    ctx.local_cap = st.local_step_cap;
+    ctx.preserve_volume = st.preserve_volume;
+    ctx.safety = st.use_safety_constraints;
+    ctx.density = dens;
+    for (int it = 0; it < phase.second && !stop; ++it) {
+      const auto t_smooth = std::chrono::steady_clock::now();
+      Iteration_figures itf;
+      itf.iteration = report.iterations + 1;
+      double max_disp = 0;
+      for (int sweep = 0; sweep < st.sweeps_per_iteration; ++sweep) {
+        if (sweep > 0) fig = compute_figures(m, dens);
+        ctx.cat.inv_area_max = fig.twice_area_max > 0 ? 1.0 / fig.twice_area_max : 0.0;
+        ctx.cat.inv_mean_edge = fig.mean_edge > 0 ? 1.0 / fig.mean_edge : 0.0;
+        ctx.step_cap_global = st.max_step * (st.local_step_cap ? input_mean_diameter : fig.mean_diameter);
+        ctx.floor_cos = st.protect_smallest_angle ? fig.max_cos_min_angle : 1.0;
+        std::size_t corners = 0, creases = 0;
+        for (Index i : movers) {
+          const Move_result r = relocate_vertex(m, i, ctx);
+          category[i] = r.category;
+          corners += r.category == Vertex_category::corner;
+          creases += r.category == Vertex_category::crease;
+          itf.rejected_moves += r.rejected;
+          m.pos[i] = r.position;
+          max_disp = std::max(max_disp, r.displacement);
+        }
+        itf.corners = corners;
+        itf.creases = creases;
+      }
+      report.seconds_smoothing += seconds_since(t_smooth);
+
+      if (flips_on) {
+        const auto t_flip = std::chrono::steady_clock::now();
+        auto pos_of = [&](vertex_descriptor v) -> const Vec3& { return m.pos[idx(v)]; };
+        auto movable = [&](vertex_descriptor v) { return category[idx(v)] == Vertex_category::smooth; };
+        auto frozen = [&](edge_descriptor e) {
+          if (has_ecm && get(ecm, e)) return true;
+          const auto h = halfedge(e, tmesh);
+          return !get(in_range, face(h, tmesh)) || !get(in_range, face(opposite(h, tmesh), tmesh));
+        };
+        itf.flips = lawson_flips(tmesh, pos_of, movable, frozen, queued, fopt);
+        if (itf.flips > 0) build_connectivity(tmesh, idx, free_vertex, m);
+        report.seconds_flips += seconds_since(t_flip);
+      }
+      fig = compute_figures(m, dens);
+      itf.alpha_min = fig.min_angle_deg;
+      itf.gamma_max = fig.max_angle_deg;
+      itf.sigma = fig.sigma;
+      itf.max_displacement = fig.mean_diameter > 0 ? max_disp / fig.mean_diameter : 0.0;
+      report.iterations += 1;
+      report.flips += itf.flips;
+      report.corners = itf.corners;
+      report.creases = itf.creases;
+      report.rejected_moves += itf.rejected_moves;
+      report.history.push_back(itf);
+      report.converged = itf.flips == 0 && itf.max_displacement <= st.convergence_tolerance;
+      if (!visit(visitor, itf)) stop = true;
+      if (report.converged) break;
+    }
+  }
+
+  for (std::size_t i = 0; i < nv; ++i)
+    if (free_vertex[i]) put(vpm, verts[i], Point(m.pos[i].x, m.pos[i].y, m.pos[i].z));
+  if constexpr (!is_default_parameter<NamedParameters, internal_np::vertex_category_map_t>::value) {
+    auto cm = get_parameter(np, internal_np::vertex_category_map_tag);
+    for (std::size_t i = 0; i < nv; ++i) put(cm, verts[i], category[i]);
+  }
+  (void)sizeof(GeomTraits);
+  report.seconds_total = seconds_since(t_start);
+  return report;
+}
+
+/// Smooths the whole mesh; see the overload with a face range for the parameters.
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
+                                      internal::is_named_parameters<NamedParameters>::value>>
+Smoothing_report smooth_mesh(TriangleMesh& tmesh, const NamedParameters& np = parameters::default_values()) {
+  return smooth_mesh(faces(tmesh), tmesh, np);
+}
+
+}  // namespace Renka
+
+#endif

@@ -1,0 +1,170 @@
+// Reading with a clear diagnosis of bad input, and atomic writing, for the CLI.
+#ifndef RENKA_SRC_MESH_IO_H
+#define RENKA_SRC_MESH_IO_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+#include <unistd.h>
+
+namespace renka_cli {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+/// A fault of the input file; the message names it (the caller adds the file name).
+struct Bad_input : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline std::string lower_extension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string e = path.substr(dot + 1);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+inline bool readable_extension(const std::string& e) {
+  return e == "off" || e == "obj" || e == "ply" || e == "stl" || e == "ts";
+}
+inline bool writable_extension(const std::string& e) {
+  return e == "off" || e == "obj" || e == "ply" || e == "stl" || e == "ts";
+}
+
+/// Checks that a polygon soup is an oriented 2-manifold triangle mesh, with
+/// a message naming the first fault found.
+inline void check_soup(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& polys) {
+  if (polys.empty()) throw Bad_input("the mesh has no faces");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Bad_input("vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  const std::size_t np = points.size();
+  for (std::size_t f = 0; f < polys.size(); ++f) {
+    const auto& p = polys[f];
+    if (p.size() != 3)
+      throw Bad_input("face " + std::to_string(f) + " has " + std::to_string(p.size()) +
+                      " vertices (only triangle meshes are accepted)");
+    for (std::size_t v : p)
+      if (v >= np)
+        throw Bad_input("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
+                        std::to_string(np));
+    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
+      throw Bad_input("face " + std::to_string(f) + " repeats a vertex");
+  }
+  // directed edges: each at most once; an undirected edge at most twice
+  std::unordered_map<unsigned long long, std::size_t> directed;
+  directed.reserve(polys.size() * 3);
+  auto key = [](std::size_t a, std::size_t b) { return (static_cast<unsigned long long>(a) << 32) | b; };
+  for (std::size_t f = 0; f < polys.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t a = polys[f][k], b = polys[f][(k + 1) % 3];
+      auto ins = directed.emplace(key(a, b), f);
+      if (!ins.second) {
+        throw Bad_input("faces " + std::to_string(ins.first->second) + " and " + std::to_string(f) +
+                        " both run along edge " + std::to_string(a) + "-" + std::to_string(b) +
+                        " in the same direction (inconsistent orientation, a duplicate face, or a "
+                        "non-manifold edge)");
+      }
+    }
+  // each vertex: its link (b -> c for every face (v, b, c)) must be one path or one cycle
+  std::vector<std::size_t> begin(np + 1, 0);
+  for (const auto& p : polys)
+    for (std::size_t v : p) ++begin[v + 1];
+  for (std::size_t i = 0; i < np; ++i) begin[i + 1] += begin[i];
+  std::vector<std::pair<std::size_t, std::size_t>> link(begin[np]);
+  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+  for (const auto& p : polys)
+    for (int k = 0; k < 3; ++k) link[fill[p[k]]++] = {p[(k + 1) % 3], p[(k + 2) % 3]};
+  std::unordered_map<std::size_t, std::size_t> next;
+  std::unordered_map<std::size_t, int> indeg;
+  for (std::size_t v = 0; v < np; ++v) {
+    const std::size_t n = begin[v + 1] - begin[v];
+    if (n == 0) continue;  // isolated vertex: kept, never moved
+    next.clear();
+    indeg.clear();
+    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j) {
+      next[link[j].first] = link[j].second;
+      ++indeg[link[j].second];
+    }
+    // start at the link vertex without predecessor (open fan), else anywhere
+    std::size_t start = link[begin[v]].first;
+    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j)
+      if (!indeg.count(link[j].first)) { start = link[j].first; break; }
+    std::size_t walked = 0, cur = start;
+    while (walked <= n) {
+      auto it = next.find(cur);
+      if (it == next.end()) break;
+      cur = it->second;
+      ++walked;
+      if (cur == start) break;
+    }
+    if (walked != n)
+      throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
+                      "more than one fan)");
+  }
+}
+
+/// Reads `path` into `mesh`; throws Bad_input naming the fault.
+inline void read_mesh(const std::string& path, Mesh& mesh) {
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw Bad_input("cannot open the file for reading");
+    if (probe.peek() == std::ifstream::traits_type::eof()) throw Bad_input("the file is empty");
+  }
+  const std::string ext = lower_extension(path);
+  if (!readable_extension(ext))
+    throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polys;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_polygon_soup(path, points, polys);
+  } catch (const std::exception& e) {
+    throw Bad_input(std::string("the file cannot be parsed (") + e.what() + ")");
+  }
+  if (!ok) throw Bad_input("the file cannot be parsed as ." + ext);
+  check_soup(points, polys);
+  mesh.clear();
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polys, mesh);
+  if (!CGAL::is_valid_polygon_mesh(mesh)) throw Bad_input("the faces do not form a valid halfedge mesh");
+}
+
+/// Writes `mesh` to `path` through a temporary file in the same folder,
+/// renamed over `path` only when the write succeeded.
+inline void write_mesh_atomically(const std::string& path, const Mesh& mesh) {
+  const std::string ext = lower_extension(path);
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string tmp = dir + "." + base + ".tmp" + std::to_string(::getpid()) + "." + ext;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17));
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
+
+}  // namespace renka_cli
+
+#endif

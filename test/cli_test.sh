@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# End-to-end checks of renka-smooth: exit codes, messages, no partial output,
+# the report's fields. Usage: cli_test.sh path/to/renka-smooth path/to/test/data
+set -u
+tool=$1
+data=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+check() {  # name, condition (as a command)
+  if eval "$2"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $1"; fi
+}
+
+# a good run writes the output and a complete report
+"$tool" "$data/sphere162.off" "$work/out.off" --report "$work/r.json" --quiet
+check "good run exits 0" "[ $? -eq 0 ]"
+check "output written" "[ -s '$work/out.off' ]"
+for field in q_min alpha_min gamma_max sigma hausdorff_percent iterations converged flips corners creases \
+             total smoothing density history max_displacement; do
+  check "report has $field" "grep -q '\"$field\"' '$work/r.json'"
+done
+check "no temporary file left" "[ -z \"\$(ls -A '$work' | grep tmp)\" ]"
+python3 - "$work/r.json" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: report figures"; }
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["output"]["alpha_min"] >= r["input"]["alpha_min"], r
+assert len(r["history"]) == r["iterations"] > 0
+PY
+
+# every output format the tool claims
+for ext in obj ply stl; do
+  "$tool" "$data/sphere162.off" "$work/out.$ext" --quiet --iterations 2
+  check "writes .$ext" "[ $? -eq 0 ] && [ -s '$work/out.$ext' ]"
+done
+
+# bad input: exit 2, one line naming the file, no output
+for f in "$data"/bad/*; do
+  rm -f "$work/bad.off"
+  "$tool" "$f" "$work/bad.off" 2> "$work/err"
+  rc=$?
+  check "$(basename "$f") exits 2" "[ $rc -eq 2 ]"
+  check "$(basename "$f") names the file" "grep -q '$(basename "$f")' '$work/err' && [ \$(wc -l < '$work/err') -eq 1 ]"
+  check "$(basename "$f") writes nothing" "[ ! -e '$work/bad.off' ]"
+done
+"$tool" "$work/missing.off" "$work/bad.off" 2>/dev/null
+check "missing file exits 2" "[ $? -eq 2 ] && [ ! -e '$work/bad.off' ]"
+
+# usage errors: exit 1
+cp "$data/sphere162.off" "$work/same.off"
+"$tool" "$work/same.off" "$work/same.off" 2>/dev/null
+check "output = input refused" "[ $? -eq 1 ] && cmp -s '$work/same.off' '$data/sphere162.off'"
+"$tool" "$data/sphere162.off" "$work/x.off" --method nonsense 2>/dev/null
+check "unknown method exits 1" "[ $? -eq 1 ]"
+"$tool" "$data/sphere162.off" "$work/x.xyz" 2>/dev/null
+check "unknown output format exits 1" "[ $? -eq 1 ] && [ ! -e '$work/x.xyz' ]"
+"$tool" "$data/sphere162.off" "$work/x.off" --method curvature 2>/dev/null
+check "density method without support exits 1" "[ $? -eq 1 ] && [ ! -e '$work/x.off' ]"
+"$tool" "$data/sphere162.off" 2>/dev/null
+check "missing OUTPUT exits 1" "[ $? -eq 1 ]"
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,328 @@
+// Property and quality tests of Renka::smooth_mesh over generated meshes and
+// CGAL's own test meshes (libcgal-demo, unpacked by scripts/fetch-data.sh).
+#include "support/generators.h"
+
+#include <Renka/quality.h>
+#include <Renka/smooth_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <string>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Renka::Method;
+using Renka_test::K;
+using Renka_test::Mesh;
+using V = Mesh::Vertex_index;
+
+namespace {
+
+Mesh load_cgal_mesh(const std::string& name) {
+  const std::string path = std::string(RENKA_DATA_DIR) + "/" + name;
+  Mesh m;
+  const bool ok = std::ifstream(path).good() && CGAL::IO::read_polygon_mesh(path, m);
+  if (!ok)
+    ADD_FAILURE() << "cannot read " << path << ": run scripts/fetch-data.sh (it unpacks libcgal-demo's meshes)";
+  return m;
+}
+
+const std::vector<Method> all_core_methods = {Method::laplacian, Method::sodt, Method::angle_based,
+                                              Method::uniform_area, Method::hybrid};
+
+std::string method_name(Method m) {
+  switch (m) {
+    case Method::laplacian: return "laplacian";
+    case Method::sodt: return "sodt";
+    case Method::angle_based: return "angle";
+    case Method::uniform_area: return "area";
+    case Method::hybrid: return "hybrid";
+    default: return "density";
+  }
+}
+
+bool same_bits(const K::Point_3& a, const K::Point_3& b) {
+  const double x[3] = {a.x(), a.y(), a.z()}, y[3] = {b.x(), b.y(), b.z()};
+  return std::memcmp(x, y, sizeof x) == 0;
+}
+
+long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
+
+// Invariants every run must keep: counts and topology, fixed vertices to the
+// bit, finite coordinates, no triangle turned against the input's normals at
+// its vertices, smallest angle not lowered.
+void check_invariants(const Mesh& in, const Mesh& out, const std::function<bool(V)>& fixed, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(in.number_of_vertices(), out.number_of_vertices());
+  ASSERT_EQ(in.number_of_faces(), out.number_of_faces());
+  EXPECT_EQ(euler(in), euler(out));
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  auto normals = in.property_map<V, K::Vector_3>("v:test_normal");
+  Mesh copy = in;
+  auto vn = copy.add_property_map<V, K::Vector_3>("v:n", K::Vector_3(0, 0, 0)).first;
+  PMP::compute_vertex_normals(copy, vn);
+  (void)normals;
+  std::size_t moved_fixed = 0, non_finite = 0, inverted = 0;
+  for (V v : out.vertices()) {
+    const auto& p = out.point(v);
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) ++non_finite;
+    if (fixed(v) && !same_bits(p, in.point(v))) ++moved_fixed;
+  }
+  for (auto f : out.faces()) {
+    const auto h = out.halfedge(f);
+    const V a = out.source(h), b = out.target(h), c = out.target(out.next(h));
+    const K::Vector_3 n = CGAL::cross_product(out.point(b) - out.point(a), out.point(c) - out.point(a));
+    const K::Vector_3 ref = vn[a] + vn[b] + vn[c];
+    if (!(n * ref > 0)) ++inverted;
+  }
+  EXPECT_EQ(non_finite, 0u);
+  EXPECT_EQ(moved_fixed, 0u);
+  EXPECT_EQ(inverted, 0u);
+  EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9);
+}
+
+struct Named_mesh {
+  std::string name;
+  Mesh mesh;
+};
+
+std::vector<Named_mesh> property_meshes() {
+  std::vector<Named_mesh> v;
+  v.push_back({"random sphere 422", Renka_test::random_sphere(422, 1)});
+  v.push_back({"random square 580", Renka_test::random_square(580, 80, 1)});
+  v.push_back({"jittered torus", Renka_test::jittered_torus(30, 14, 0.8, 2)});
+  v.push_back({"jittered box", Renka_test::jittered_box(8, 0.7, 3)});
+  v.push_back({"elephant.off", load_cgal_mesh("elephant.off")});
+  v.push_back({"fandisk.off", load_cgal_mesh("fandisk.off")});
+  return v;
+}
+
+}  // namespace
+
+TEST(Properties, InvariantsOverMeshesAndMethods) {
+  for (const auto& nm : property_meshes()) {
+    for (Method meth : all_core_methods) {
+      Mesh out = nm.mesh;
+      const auto rep = Renka::smooth_mesh(out, Renka::parameters::method(meth).number_of_iterations(10));
+      EXPECT_GT(rep.iterations, 0);
+      check_invariants(nm.mesh, out, [&](V v) { return nm.mesh.is_border(v); }, nm.name + " / " + method_name(meth));
+    }
+  }
+}
+
+TEST(Properties, SmallestAngleRaisedOnBadMeshes) {
+  for (const auto& nm : property_meshes()) {
+    Mesh out = nm.mesh;
+    Renka::smooth_mesh(out);
+    const double before = Renka::mesh_quality(nm.mesh).alpha_min, after = Renka::mesh_quality(out).alpha_min;
+    EXPECT_GT(after, before) << nm.name;
+  }
+}
+
+TEST(Properties, PreserveVolumeKeepsTheVolume) {
+  std::vector<Named_mesh> closed;
+  closed.push_back({"random sphere 422", Renka_test::random_sphere(422, 5)});
+  closed.push_back({"jittered torus", Renka_test::jittered_torus(30, 14, 0.8, 6)});
+  closed.push_back({"jittered box", Renka_test::jittered_box(8, 0.7, 7)});
+  closed.push_back({"elephant.off", load_cgal_mesh("elephant.off")});
+  for (const auto& nm : closed) {
+    for (Method meth : all_core_methods) {
+      Mesh out = nm.mesh;
+      Renka::smooth_mesh(out, Renka::parameters::method(meth).preserve_volume(true).number_of_iterations(10));
+      const double v0 = PMP::volume(nm.mesh), v1 = PMP::volume(out);
+      EXPECT_LE(std::abs(v1 - v0), 1e-10 * std::abs(v0)) << nm.name << " / " << method_name(meth);
+      double moved = 0;
+      for (V v : out.vertices()) moved = std::max(moved, std::sqrt(CGAL::squared_distance(out.point(v), nm.mesh.point(v))));
+      EXPECT_GT(moved, 0.0) << nm.name;  // something did move
+    }
+  }
+}
+
+TEST(Quality, RandomSphereReachesTheBounds) {
+  const Mesh in = Renka_test::random_sphere(422, 1);
+  Mesh hybrid = in, area = in;
+  Renka::smooth_mesh(hybrid, Renka::parameters::method(Method::hybrid).number_of_iterations(60));
+  Renka::smooth_mesh(area, Renka::parameters::method(Method::uniform_area).number_of_iterations(60));
+  const auto qh = Renka::mesh_quality(hybrid), qa = Renka::mesh_quality(area);
+  EXPECT_GE(qh.alpha_min, 35.0);
+  EXPECT_GE(qh.q_min, 0.75);
+  EXPECT_LE(qa.sigma, 5.0);
+  std::printf("[ figures  ] sphere 422: hybrid alpha %.1f q %.3f, area sigma %.2f%%\n", qh.alpha_min, qh.q_min, qa.sigma);
+}
+
+TEST(Quality, RandomSquareReachesTheBounds) {
+  const Mesh in = Renka_test::random_square(580, 80, 1);
+  Mesh hybrid = in, area = in;
+  Renka::smooth_mesh(hybrid, Renka::parameters::method(Method::hybrid).number_of_iterations(30).angle_iterations(1));
+  Renka::smooth_mesh(area, Renka::parameters::method(Method::uniform_area).number_of_iterations(30));
+  const auto qh = Renka::mesh_quality(hybrid), qa = Renka::mesh_quality(area);
+  EXPECT_GE(qh.alpha_min, 30.0);
+  EXPECT_LE(qa.sigma, 10.0);
+  std::printf("[ figures  ] square 580: hybrid alpha %.1f, area sigma %.2f%%\n", qh.alpha_min, qa.sigma);
+  check_invariants(in, hybrid, [&](V v) { return in.is_border(v); }, "square hybrid");
+}
+
+TEST(Constraints, ConstrainedVerticesAndEdgesStay) {
+  const Mesh in = Renka_test::jittered_torus(30, 14, 0.8, 9);
+  Mesh out = in;
+  auto vcm = out.add_property_map<V, bool>("v:c", false).first;
+  auto ecm = out.add_property_map<Mesh::Edge_index, bool>("e:c", false).first;
+  std::size_t i = 0;
+  for (V v : out.vertices()) vcm[v] = (i++ % 7 == 0);
+  std::vector<std::pair<V, V>> frozen;
+  i = 0;
+  for (auto e : out.edges())
+    if (i++ % 11 == 0) {
+      ecm[e] = true;
+      frozen.push_back({out.vertex(e, 0), out.vertex(e, 1)});
+    }
+  auto rep = Renka::smooth_mesh(out, Renka::parameters::vertex_is_constrained_map(vcm).edge_is_constrained_map(ecm));
+  EXPECT_GT(rep.flips, 0u);
+  std::set<V> ends;
+  for (auto& pr : frozen) {
+    EXPECT_TRUE(CGAL::halfedge(pr.first, pr.second, out).second) << "a constrained edge was flipped";
+    ends.insert(pr.first);
+    ends.insert(pr.second);
+  }
+  check_invariants(in, out, [&](V v) { return vcm[v] || ends.count(v) > 0; }, "constrained torus");
+}
+
+TEST(Constraints, FaceRangeLeavesTheRestAlone) {
+  const Mesh in = Renka_test::random_sphere(600, 12);
+  Mesh out = in;
+  std::vector<Mesh::Face_index> upper;
+  for (auto f : out.faces())
+    if (out.point(out.target(out.halfedge(f))).z() > 0.2) upper.push_back(f);
+  Renka::smooth_mesh(upper, out, Renka::parameters::method(Method::hybrid));
+  std::size_t moved = 0;
+  for (V v : out.vertices()) {
+    bool inside = true;
+    for (auto h : CGAL::halfedges_around_target(v, out))
+      if (std::find(upper.begin(), upper.end(), out.face(h)) == upper.end()) inside = false;
+    if (!inside) EXPECT_TRUE(same_bits(out.point(v), in.point(v)));
+    moved += !same_bits(out.point(v), in.point(v));
+  }
+  EXPECT_GT(moved, 0u);
+  // faces outside the range keep their vertices
+  for (auto f : out.faces())
+    if (std::find(upper.begin(), upper.end(), f) == upper.end()) {
+      auto h = out.halfedge(f);
+      auto hin = in.halfedge(f);
+      std::set<V> a = {out.source(h), out.target(h), out.target(out.next(h))};
+      std::set<V> b = {in.source(hin), in.target(hin), in.target(in.next(hin))};
+      EXPECT_EQ(a, b);
+    }
+}
+
+TEST(Categories, BoxCornersEdgesAndFaces) {
+  const Mesh in = Renka_test::jittered_box(6, 0.6, 4);
+  for (auto det : {Renka::Feature_detection::structure_tensor, Renka::Feature_detection::shape_weighted}) {
+    Mesh out = in;
+    auto cat = out.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+    auto rep = Renka::smooth_mesh(out, Renka::parameters::number_of_iterations(1).vertex_category_map(cat).feature_detection(det));
+    EXPECT_EQ(rep.corners, 8u);
+    for (V v : out.vertices()) {
+      const auto& p = in.point(v);
+      int on = 0;
+      for (double c : {p.x(), p.y(), p.z()}) on += (c == 0.0 || c == 1.0);
+      const Renka::Vertex_category expected =
+          on == 3 ? Renka::Vertex_category::corner : on == 2 ? Renka::Vertex_category::crease : Renka::Vertex_category::smooth;
+      EXPECT_EQ(int(cat[v]), int(expected)) << p;
+    }
+  }
+}
+
+TEST(Categories, SphereIsSmooth) {
+  Mesh m = Renka_test::random_sphere(2000, 8);
+  auto rep = Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(3));
+  EXPECT_EQ(rep.corners, 0u);
+  EXPECT_LE(rep.creases, 20u);
+}
+
+TEST(Generic, Polyhedron3) {
+  using Polyhedron = CGAL::Polyhedron_3<K>;
+  const Mesh sm = Renka_test::random_sphere(422, 1);
+  Polyhedron p;
+  CGAL::copy_face_graph(sm, p);
+  const auto q0 = Renka::mesh_quality(p);
+  const auto rep = Renka::smooth_mesh(p, Renka::parameters::method(Method::hybrid).number_of_iterations(30));
+  const auto q1 = Renka::mesh_quality(p);
+  EXPECT_GT(rep.flips, 0u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(p));
+  EXPECT_EQ(p.size_of_vertices(), sm.number_of_vertices());
+  EXPECT_GT(q1.alpha_min, std::max(30.0, q0.alpha_min));
+}
+
+TEST(Driver, VisitorStopsTheRun) {
+  Mesh m = Renka_test::random_sphere(300, 2);
+  int calls = 0;
+  auto rep = Renka::smooth_mesh(m, Renka::parameters::iteration_visitor([&](const Renka::Iteration_figures& f) {
+    ++calls;
+    EXPECT_EQ(f.iteration, calls);
+    return f.iteration < 2;
+  }));
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(rep.iterations, 2);
+  EXPECT_EQ(rep.history.size(), 2u);
+}
+
+TEST(Driver, DensityMethodsNeedADensityMap) {
+  Mesh m = Renka_test::random_sphere(300, 2);
+  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::method(Method::curvature_density)), std::invalid_argument);
+  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::method(Method::feature_size_density)), std::invalid_argument);
+  // a constant density weighs every triangle alike: the uniform-area result
+  Mesh a = Renka_test::random_sphere(300, 2), b = a;
+  auto dens = b.add_property_map<V, double>("v:rho", 3.0).first;
+  Renka::smooth_mesh(a, Renka::parameters::method(Method::uniform_area).number_of_iterations(5));
+  Renka::smooth_mesh(b, Renka::parameters::method(Method::curvature_density).vertex_density_map(dens).number_of_iterations(5));
+  double d = 0;
+  for (V v : a.vertices()) d = std::max(d, std::sqrt(CGAL::squared_distance(a.point(v), b.point(v))));
+  EXPECT_LT(d, 1e-9);
+}
+
+TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
+  Mesh m = Renka_test::random_sphere(100, 2);
+  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::max_step(-1.0)), std::invalid_argument);
+  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::sweeps_per_iteration(0)), std::invalid_argument);
+  Mesh nan = m;
+  nan.point(*nan.vertices().begin()) = K::Point_3(std::nan(""), 0, 0);
+  EXPECT_THROW(Renka::smooth_mesh(nan), Renka::Invalid_input);
+  Mesh quad;
+  quad.add_face(quad.add_vertex({0, 0, 0}), quad.add_vertex({1, 0, 0}), quad.add_vertex({1, 1, 0}), quad.add_vertex({0, 1, 0}));
+  EXPECT_THROW(Renka::smooth_mesh(quad), Renka::Invalid_input);
+  Mesh empty;
+  EXPECT_EQ(Renka::smooth_mesh(empty).iterations, 0);
+}
+
+TEST(Driver, DegenerateStarsStayPut) {
+  // a vertex whose neighbours all coincide with it, inside a sphere
+  Mesh m = Renka_test::random_sphere(200, 3);
+  const V v0 = *m.vertices().begin();
+  for (auto w : CGAL::vertices_around_target(v0, m)) m.point(w) = m.point(v0);
+  const Mesh in = m;
+  Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(3));
+  for (V v : m.vertices()) {
+    const auto& p = m.point(v);
+    EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+  }
+  EXPECT_TRUE(same_bits(m.point(v0), in.point(v0)));
+}
+
+TEST(NeverWorse, GoodMeshesAreNotMadeWorse) {
+  for (const char* name : {"elephant.off", "cow.off", "fandisk.off", "anchor.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    const double a0 = Renka::mesh_quality(in).alpha_min, a1 = Renka::mesh_quality(out).alpha_min;
+    EXPECT_GE(a1, a0) << name;
+    EXPECT_LT(Renka::hausdorff_percent(in, out), 2.0) << name;
+    std::printf("[ figures  ] %s: alpha %.1f -> %.1f\n", name, a0, a1);
+  }
+}

@@ -1,0 +1,387 @@
+// Unit tests of each piece: eigen-solver, minimisers, categorization,
+// exact predicate, Lawson flips, named parameters, documented defaults.
+#include "support/generators.h"
+
+#include <Renka/internal/delaunay_flips.h>
+#include <Renka/internal/predicates.h>
+#include <Renka/internal/relocation.h>
+#include <Renka/internal/vertex_categorization.h>
+#include <Renka/parameters.h>
+#include <Renka/smooth_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+using namespace Renka::internal;
+using Renka_test::Mesh;
+using Renka_test::Rng;
+
+namespace {
+
+struct Star {
+  Vec3 p0;
+  std::vector<Vec3> ring;
+  auto accessor() const {
+    return [this](int k) -> const Vec3& { return ring[std::size_t(k)]; };
+  }
+  int n() const { return int(ring.size()); }
+};
+
+// A non-planar star: ring points on a wavy cone around p0.
+Star random_star(Rng& rng, int n, double height) {
+  Star s;
+  s.p0 = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.0);
+  for (int k = 0; k < n; ++k) {
+    const double t = 6.283185307179586 * (k + rng.uniform(-0.3, 0.3)) / n;
+    const double r = rng.uniform(0.5, 1.5);
+    s.ring.emplace_back(r * std::cos(t), r * std::sin(t), height * rng.uniform(-1.0, 1.0));
+  }
+  return s;
+}
+
+template <typename W>
+double phi(const Star& s, const Vec3& v, const W& w) {
+  double e = 0;
+  for (int k = 0; k < s.n(); ++k) {
+    const Vec3& a = s.ring[k];
+    const Vec3& b = s.ring[(k + 1) % s.n()];
+    e += 0.5 * w(k, b - a) * norm2(cross(a - v, b - v));
+  }
+  return e;
+}
+
+double sodt_energy(const Star& s, const Vec3& v, const Vec3& n) {
+  // (P |v - v0|^2 + sum s_k P_k(v)) / 3 with P_k(v) = <A_k(v), n>
+  double P = 0, e = 0;
+  for (int k = 0; k < s.n(); ++k) {
+    const Vec3& a = s.ring[k];
+    const Vec3& b = s.ring[(k + 1) % s.n()];
+    P += dot(cross(a - s.p0, b - s.p0), n);
+    e += (norm2(a - s.p0) + norm2(b - s.p0)) * dot(cross(a - v, b - v), n);
+  }
+  return (P * norm2(v - s.p0) + e) / 3.0;
+}
+
+}  // namespace
+
+TEST(Eigen, ClosedFormMatchesDefinition) {
+  Rng rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    Sym3 m;
+    for (int k = 0; k < 4; ++k) {
+      Vec3 n(rng.normal(), rng.normal(), rng.normal());
+      m.add_outer((1.0 / norm(n)) * n, rng.uniform(0.0, 2.0));
+    }
+    double l1, l2, l3;
+    symmetric_eigenvalues(m, l1, l2, l3);
+    EXPECT_GE(l1 + 1e-12, l2);
+    EXPECT_GE(l2 + 1e-12, l3);
+    EXPECT_NEAR(l1 + l2 + l3, m.xx + m.yy + m.zz, 1e-10);
+    Vec3 e;
+    ASSERT_TRUE(symmetric_eigenvector(m, l3, e));
+    const Vec3 me(m.xx * e.x + m.xy * e.y + m.xz * e.z, m.xy * e.x + m.yy * e.y + m.yz * e.z,
+                  m.xz * e.x + m.yz * e.y + m.zz * e.z);
+    EXPECT_NEAR(norm(me - l3 * e), 0.0, 1e-8);
+  }
+}
+
+TEST(Relocation, PlaneStepIsTheConstrainedMinimiser) {
+  Rng rng(11);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Star s = random_star(rng, 4 + trial % 6, 0.6);
+    const auto R = s.accessor();
+    const Vec3 n = (1.0 / norm(area_normal_sum(s.p0, R, s.n()))) * area_normal_sum(s.p0, R, s.n());
+    Vec3 e1, e2;
+    ASSERT_TRUE(tangent_basis(s.p0, R, s.n(), n, e1, e2));
+    for (int weighting = 0; weighting < 2; ++weighting) {
+      auto w = [&](int k, const Vec3& ek) { return weighting == 0 ? 1.0 : 1.0 / norm(ek) + 0.1 * k; };
+      const Vec3 d = area_step_plane(s.p0, R, s.n(), e1, e2, w);
+      EXPECT_NEAR(dot(d, n), 0.0, 1e-12);
+      const Vec3 v = s.p0 + d;
+      const double best = phi(s, v, w);
+      // brute force: no point of the plane on rings around v does better
+      for (int i = 0; i < 64; ++i) {
+        const double t = 6.283185307179586 * i / 64;
+        for (double r : {1e-4, 1e-2, 0.3}) {
+          const Vec3 u = v + r * (std::cos(t) * e1 + std::sin(t) * e2);
+          EXPECT_GE(phi(s, u, w), best - 1e-12 * (1 + best));
+        }
+      }
+    }
+  }
+}
+
+TEST(Relocation, SeedMatrixIsWrongOnCurvedStars) {
+  // seed 2.2 uses h = a + c, i.e. A = [[a, -b], [-b, c]]; on a non-planar
+  // star its solution is not the minimiser, while ours is (previous test)
+  Rng rng(5);
+  const Star s = random_star(rng, 6, 0.8);
+  const auto R = s.accessor();
+  const Vec3 n = (1.0 / norm(area_normal_sum(s.p0, R, s.n()))) * area_normal_sum(s.p0, R, s.n());
+  Vec3 e1, e2;
+  ASSERT_TRUE(tangent_basis(s.p0, R, s.n(), n, e1, e2));
+  double a = 0, b = 0, c = 0, f1 = 0, f2 = 0;
+  for (int k = 0; k < s.n(); ++k) {
+    const Vec3& vk = s.ring[k];
+    const Vec3 ek = s.ring[(k + 1) % s.n()] - vk;
+    a += dot(ek, e2) * dot(ek, e2);
+    b += dot(ek, e1) * dot(ek, e2);
+    c += dot(ek, e1) * dot(ek, e1);
+    const Vec3 d = vk - s.p0;
+    f1 += norm2(ek) * dot(d, e1) - dot(d, ek) * dot(ek, e1);
+    f2 += norm2(ek) * dot(d, e2) - dot(d, ek) * dot(ek, e2);
+  }
+  const double det = a * c - b * b;
+  const Vec3 seed = s.p0 + ((c * f1 + b * f2) / det) * e1 + ((b * f1 + a * f2) / det) * e2;
+  auto one = [](int, const Vec3&) { return 1.0; };
+  const Vec3 ours = s.p0 + area_step_plane(s.p0, R, s.n(), e1, e2, one);
+  EXPECT_LT(phi(s, ours, one), phi(s, seed, one) - 1e-6);
+}
+
+TEST(Relocation, LineStepIsTheConstrainedMinimiser) {
+  Rng rng(13);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Star s = random_star(rng, 4 + trial % 6, 0.6);
+    const auto R = s.accessor();
+    Vec3 dir(rng.normal(), rng.normal(), rng.normal());
+    dir *= 1.0 / norm(dir);
+    auto w = [&](int k, const Vec3& ek) { return 1.0 / norm(ek) + 0.3 * (k % 3); };
+    const Vec3 d = area_step_line(s.p0, R, s.n(), dir, w);
+    EXPECT_NEAR(norm(cross(d, dir)), 0.0, 1e-12);
+    const double best = phi(s, s.p0 + d, w);
+    for (double t : {-0.3, -1e-3, 1e-3, 0.3}) EXPECT_GE(phi(s, s.p0 + d + t * dir, w), best - 1e-12 * (1 + best));
+  }
+  // the seed's denominator (no weights) misses the minimum with non-uniform weights
+  const Star s = random_star(rng, 7, 0.5);
+  const auto R = s.accessor();
+  const Vec3 dir(1, 0, 0);
+  auto w = [](int k, const Vec3&) { return k % 2 ? 3.0 : 0.5; };
+  double num = 0, den_seed = 0;
+  for (int k = 0; k < s.n(); ++k) {
+    const Vec3& vk = s.ring[k];
+    const Vec3 ek = s.ring[(k + 1) % s.n()] - vk;
+    const Vec3 d = vk - s.p0;
+    num += w(k, ek) * (norm2(ek) * dot(d, dir) - dot(d, ek) * dot(ek, dir));
+    den_seed += norm2(ek) - dot(dir, ek) * dot(dir, ek);
+  }
+  const Vec3 seed = s.p0 + (num / den_seed) * dir;
+  const Vec3 ours = s.p0 + area_step_line(s.p0, R, s.n(), dir, w);
+  EXPECT_LT(phi(s, ours, w), phi(s, seed, w) - 1e-9);
+}
+
+TEST(Relocation, SodtStepMinimisesItsEnergy) {
+  Rng rng(17);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Star s = random_star(rng, 4 + trial % 6, 0.4);
+    const auto R = s.accessor();
+    const Vec3 n = (1.0 / norm(area_normal_sum(s.p0, R, s.n()))) * area_normal_sum(s.p0, R, s.n());
+    Vec3 e1, e2;
+    ASSERT_TRUE(tangent_basis(s.p0, R, s.n(), n, e1, e2));
+    const Vec3 v = s.p0 + sodt_step_plane(s.p0, R, s.n(), n);
+    EXPECT_NEAR(dot(v - s.p0, n), 0.0, 1e-12);
+    const double best = sodt_energy(s, v, n);
+    for (int i = 0; i < 32; ++i) {
+      const double t = 6.283185307179586 * i / 32;
+      EXPECT_GE(sodt_energy(s, v + 1e-2 * (std::cos(t) * e1 + std::sin(t) * e2), n), best - 1e-12);
+    }
+    const Vec3 dir = (1.0 / std::sqrt(2.0)) * (e1 + n);
+    const Vec3 vl = s.p0 + sodt_step_line(s.p0, R, s.n(), n, dir);
+    const double bl = sodt_energy(s, vl, n);
+    for (double t : {-1e-2, 1e-2}) EXPECT_GE(sodt_energy(s, vl + t * dir, n), bl - 1e-12);
+  }
+}
+
+TEST(Relocation, LaplacianIsProjectedCentroid) {
+  Rng rng(19);
+  const Star s = random_star(rng, 6, 0.5);
+  const auto R = s.accessor();
+  const Vec3 n(0, 0, 1);
+  Vec3 c;
+  for (const Vec3& p : s.ring) c += (1.0 / s.n()) * p;
+  const Vec3 d = laplacian_step_plane(s.p0, R, s.n(), n);
+  EXPECT_NEAR(d.x, c.x - s.p0.x, 1e-14);
+  EXPECT_NEAR(d.y, c.y - s.p0.y, 1e-14);
+  EXPECT_NEAR(d.z, 0.0, 1e-14);
+}
+
+// --- categorization -------------------------------------------------------
+
+TEST(Categorization, CubeCornerEdgeAndFace) {
+  Categorization_figures f;
+  f.inv_area_max = 1.0;
+  f.inv_mean_edge = 1.0;
+  for (auto det : {Renka::Feature_detection::structure_tensor, Renka::Feature_detection::shape_weighted}) {
+    f.detection = det;
+    // corner of the cube at the origin; ring on the three faces, outward normals
+    const std::vector<Vec3> corner_ring = {{0.5, 0, 0}, {0.5, 0, 0.5}, {0, 0, 0.5}, {0, 0.5, 0.5},
+                                           {0, 0.5, 0}, {0.5, 0.5, 0}};
+    auto Rc = [&](int k) -> const Vec3& { return corner_ring[std::size_t(k)]; };
+    EXPECT_EQ(categorize_star(Vec3(0, 0, 0), Rc, 6, f).category, Renka::Vertex_category::corner);
+    // vertex on the edge along x of the faces y = 0 and z = 0
+    const std::vector<Vec3> edge_ring = {{-0.5, 0, 0}, {-0.5, 0.5, 0}, {0, 0.5, 0}, {0.5, 0.5, 0},
+                                         {0.5, 0, 0},  {0.5, 0, 0.5},  {0, 0, 0.5}, {-0.5, 0, 0.5}};
+    auto Re = [&](int k) -> const Vec3& { return edge_ring[std::size_t(k)]; };
+    const auto ce = categorize_star(Vec3(0, 0, 0), Re, 8, f);
+    EXPECT_EQ(ce.category, Renka::Vertex_category::crease);
+    EXPECT_NEAR(std::abs(ce.crease_direction.x), 1.0, 1e-9);
+    // inside a face
+    const std::vector<Vec3> face_ring = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+    auto Rf = [&](int k) -> const Vec3& { return face_ring[std::size_t(k)]; };
+    EXPECT_EQ(categorize_star(Vec3(0, 0, 0), Rf, 4, f).category, Renka::Vertex_category::smooth);
+  }
+}
+
+// --- exact predicate --------------------------------------------------------
+
+namespace {
+CGAL::Sign double_sign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  // the same expression in plain double arithmetic, with square roots
+  const Vec3 u = a - c, v = b - c, w = a - d, z = b - d;
+  const double val = dot(u, v) * norm(cross(w, z)) + dot(w, z) * norm(cross(u, v));
+  return CGAL::sign(val);
+}
+}  // namespace
+
+TEST(Predicate, ExactWhereDoubleFails) {
+  // nearly cocircular planar quads: four points on a circle, rounded to double
+  Rng rng(23);
+  int double_wrong = 0, uncertain_cases = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double r = rng.uniform(0.5, 2.0), cx = rng.uniform(-1e3, 1e3), cy = rng.uniform(-1e3, 1e3);
+    auto at = [&](double t) { return Vec3(cx + r * std::cos(t), cy + r * std::sin(t), 0.0); };
+    const double t0 = rng.uniform(0, 1);
+    const Vec3 a = at(t0), c = at(t0 + rng.uniform(0.3, 2.8)), b = at(t0 + 3.14159), d = at(t0 + rng.uniform(3.5, 6.0));
+    const CGAL::Sign exact = cotangent_sum_sign<Exact_predicate_nt>(a, b, c, d);
+    const CGAL::Sign filtered = cotangent_sum_sign_filtered(a, b, c, d);
+    EXPECT_EQ(filtered, exact);
+    if (double_sign(a, b, c, d) != exact) ++double_wrong;
+    try {
+      CGAL::Protect_FPU_rounding<true> g;
+      (void)cotangent_sum_sign<CGAL::Interval_nt_advanced>(a, b, c, d);
+    } catch (CGAL::Uncertain_conversion_exception&) {
+      ++uncertain_cases;
+    }
+  }
+  EXPECT_GT(double_wrong, 0) << "plain double arithmetic never failed: the test is too easy";
+  EXPECT_GT(uncertain_cases, 0);
+}
+
+TEST(Predicate, ExactTiesDoNotFlip) {
+  // unit square: opposite angles sum to exactly pi
+  const Vec3 a(0, 0, 0), b(1, 1, 0), c(1, 0, 0), d(0, 1, 0);
+  EXPECT_EQ(cotangent_sum_sign_filtered(a, b, c, d), CGAL::ZERO);
+  EXPECT_FALSE(should_flip(a, b, c, d));
+  // a 3-4-5 cocircular quad, off the unit grid
+  const Vec3 p(5, 0, 7), q(-5, 0, 7), r(3, 4, 7), s(-4, -3, 7);
+  EXPECT_EQ(cotangent_sum_sign_filtered(p, q, r, s), CGAL::ZERO);
+  // clearly non-Delaunay: d close to the edge
+  EXPECT_TRUE(should_flip(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 0), Vec3(1, -0.1, 0)));
+  EXPECT_FALSE(should_flip(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 0), Vec3(1, -1.5, 0)));
+}
+
+TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Mesh m = Renka_test::jittered_torus(24, 12, 0.9, seed);
+    auto pos = [&](Mesh::Vertex_index v) {
+      const auto& p = m.point(v);
+      return Vec3(p.x(), p.y(), p.z());
+    };
+    auto queued = m.add_property_map<Mesh::Edge_index, bool>("e:q", false).first;
+    Flip_options opt;
+    opt.guard = Renka::Flip_guard::seed;
+    std::vector<Vec3> cache;
+    auto pos_ref = [&](Mesh::Vertex_index v) -> Vec3 { return pos(v); };
+    const std::size_t flips = lawson_flips(m, pos_ref, [](auto) { return true; }, [](auto) { return false; }, queued, opt);
+    EXPECT_GT(flips, 0u);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+    for (auto e : m.edges()) {
+      const auto h = m.halfedge(e), o = m.opposite(h);
+      const auto c = m.target(m.next(h)), d = m.target(m.next(o));
+      const bool unflippable = CGAL::halfedge(c, d, m).second;
+      EXPECT_TRUE(!should_flip(pos(m.source(h)), pos(m.target(h)), pos(c), pos(d)) || unflippable);
+    }
+  }
+}
+
+// --- named parameters ---------------------------------------------------------
+
+TEST(NamedParameters, ChainInAnyOrderAndPassToCgal) {
+  const auto a = Renka::parameters::method(Renka::Method::sodt).number_of_iterations(3).max_step(0.01);
+  const auto b = Renka::parameters::number_of_iterations(3).method(Renka::Method::sodt).max_step(0.01);
+  const Settings sa = read_settings(a), sb = read_settings(b);
+  EXPECT_EQ(sa.method, Renka::Method::sodt);
+  EXPECT_EQ(sb.method, Renka::Method::sodt);
+  EXPECT_EQ(sa.number_of_iterations, 3);
+  EXPECT_EQ(sb.number_of_iterations, 3);
+  EXPECT_EQ(sa.max_step, 0.01);
+  const Settings sc = read_settings(CGAL::parameters::number_of_iterations(4).use_Delaunay_flips(false));
+  EXPECT_EQ(sc.number_of_iterations, 4);
+  EXPECT_FALSE(sc.use_Delaunay_flips);
+  // our pack goes through CGAL functions unchanged
+  Mesh m = Renka_test::random_sphere(50, 3);
+  const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(
+      *m.faces().begin(), m, Renka::parameters::method(Renka::Method::sodt).vertex_point_map(m.points()));
+  EXPECT_NEAR(n.squared_length(), 1.0, 1e-12);
+}
+
+TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {
+  Mesh m = Renka_test::random_sphere(80, 4);
+  auto np = Renka::parameters::method(Renka::Method::angle_based).number_of_iterations(1);
+  const auto cnp = Renka::parameters::number_of_iterations(1).method(Renka::Method::laplacian);
+  EXPECT_EQ(Renka::smooth_mesh(m, np).iterations, 1);
+  EXPECT_EQ(Renka::smooth_mesh(m, cnp).iterations, 1);
+  EXPECT_EQ(Renka::smooth_mesh(faces(m), m, np).iterations, 1);
+  EXPECT_EQ(Renka::smooth_mesh(faces(m), m, cnp).iterations, 1);
+  std::vector<Mesh::Face_index> some(m.faces().begin(), m.faces().end());
+  EXPECT_EQ(Renka::smooth_mesh(some, m, np).iterations, 1);
+  EXPECT_GE(Renka::smooth_mesh(some, m).iterations, 1);
+  auto cgal_np = CGAL::parameters::number_of_iterations(2);
+  EXPECT_LE(Renka::smooth_mesh(m, cgal_np).iterations, 2 + Settings().angle_iterations);  // hybrid by default
+}
+
+TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
+  // parse "- `name`: ...  type: ...; default: `value`" from the header
+  std::ifstream in(std::string(RENKA_SOURCE_DIR) + "/include/Renka/smooth_mesh.h");
+  ASSERT_TRUE(in);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::map<std::string, std::string> documented;
+  const std::regex item(R"(/// - `(\w+)`:[\s\S]*?default: `([^`]*)`)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), item); it != std::sregex_iterator(); ++it)
+    documented[(*it)[1]] = (*it)[2];
+  const Settings d = read_settings(Renka::parameters::default_values());
+  auto num = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
+  const std::map<std::string, std::string> used = {
+      {"number_of_iterations", num(d.number_of_iterations)},
+      {"sweeps_per_iteration", num(d.sweeps_per_iteration)},
+      {"angle_iterations", num(d.angle_iterations)},
+      {"max_step", num(d.max_step)},
+      {"convergence_tolerance", num(d.convergence_tolerance)},
+      {"feature_epsilon", num(d.feature_epsilon)},
+      {"feature_eta", num(d.feature_eta)},
+      {"preserve_volume", boolean(d.preserve_volume)},
+      {"use_Delaunay_flips", boolean(d.use_Delaunay_flips)},
+      {"use_safety_constraints", boolean(d.use_safety_constraints)},
+      {"protect_smallest_angle", boolean(d.protect_smallest_angle)},
+      {"local_step_cap", boolean(d.local_step_cap)},
+      {"flip_dihedral_bound", num(d.flip_dihedral_bound)},
+      {"method", d.method == Renka::Method::hybrid ? "Method::hybrid" : "?"},
+      {"feature_detection",
+       d.feature_detection == Renka::Feature_detection::shape_weighted ? "Feature_detection::shape_weighted" : "?"},
+      {"flip_guard", d.flip_guard == Renka::Flip_guard::dihedral ? "Flip_guard::dihedral" : "?"}};
+  for (const auto& [name, value] : used) {
+    ASSERT_TRUE(documented.count(name)) << name << " is not documented";
+    EXPECT_EQ(documented[name], value) << name;
+  }
+}
