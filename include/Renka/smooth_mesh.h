@@ -67,6 +67,7 @@ struct Smoothing_report {
   std::size_t corners = 0;        ///< corners in the last sweep
   std::size_t creases = 0;        ///< crease vertices in the last sweep
   std::size_t rejected_moves = 0; ///< moves refused by the guards in all
+  int returned_iteration = 0;     ///< iterate returned (0: the input), see protect_smallest_angle
   double seconds_density = 0;     ///< computing densities / triangle weights
   double seconds_smoothing = 0;   ///< sweeps, including categorization
   double seconds_flips = 0;       ///< Lawson flips and rebuilding the 1-rings
@@ -94,7 +95,7 @@ struct Settings {
   bool protect_smallest_angle = true;
   bool local_step_cap = true;
   Flip_guard flip_guard = Flip_guard::dihedral;
-  double flip_dihedral_bound = 20.0;
+  double flip_dihedral_bound = 40.0;
 };
 
 template <typename NP>
@@ -172,7 +173,6 @@ struct Sweep_context {
   bool local_cap = true;
   bool preserve_volume = false;
   bool safety = true;
-  double floor_cos = 1;  // cosine of the smallest angle a move may leave in the star
   const double* density = nullptr;
 };
 
@@ -247,17 +247,12 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
   const double len = norm(d);
   if (len > cap) d *= cap / len;
 
-  if (!ctx.safety && ctx.floor_cos >= 1) {
+  if (!ctx.safety) {
     out.position = p0 + d;
     out.displacement = norm(d);
     return out;
   }
-  // guards: never fold or flatten a triangle of the star, never leave an
-  // angle smaller than the floor; back off by halving, then stay
-  double star_cos = -1;
-  if (ctx.floor_cos < 1)
-    for (int k = 0; k < n; ++k) star_cos = std::max(star_cos, max_angle_cosine(p0, R(k), R(k + 1 == n ? 0 : k + 1)));
-  const double allowed_cos = std::max(ctx.floor_cos, star_cos);
+  // never fold or flatten a triangle of the star: back off by halving, then stay
   double t = 1.0;
   for (int attempt = 0; attempt < 4; ++attempt, t *= 0.5) {
     const Vec3 v = p0 + t * d;
@@ -270,7 +265,6 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
         const Vec3& ref = norm2(before) > 0 ? before : nrm;
         if (!(dot(ref, after) > 0)) ok = false;
       }
-      if (ok && ctx.floor_cos < 1 && max_angle_cosine(v, a, b) > allowed_cos) ok = false;
     }
     if (ok) {
       out.position = v;
@@ -326,21 +320,22 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///   type: `bool`; default: `false`
 /// - `use_Delaunay_flips`: run Lawson's flips after the sweeps.
 ///   type: `bool`; default: `true`
-/// - `use_safety_constraints`: refuse a move that folds a triangle of the star
-///   (its normal turns against the normal before the move).
+/// - `use_safety_constraints`: refuse a move that folds a triangle of the star (its normal
+///   turns against the normal before the move); the move is halved up to three times first.
 ///   type: `bool`; default: `true`
-/// - `protect_smallest_angle`: refuse a move that leaves an angle of the star below the
-///   mesh's smallest angle at the start of the sweep, so that the result is never worse
-///   than the input in smallest angle (moves are halved up to three times before giving up).
+/// - `protect_smallest_angle`: return the iterate (the input included) with the largest
+///   smallest angle (over the faces smoothed) rather than the last one, so that the result is never worse than the
+///   input in smallest angle; later flips are undone and positions restored.
 ///   type: `bool`; default: `true`
 /// - `local_step_cap`: cap a move also by `max_step` times the star's mean diameter, and
 ///   measure the global cap on the input rather than the current mesh.
 ///   type: `bool`; default: `true`
 /// - `flip_guard`: which edges Lawson's loop leaves alone (see Renka::Flip_guard).
 ///   type: `Renka::Flip_guard`; default: `Flip_guard::dihedral`
-/// - `flip_dihedral_bound`: with `Flip_guard::dihedral`, the largest normal deviation in
-///   degrees between the two triangles of a pair, before and after, for a flip.
-///   type: `double`; default: `20`
+/// - `flip_dihedral_bound`: with `Flip_guard::dihedral`, the largest fold of a pair, before
+///   and after the flip, in degrees between normals of an equivalent symmetric pair (measured
+///   by the height of the tetrahedron of the pair, see Renka::Flip_guard).
+///   type: `double`; default: `40`
 /// - `vertex_is_constrained_map`: vertices that never move.
 ///   type: readable map vertex -> `bool`; default: none
 /// - `edge_is_constrained_map`: edges never flipped; their end vertices never move.
@@ -474,8 +469,9 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
     report.seconds_density += seconds_since(t0);
   }
   const double* dens = has_density ? density.data() : nullptr;
+  auto keep_face = [&](face_descriptor f) { return bool(get(in_range, f)); };
 
-  build_connectivity(tmesh, idx, free_vertex, m);
+  build_connectivity(tmesh, idx, free_vertex, keep_face, m);
   Mesh_figures fig = compute_figures(m, dens);
   const double input_mean_diameter = fig.mean_diameter;
 
@@ -485,7 +481,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   auto queued = get(CGAL::dynamic_edge_property_t<bool>(), tmesh);
   Flip_options fopt;
   fopt.guard = st.flip_guard;
-  fopt.cos_dihedral_bound = std::cos(std::min(st.flip_dihedral_bound, 180.0) * 3.14159265358979323846 / 180.0);
+  fopt.fold_bound = fold_bound_from_degrees(st.flip_dihedral_bound);
   const bool flips_on = st.use_Delaunay_flips && !st.preserve_volume;
 
   auto visitor = get_parameter(np, internal_np::iteration_visitor_tag);
@@ -498,6 +494,14 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   } else {
     phases.push_back({st.method, st.number_of_iterations});
   }
+
+  // best iterate by smallest angle (protect_smallest_angle): positions, and the
+  // flips made since, to undo
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  std::vector<Vec3> best_pos;
+  std::vector<halfedge_descriptor> flips_since_best;
+  double best_cos = fig.max_cos_min_angle;
+  if (st.protect_smallest_angle) best_pos = m.pos;
 
   bool stop = false;
   for (const auto& phase : phases) {
@@ -525,7 +529,6 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
         ctx.cat.inv_area_max = fig.twice_area_max > 0 ? 1.0 / fig.twice_area_max : 0.0;
         ctx.cat.inv_mean_edge = fig.mean_edge > 0 ? 1.0 / fig.mean_edge : 0.0;
         ctx.step_cap_global = st.max_step * (st.local_step_cap ? input_mean_diameter : fig.mean_diameter);
-        ctx.floor_cos = st.protect_smallest_angle ? fig.max_cos_min_angle : 1.0;
         std::size_t corners = 0, creases = 0;
         for (Index i : movers) {
           const Move_result r = relocate_vertex(m, i, ctx);
@@ -550,8 +553,9 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
           const auto h = halfedge(e, tmesh);
           return !get(in_range, face(h, tmesh)) || !get(in_range, face(opposite(h, tmesh), tmesh));
         };
-        itf.flips = lawson_flips(tmesh, pos_of, movable, frozen, queued, fopt);
-        if (itf.flips > 0) build_connectivity(tmesh, idx, free_vertex, m);
+        itf.flips = lawson_flips(tmesh, pos_of, movable, frozen, queued, fopt,
+                                 st.protect_smallest_angle ? &flips_since_best : nullptr);
+        if (itf.flips > 0) build_connectivity(tmesh, idx, free_vertex, keep_face, m);
         report.seconds_flips += seconds_since(t_flip);
       }
       fig = compute_figures(m, dens);
@@ -565,12 +569,26 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
       report.creases = itf.creases;
       report.rejected_moves += itf.rejected_moves;
       report.history.push_back(itf);
+      if (st.protect_smallest_angle && fig.max_cos_min_angle < best_cos) {
+        best_cos = fig.max_cos_min_angle;
+        best_pos = m.pos;
+        flips_since_best.clear();
+        report.returned_iteration = report.iterations;
+      }
       report.converged = itf.flips == 0 && itf.max_displacement <= st.convergence_tolerance;
       if (!visit(visitor, itf)) stop = true;
       if (report.converged) break;
     }
   }
 
+  if (!st.protect_smallest_angle) {
+    report.returned_iteration = report.iterations;
+  } else if (report.returned_iteration != report.iterations) {
+    const auto t_flip = std::chrono::steady_clock::now();
+    for (auto it = flips_since_best.rbegin(); it != flips_since_best.rend(); ++it) CGAL::Euler::flip_edge(*it, tmesh);
+    m.pos.swap(best_pos);
+    report.seconds_flips += seconds_since(t_flip);
+  }
   for (std::size_t i = 0; i < nv; ++i)
     if (free_vertex[i]) put(vpm, verts[i], Point(m.pos[i].x, m.pos[i].y, m.pos[i].z));
   if constexpr (!is_default_parameter<NamedParameters, internal_np::vertex_category_map_t>::value) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace Renka {
@@ -20,10 +21,13 @@ namespace Renka {
 enum class Flip_guard {
   /// seed 2.5: skip every edge joining two constrained vertices (corner, crease, fixed)
   seed,
-  /// skip an edge when the two triangles of the pair, before or after the flip,
-  /// meet at a normal deviation above `flip_dihedral_bound`, or when the flip would
-  /// lower the smallest angle of the pair; the edges between feature vertices
-  /// that are not themselves sharp may then flip
+  /// skip an edge when the pair is folded (before the flip along ab, after it along cd)
+  /// more than a symmetric pair folded by `flip_dihedral_bound` would be, or when the
+  /// flip would lower the smallest angle of the pair; edges between feature vertices
+  /// that are not themselves sharp may then flip. The fold is measured by the height
+  /// of the tetrahedron abcd (the distance between the lines ab and cd, which bounds
+  /// how far the flip moves the surface) over the mean side of the quad, not by the
+  /// normals, which are noise on needle triangles
   dihedral
 };
 
@@ -31,28 +35,39 @@ namespace internal {
 
 struct Flip_options {
   Flip_guard guard = Flip_guard::dihedral;
-  double cos_dihedral_bound = std::cos(20.0 * 3.14159265358979323846 / 180.0);
+  double fold_bound = 0.5 * std::sin(20.0 * 3.14159265358979323846 / 180.0);  // see fold_height()
   std::size_t max_flips = 0;  // 0: 100 * number of edges
 };
 
-/// Cosine of the angle between the normals of triangles (a, b, c) and (b, a, d),
-/// i.e. the normal deviation across edge ab; 1 for a flat pair.
-inline double normal_deviation_cosine(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 n1 = cross(b - a, c - a), n2 = cross(a - b, d - b);
-  const double l = std::sqrt(norm2(n1) * norm2(n2));
-  return l > 0 ? dot(n1, n2) / l : -1.0;
+/// Fold of the quad a c b d: distance between the lines ab and cd over the
+/// mean of the four sides. A planar quad gives 0; a square folded by the angle
+/// phi between its normals gives about sin(phi / 2) / 2.
+inline double fold_height(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 x = cross(b - a, d - c);
+  const double lx = norm(x);
+  const double side = 0.25 * (norm(c - a) + norm(b - c) + norm(d - b) + norm(a - d));
+  if (!(lx > 0) || !(side > 0)) return std::numeric_limits<double>::infinity();
+  return std::abs(dot(x, c - a)) / lx / side;
+}
+
+/// The fold_height() bound of a symmetric pair folded by `degrees`.
+inline double fold_bound_from_degrees(double degrees) {
+  return 0.5 * std::sin(0.5 * std::min(degrees, 180.0) * 3.14159265358979323846 / 180.0);
 }
 
 /// Runs Lawson's loop on `tmesh`: all edges queued, each tested with the exact
 /// predicate and flipped with CGAL::Euler::flip_edge when not locally Delaunay,
 /// the four edges of the new pair requeued. `pos(v)` gives a vertex position,
 /// `movable(v)` whether a vertex is free (not corner, crease or fixed),
-/// `edge_constrained(e)` whether the user froze an edge. Returns the number of flips.
+/// `edge_constrained(e)` whether the user froze an edge. Appends each flipped
+/// halfedge to `log` when given (flipping them again in reverse order undoes
+/// the phase). Returns the number of flips.
 template <typename TriangleMesh, typename Position, typename Movable, typename EdgeConstrained,
           typename EdgeFlag>
 std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable& movable,
                          const EdgeConstrained& edge_constrained, EdgeFlag& queued,
-                         const Flip_options& opt) {
+                         const Flip_options& opt,
+                         std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>* log = nullptr) {
   using GT = boost::graph_traits<TriangleMesh>;
   using edge_descriptor = typename GT::edge_descriptor;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
@@ -78,15 +93,14 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
     const Vec3 &a = pos(va), &b = pos(vb), &c = pos(vc), &d = pos(vd);
     if (!should_flip(a, b, c, d)) continue;
     if (opt.guard == Flip_guard::dihedral) {
-      // before: triangles (a, b, c) and (b, a, d); after: (c, d, b) and (d, c, a)
-      if (normal_deviation_cosine(a, b, c, d) < opt.cos_dihedral_bound) continue;
-      if (normal_deviation_cosine(c, d, b, a) < opt.cos_dihedral_bound) continue;
+      if (fold_height(a, b, c, d) > opt.fold_bound) continue;
       const double before = std::max(max_angle_cosine(a, b, c), max_angle_cosine(b, a, d));
       const double after = std::max(max_angle_cosine(c, d, b), max_angle_cosine(d, c, a));
       if (after > before) continue;  // the pair's smallest angle would shrink
     }
     if (vc == vd || halfedge(vc, vd, tmesh).second) continue;  // unflippable
     CGAL::Euler::flip_edge(h, tmesh);
+    if (log) log->push_back(h);
     ++flips;
     for (halfedge_descriptor g : {next(h, tmesh), prev(h, tmesh), next(o, tmesh), prev(o, tmesh)}) {
       const edge_descriptor f = edge(g, tmesh);

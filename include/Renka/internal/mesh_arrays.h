@@ -29,9 +29,11 @@ struct Mesh_arrays {
 /// Rebuilds `ring_begin`, `ring` and `tri` from the mesh. Only vertices with
 /// `needs_ring[i]` get a ring (interior vertices that may move). `vindex(v)`
 /// maps a vertex to its index, which must be its rank in `vertices(tmesh)`.
-template <typename TriangleMesh, typename VertexIndex>
+/// Only faces with `keep_face(f)` enter `tri` (the figures are those of the part smoothed).
+template <typename TriangleMesh, typename VertexIndex, typename FaceFilter>
 void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
-                        const std::vector<std::uint8_t>& needs_ring, Mesh_arrays& m) {
+                        const std::vector<std::uint8_t>& needs_ring, const FaceFilter& keep_face,
+                        Mesh_arrays& m) {
   using GT = boost::graph_traits<TriangleMesh>;
   const std::size_t nv = m.pos.size();
   m.ring_begin.assign(nv + 1, 0);
@@ -40,6 +42,7 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
   m.tri.clear();
   m.tri.reserve(num_faces(tmesh));
   for (typename GT::face_descriptor f : faces(tmesh)) {
+    if (!keep_face(f)) continue;
     const typename GT::halfedge_descriptor h = halfedge(f, tmesh);
     m.tri.push_back({Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
                      Index(vindex(source(h, tmesh)))});
