@@ -8,6 +8,8 @@
 #include <CGAL/Uncertain.h>
 #include <CGAL/enum.h>
 #include <CGAL/number_type_config.h>
+
+#include <cmath>
 #ifdef CGAL_HAS_MPZF
 #include <CGAL/Mpzf.h>
 #else
@@ -53,10 +55,25 @@ using Exact_predicate_nt = CGAL::Mpzf;
 using Exact_predicate_nt = CGAL::Exact_rational;
 #endif
 
-/// Filtered evaluation: intervals first, the exact number type only when
-/// the interval signs are uncertain (CGAL's filtered-predicate pattern).
+/// Filtered evaluation (CGAL's filtered-predicate pattern): a semi-static
+/// double filter, then intervals, then the exact number type.
+/// The double filter: with L = |u||v||w||z|, every rounding error of
+/// (u.v)|w x z| + (w.z)|u x v| (differences, products, square roots) is at
+/// most a small multiple (< 40) of 2^-53 L (a norm is 1-Lipschitz, so even
+/// the norms of tiny cross products err by that much at most, absolutely); its sign is trusted only when the
+/// value exceeds 1e-13 L (about 450 units of 2^-53 L).
 inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, const Vec3& c,
                                               const Vec3& d) {
+  {
+    const Vec3 u = a - c, v = b - c, w = a - d, z = b - d;
+    const double lu = norm(u), lv = norm(v), lw = norm(w), lz = norm(z);
+    auto in_range = [](double l) { return l > 1e-50 && l < 1e50; };  // no underflow or overflow below
+    if (in_range(lu) && in_range(lv) && in_range(lw) && in_range(lz)) {
+      const double L = lu * lv * lw * lz;
+      const double val = dot(u, v) * norm(cross(w, z)) + dot(w, z) * norm(cross(u, v));
+      if (std::abs(val) > 1e-13 * L) return val > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+    }
+  }
   {
     CGAL::Protect_FPU_rounding<true> guard;
     try {

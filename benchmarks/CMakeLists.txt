@@ -1,0 +1,4 @@
+# Benchmarks: never run by the tests. Build with -DRENKA_BUILD_BENCHMARKS=ON.
+add_executable(sweep_benchmark sweep_benchmark.cpp)
+target_include_directories(sweep_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(sweep_benchmark PRIVATE Renka::Renka)
