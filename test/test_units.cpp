@@ -385,3 +385,26 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
     EXPECT_EQ(documented[name], value) << name;
   }
 }
+
+// --- the README's example -------------------------------------------------------
+
+#include "../doc/example.cpp"
+
+TEST(Documentation, ReadmeExampleIsTheTestedOne) {
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string code = slurp(std::string(RENKA_SOURCE_DIR) + "/doc/example.cpp");
+  const std::string readme = slurp(std::string(RENKA_SOURCE_DIR) + "/README.md");
+  const std::string marker = "// [example]\n";
+  const auto a = code.find(marker), b = code.rfind(marker);
+  ASSERT_NE(a, b);
+  const std::string snippet = code.substr(a + marker.size(), b - a - marker.size());
+  EXPECT_NE(readme.find(snippet), std::string::npos) << "README.md's C++ example differs from doc/example.cpp";
+  const std::string out = ::testing::TempDir() + "/renka_example.off";
+  EXPECT_EQ(renka_doc::smooth_file(std::string(RENKA_SOURCE_DIR) + "/test/data/sphere162.off", out), 0);
+  EXPECT_EQ(renka_doc::smooth_file(std::string(RENKA_SOURCE_DIR) + "/test/data/missing.off", out), 2);
+}
