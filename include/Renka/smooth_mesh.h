@@ -394,15 +394,11 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
     return report;
   }
 
-  // vertex indices: rank in vertices(tmesh)
-  auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
-  std::vector<vertex_descriptor> verts;
-  verts.reserve(num_vertices(tmesh));
-  for (vertex_descriptor v : vertices(tmesh)) {
-    put(vindex, v, verts.size());
-    verts.push_back(v);
-  }
-  const std::size_t nv = verts.size();
+  // vertex indices in [0, n): the mesh's own when valid (Surface_mesh), else made here
+  auto vindex = CGAL::get_initialized_vertex_index_map(tmesh);
+  const std::size_t nv = num_vertices(tmesh);
+  std::vector<vertex_descriptor> verts(nv);
+  for (vertex_descriptor v : vertices(tmesh)) verts[get(vindex, v)] = v;
   auto idx = [&](vertex_descriptor v) { return std::size_t(get(vindex, v)); };
 
   Mesh_arrays m;
@@ -421,15 +417,17 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   std::vector<std::uint8_t> free_vertex(nv, 1);
   for (std::size_t i = 0; i < nv; ++i) {
     const vertex_descriptor v = verts[i];
-    if (halfedge(v, tmesh) == GT::null_halfedge() || CGAL::is_border(v, tmesh)) {
+    if (halfedge(v, tmesh) == GT::null_halfedge()) {  // isolated vertex
       free_vertex[i] = 0;
       continue;
     }
     std::size_t degree = 0, fan = 0;
     for (auto h : CGAL::halfedges_around_target(v, tmesh)) {
       ++degree;
-      if (!get(in_range, face(h, tmesh))) free_vertex[i] = 0;
+      // a border vertex, or one with a face outside the range, stays
+      if (is_border(h, tmesh) || !get(in_range, face(h, tmesh))) free_vertex[i] = 0;
     }
+    if (!free_vertex[i]) continue;
     auto h = halfedge(v, tmesh);  // the ring walk must see every face (a single fan)
     do {
       ++fan;
@@ -471,7 +469,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   const double* dens = has_density ? density.data() : nullptr;
   auto keep_face = [&](face_descriptor f) { return bool(get(in_range, f)); };
 
-  build_connectivity(tmesh, idx, free_vertex, keep_face, m);
+  build_connectivity(tmesh, idx, verts, free_vertex, keep_face, m);
   Mesh_figures fig = compute_figures(m, dens);
   const double input_mean_diameter = fig.mean_diameter;
 
@@ -555,7 +553,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
         };
         itf.flips = lawson_flips(tmesh, pos_of, movable, frozen, queued, fopt,
                                  st.protect_smallest_angle ? &flips_since_best : nullptr);
-        if (itf.flips > 0) build_connectivity(tmesh, idx, free_vertex, keep_face, m);
+        if (itf.flips > 0) build_connectivity(tmesh, idx, verts, free_vertex, keep_face, m);
         report.seconds_flips += seconds_since(t_flip);
       }
       fig = compute_figures(m, dens);

@@ -28,10 +28,11 @@ struct Mesh_arrays {
 
 /// Rebuilds `ring_begin`, `ring` and `tri` from the mesh. Only vertices with
 /// `needs_ring[i]` get a ring (interior vertices that may move). `vindex(v)`
-/// maps a vertex to its index, which must be its rank in `vertices(tmesh)`.
-/// Only faces with `keep_face(f)` enter `tri` (the figures are those of the part smoothed).
+/// maps a vertex to its index i, and `verts[i]` is that vertex. Only faces
+/// with `keep_face(f)` enter `tri` (the figures are those of the part smoothed).
 template <typename TriangleMesh, typename VertexIndex, typename FaceFilter>
 void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
+                        const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& verts,
                         const std::vector<std::uint8_t>& needs_ring, const FaceFilter& keep_face,
                         Mesh_arrays& m) {
   using GT = boost::graph_traits<TriangleMesh>;
@@ -47,8 +48,8 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
     m.tri.push_back({Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
                      Index(vindex(source(h, tmesh)))});
   }
-  for (typename GT::vertex_descriptor v : vertices(tmesh)) {
-    const std::size_t i = vindex(v);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const typename GT::vertex_descriptor v = verts[i];
     if (needs_ring[i]) {
       const typename GT::halfedge_descriptor h0 = halfedge(v, tmesh);
       typename GT::halfedge_descriptor h = h0;
