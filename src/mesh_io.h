@@ -142,7 +142,11 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
   check_soup(points, polys);
   mesh.clear();
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polys, mesh);
-  if (!CGAL::is_valid_polygon_mesh(mesh)) throw Bad_input("the faces do not form a valid halfedge mesh");
+  // CGAL's validity test also rejects isolated vertices, which are kept (and never moved)
+  bool isolated = false;
+  for (auto v : mesh.vertices()) isolated = isolated || mesh.is_isolated(v);
+  if (!isolated && !CGAL::is_valid_polygon_mesh(mesh))
+    throw Bad_input("the faces do not form a valid halfedge mesh");
 }
 
 /// Writes `mesh` to `path` through a temporary file in the same folder,

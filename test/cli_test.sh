@@ -34,6 +34,10 @@ for ext in obj ply stl; do
   check "writes .$ext" "[ $? -eq 0 ] && [ -s '$work/out.$ext' ]"
 done
 
+# an isolated vertex is kept, unmoved
+"$tool" "$data/isolated_vertex.off" "$work/iso.off" --quiet
+check "isolated vertex accepted" "[ $? -eq 0 ] && grep -q '^5 5 5' '$work/iso.off' && [ \"\$(sed -n 2p '$work/iso.off' | cut -d' ' -f1)\" = 163 ]"
+
 # bad input: exit 2, one line naming the file, no output
 for f in "$data"/bad/*; do
   rm -f "$work/bad.off"
