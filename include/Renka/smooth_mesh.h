@@ -95,7 +95,7 @@ struct Settings {
   bool protect_smallest_angle = true;
   bool local_step_cap = true;
   Flip_guard flip_guard = Flip_guard::dihedral;
-  double flip_dihedral_bound = 40.0;
+  double flip_dihedral_bound = 28.0;
 };
 
 template <typename NP>
@@ -288,8 +288,11 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 /// @tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::face_descriptor`
 /// @tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
 ///         `CGAL::Polyhedron_3`) whose faces are all triangles
-/// @pre `tmesh` is a valid triangle mesh; Invalid_input is thrown otherwise,
-///      and for non-finite coordinates
+/// @pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh`);
+///      Invalid_input is thrown for a face that is not a triangle, for non-finite
+///      coordinates and for a vertex index map out of range (a `Surface_mesh`
+///      with removed elements: call `collect_garbage()` first); a vertex whose
+///      faces form several umbrellas stays in place
 /// @throws std::invalid_argument for an out-of-range option, or for a density
 ///         method without `vertex_density_map`
 ///
@@ -333,9 +336,9 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 /// - `flip_guard`: which edges Lawson's loop leaves alone (see Renka::Flip_guard).
 ///   type: `Renka::Flip_guard`; default: `Flip_guard::dihedral`
 /// - `flip_dihedral_bound`: with `Flip_guard::dihedral`, the largest fold of a pair, before
-///   and after the flip, in degrees between normals of an equivalent symmetric pair (measured
-///   by the height of the tetrahedron of the pair, see Renka::Flip_guard).
-///   type: `double`; default: `40`
+///   and after the flip, in degrees between the normals of a square folded along its
+///   diagonal that has the same fold height (see Renka::Flip_guard).
+///   type: `double`; default: `28`
 /// - `vertex_is_constrained_map`: vertices that never move.
 ///   type: readable map vertex -> `bool`; default: none
 /// - `edge_is_constrained_map`: edges never flipped; their end vertices never move.
@@ -398,7 +401,12 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   auto vindex = CGAL::get_initialized_vertex_index_map(tmesh);
   const std::size_t nv = num_vertices(tmesh);
   std::vector<vertex_descriptor> verts(nv);
-  for (vertex_descriptor v : vertices(tmesh)) verts[get(vindex, v)] = v;
+  for (vertex_descriptor v : vertices(tmesh)) {
+    const std::size_t i = get(vindex, v);
+    if (i >= nv)
+      throw Invalid_input("vertex index " + std::to_string(i) + " out of range (removed elements? collect_garbage())");
+    verts[i] = v;
+  }
   auto idx = [&](vertex_descriptor v) { return std::size_t(get(vindex, v)); };
 
   Mesh_arrays m;
@@ -415,6 +423,8 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   for (face_descriptor f : faces(tmesh)) put(in_range, f, false);
   for (face_descriptor f : face_range) put(in_range, f, true);
   std::vector<std::uint8_t> free_vertex(nv, 1);
+  std::vector<std::uint32_t> in_degree(nv, 0);  // halfedges pointing at each vertex
+  for (auto h : halfedges(tmesh)) ++in_degree[idx(target(h, tmesh))];
   for (std::size_t i = 0; i < nv; ++i) {
     const vertex_descriptor v = verts[i];
     if (halfedge(v, tmesh) == GT::null_halfedge()) {  // isolated vertex
@@ -433,7 +443,8 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
       ++fan;
       h = prev(opposite(h, tmesh), tmesh);
     } while (h != halfedge(v, tmesh) && fan <= degree);
-    if (fan != degree || degree < 3) free_vertex[i] = 0;
+    // several umbrellas (a non-manifold vertex) or a degenerate star: stay
+    if (fan != degree || degree != in_degree[i] || degree < 3) free_vertex[i] = 0;
   }
   if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value) {
     auto vcm = get_parameter(np, CGAL::internal_np::vertex_is_constrained);

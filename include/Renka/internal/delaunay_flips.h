@@ -22,7 +22,7 @@ enum class Flip_guard {
   /// seed 2.5: skip every edge joining two constrained vertices (corner, crease, fixed)
   seed,
   /// skip an edge when the pair is folded (before the flip along ab, after it along cd)
-  /// more than a symmetric pair folded by `flip_dihedral_bound` would be, or when the
+  /// more than a square folded along its diagonal by `flip_dihedral_bound` would be, or when the
   /// flip would lower the smallest angle of the pair; edges between feature vertices
   /// that are not themselves sharp may then flip. The fold is measured by the height
   /// of the tetrahedron abcd (the distance between the lines ab and cd, which bounds
@@ -35,13 +35,13 @@ namespace internal {
 
 struct Flip_options {
   Flip_guard guard = Flip_guard::dihedral;
-  double fold_bound = 0.5 * std::sin(20.0 * 3.14159265358979323846 / 180.0);  // see fold_height()
+  double fold_bound = std::sin(14.0 * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);  // 28 degrees
   std::size_t max_flips = 0;  // 0: 100 * number of edges
 };
 
 /// Fold of the quad a c b d: distance between the lines ab and cd over the
-/// mean of the four sides. A planar quad gives 0; a square folded by the angle
-/// phi between its normals gives about sin(phi / 2) / 2.
+/// mean of the four sides. A planar quad gives 0; a square folded along its
+/// diagonal by the angle phi between its normals gives sin(phi / 2) / sqrt(2).
 inline double fold_height(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const Vec3 x = cross(b - a, d - c);
   const double lx = norm(x);
@@ -50,9 +50,9 @@ inline double fold_height(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   return std::abs(dot(x, c - a)) / lx / side;
 }
 
-/// The fold_height() bound of a symmetric pair folded by `degrees`.
+/// The fold_height() of a square folded along its diagonal by `degrees`.
 inline double fold_bound_from_degrees(double degrees) {
-  return 0.5 * std::sin(0.5 * std::min(degrees, 180.0) * 3.14159265358979323846 / 180.0);
+  return std::sin(0.5 * std::min(degrees, 180.0) * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);
 }
 
 /// Runs Lawson's loop on `tmesh`: all edges queued, each tested with the exact

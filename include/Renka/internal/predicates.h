@@ -10,11 +10,8 @@
 #include <CGAL/number_type_config.h>
 
 #include <cmath>
-#ifdef CGAL_HAS_MPZF
-#include <CGAL/Mpzf.h>
-#else
 #include <CGAL/Exact_rational.h>
-#endif
+#include <CGAL/Mpzf.h>  // defines CGAL_HAS_MPZF where it is available
 
 namespace Renka {
 namespace internal {
@@ -61,7 +58,7 @@ using Exact_predicate_nt = CGAL::Exact_rational;
 /// (u.v)|w x z| + (w.z)|u x v| (differences, products, square roots) is at
 /// most a small multiple (< 40) of 2^-53 L (a norm is 1-Lipschitz, so even
 /// the norms of tiny cross products err by that much at most, absolutely); its sign is trusted only when the
-/// value exceeds 1e-13 L (about 450 units of 2^-53 L).
+/// value exceeds 1e-13 L (about 900 units of 2^-53 L).
 inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, const Vec3& c,
                                               const Vec3& d) {
   {

@@ -31,8 +31,8 @@ inline bool is_finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 
-// Smallest and largest interior angle of triangle (a, b, c), as cosines:
-// the smallest angle has the largest cosine. atan2 is kept out of hot loops.
+// Cosine of the smallest interior angle of triangle (a, b, c) (the largest of
+// the three cosines); 1 for a degenerate side. atan2 is kept out of hot loops.
 inline double max_angle_cosine(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, bc = c - b, ca = a - c;
   const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
