@@ -304,6 +304,16 @@ TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
   EXPECT_THROW(Renka::smooth_mesh(quad), Renka::Invalid_input);
   Mesh empty;
   EXPECT_EQ(Renka::smooth_mesh(empty).iterations, 0);
+  // removed but uncollected elements: a clear error, not a write out of bounds
+  Mesh holes = Renka_test::random_sphere(100, 5);
+  const V gone = *holes.vertices().begin();
+  std::vector<Mesh::Face_index> star;
+  for (auto f : CGAL::faces_around_target(holes.halfedge(gone), holes)) star.push_back(f);
+  for (auto f : star) CGAL::Euler::remove_face(holes.halfedge(f), holes);  // leaves a hole; `gone` is removed
+  ASSERT_TRUE(holes.has_garbage());
+  EXPECT_THROW(Renka::smooth_mesh(holes), Renka::Invalid_input);
+  holes.collect_garbage();
+  EXPECT_GT(Renka::smooth_mesh(holes).iterations, 0);
 }
 
 TEST(Driver, DegenerateStarsStayPut) {

@@ -17,6 +17,7 @@
 #include <CGAL/property_map.h>
 
 #include <chrono>
+#include <iterator>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -399,7 +400,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
 
   // vertex indices in [0, n): the mesh's own when valid (Surface_mesh), else made here
   auto vindex = CGAL::get_initialized_vertex_index_map(tmesh);
-  const std::size_t nv = num_vertices(tmesh);
+  const std::size_t nv = std::size_t(std::distance(vertices(tmesh).begin(), vertices(tmesh).end()));
   std::vector<vertex_descriptor> verts(nv);
   for (vertex_descriptor v : vertices(tmesh)) {
     const std::size_t i = get(vindex, v);
