@@ -64,11 +64,9 @@ void check_invariants(const Mesh& in, const Mesh& out, const std::function<bool(
   ASSERT_EQ(in.number_of_faces(), out.number_of_faces());
   EXPECT_EQ(euler(in), euler(out));
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
-  auto normals = in.property_map<V, K::Vector_3>("v:test_normal");
   Mesh copy = in;
   auto vn = copy.add_property_map<V, K::Vector_3>("v:n", K::Vector_3(0, 0, 0)).first;
   PMP::compute_vertex_normals(copy, vn);
-  (void)normals;
   std::size_t moved_fixed = 0, non_finite = 0, inverted = 0;
   for (V v : out.vertices()) {
     const auto& p = out.point(v);

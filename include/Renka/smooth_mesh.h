@@ -161,7 +161,7 @@ bool visit(Visitor& v, const Iteration_figures& f) {
 }
 
 /// Weighting of the area functional (seed section 2.4).
-enum class Weighting { none, uniform, angle, density };
+enum class Weighting { uniform, angle, density };
 
 /// Shared read-only data of one sweep; the update of one vertex is a pure
 /// function of its 1-ring positions and this (for a later multicolour sweep).
@@ -354,8 +354,6 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///   type: callable; default: none
 /// - `vertex_point_map`: the positions.
 ///   type: read-write map vertex -> `Point_3`; default: `get(CGAL::vertex_point, tmesh)`
-/// - `geom_traits`: the kernel.
-///   type: a CGAL kernel; default: the kernel of the point type
 template <typename FaceRange, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
@@ -380,9 +378,6 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
                               get_property_map(CGAL::vertex_point, tmesh));
   using VPM = decltype(vpm);
   using Point = typename boost::property_traits<VPM>::value_type;
-  using Kernel = typename CGAL::Kernel_traits<Point>::Kernel;
-  using GeomTraits = std::remove_cv_t<std::remove_reference_t<decltype(
-      choose_parameter(get_parameter(np, CGAL::internal_np::geom_traits), Kernel()))>>;
 
   const bool density_method =
       st.method == Method::curvature_density || st.method == Method::feature_size_density;
@@ -605,7 +600,6 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
     auto cm = get_parameter(np, internal_np::vertex_category_map_tag);
     for (std::size_t i = 0; i < nv; ++i) put(cm, verts[i], category[i]);
   }
-  (void)sizeof(GeomTraits);
   report.seconds_total = seconds_since(t_start);
   return report;
 }
