@@ -185,7 +185,8 @@ struct Move_result {
 };
 
 /// Relocates vertex i of `m` (seed 2.2, with the guards of smooth_mesh).
-inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_context& ctx) {
+/// `scratch` holds at least as many entries as the largest 1-ring (A_k of the star).
+inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_context& ctx, Vec3* scratch) {
   const Index* ring = m.ring.data() + m.ring_begin[i];
   const int n = int(m.ring_begin[i + 1] - m.ring_begin[i]);
   const Vec3 p0 = m.pos[i];
@@ -193,11 +194,28 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
   out.position = p0;
   if (n < 3) return out;
   auto R = [&](int k) -> const Vec3& { return m.pos[ring[k]]; };
-  const Vec3 nsum = area_normal_sum(p0, R, n);
+  // one pass over the star: A_k(v0), the normal of eq. (1), the structure
+  // tensor of 2.1 and the star's mean diameter for the step cap
+  Vec3 nsum;
+  Sym3 tensor;
+  double diam = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
+    const Vec3 da = a - p0, db = b - p0;
+    const Vec3 ak = cross(da, db);
+    scratch[k] = ak;
+    nsum += ak;
+    const double la = norm2(da), lb = norm2(db), lab = norm2(b - a);
+    diam += std::sqrt(std::max(la, std::max(lb, lab)));
+    const double len = norm(ak);
+    if (!(len > 0)) continue;
+    const double g = norm((1.0 / 3.0) * (da + db));
+    tensor.add_outer((1.0 / len) * ak, tensor_weight(len, g, la + lb + lab, ctx.cat));
+  }
   const double nlen = norm(nsum);
   if (!(nlen > 0) || !std::isfinite(nlen)) return out;  // seed 2.2: normal undefined, stay
   const Vec3 nrm = (1.0 / nlen) * nsum;
-  const Star_category sc = categorize_star(p0, R, n, ctx.cat);
+  const Star_category sc = categorize_tensor(tensor, ctx.cat);
   out.category = sc.category;
   if (sc.category == Vertex_category::corner) return out;
 
@@ -237,14 +255,7 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 
   // seed section 3: cap the move; the cap also follows the star's own scale
   double cap = ctx.step_cap_global;
-  if (ctx.local_cap) {
-    double diam = 0;  // mean longest side of the star's triangles
-    for (int k = 0; k < n; ++k) {
-      const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
-      diam += std::sqrt(std::max(norm2(a - p0), std::max(norm2(b - p0), norm2(b - a))));
-    }
-    cap = std::min(cap, ctx.max_step * diam / n);
-  }
+  if (ctx.local_cap) cap = std::min(cap, ctx.max_step * diam / n);  // mean longest side of the star
   const double len = norm(d);
   if (len > cap) d *= cap / len;
 
@@ -261,7 +272,8 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
     for (int k = 0; k < n && ok; ++k) {
       const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
       if (ctx.safety) {
-        const Vec3 before = cross(a - p0, b - p0), after = cross(a - v, b - v);
+        const Vec3& before = scratch[k];
+        const Vec3 after = cross(a - v, b - v);
         // a triangle flat before the move must come out facing along the normal
         const Vec3& ref = norm2(before) > 0 ? before : nrm;
         if (!(dot(ref, after) > 0)) ok = false;
@@ -354,13 +366,33 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///   type: callable; default: none
 /// - `vertex_point_map`: the positions.
 ///   type: read-write map vertex -> `Point_3`; default: `get(CGAL::vertex_point, tmesh)`
+namespace internal {
+template <typename FaceRange, typename TriangleMesh, typename NamedParameters>
+Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, TriangleMesh& tmesh,
+                                  const NamedParameters& np);
+}
+
 template <typename FaceRange, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
                                       internal::is_named_parameters<NamedParameters>::value>>
 Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
                              const NamedParameters& np = parameters::default_values()) {
-  using namespace internal;
+  return internal::smooth_mesh_impl(face_range, false, tmesh, np);
+}
+
+/// Smooths the whole mesh; see the overload with a face range for the parameters.
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
+                                      internal::is_named_parameters<NamedParameters>::value>>
+Smoothing_report smooth_mesh(TriangleMesh& tmesh, const NamedParameters& np = parameters::default_values()) {
+  return internal::smooth_mesh_impl(faces(tmesh), true, tmesh, np);
+}
+
+namespace internal {
+template <typename FaceRange, typename TriangleMesh, typename NamedParameters>
+Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, TriangleMesh& tmesh,
+                                  const NamedParameters& np) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
@@ -415,9 +447,13 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   }
 
   // which vertices may move: interior, all faces selected, not constrained
-  auto in_range = get(CGAL::dynamic_face_property_t<bool>(), tmesh);
-  for (face_descriptor f : faces(tmesh)) put(in_range, f, false);
-  for (face_descriptor f : face_range) put(in_range, f, true);
+  // bytes, not bools: Surface_mesh stores bool properties as a std::vector<bool>
+  auto in_range = get(CGAL::dynamic_face_property_t<std::uint8_t>(), tmesh);
+  const bool all_faces = whole_mesh;
+  if (!all_faces) {
+    for (face_descriptor f : faces(tmesh)) put(in_range, f, std::uint8_t(0));
+    for (face_descriptor f : face_range) put(in_range, f, std::uint8_t(1));
+  }
   std::vector<std::uint8_t> free_vertex(nv, 1);
   std::vector<std::uint32_t> in_degree(nv, 0);  // halfedges pointing at each vertex
   for (auto h : halfedges(tmesh)) ++in_degree[idx(target(h, tmesh))];
@@ -427,20 +463,14 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
       free_vertex[i] = 0;
       continue;
     }
-    std::size_t degree = 0, fan = 0;
+    std::size_t degree = 0;
     for (auto h : CGAL::halfedges_around_target(v, tmesh)) {
       ++degree;
       // a border vertex, or one with a face outside the range, stays
-      if (is_border(h, tmesh) || !get(in_range, face(h, tmesh))) free_vertex[i] = 0;
+      if (is_border(h, tmesh) || (!all_faces && !get(in_range, face(h, tmesh)))) free_vertex[i] = 0;
     }
-    if (!free_vertex[i]) continue;
-    auto h = halfedge(v, tmesh);  // the ring walk must see every face (a single fan)
-    do {
-      ++fan;
-      h = prev(opposite(h, tmesh), tmesh);
-    } while (h != halfedge(v, tmesh) && fan <= degree);
-    // several umbrellas (a non-manifold vertex) or a degenerate star: stay
-    if (fan != degree || degree != in_degree[i] || degree < 3) free_vertex[i] = 0;
+    // several umbrellas (a non-manifold vertex: the walk misses halfedges) or a degenerate star: stay
+    if (degree != in_degree[i] || degree < 3) free_vertex[i] = 0;
   }
   if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value) {
     auto vcm = get_parameter(np, CGAL::internal_np::vertex_is_constrained);
@@ -474,7 +504,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
     report.seconds_density += seconds_since(t0);
   }
   const double* dens = has_density ? density.data() : nullptr;
-  auto keep_face = [&](face_descriptor f) { return bool(get(in_range, f)); };
+  auto keep_face = [&](face_descriptor f) { return all_faces || get(in_range, f) != 0; };
 
   build_connectivity(tmesh, idx, verts, free_vertex, keep_face, m);
   Mesh_figures fig = compute_figures(m, dens);
@@ -483,7 +513,8 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   std::vector<Vertex_category> category(nv, Vertex_category::fixed);
   for (Index i : movers) category[i] = Vertex_category::smooth;
 
-  auto queued = get(CGAL::dynamic_edge_property_t<bool>(), tmesh);
+  auto queued = get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh);
+  for (edge_descriptor e : edges(tmesh)) put(queued, e, std::uint8_t(0));
   Flip_options fopt;
   fopt.guard = st.flip_guard;
   fopt.fold_bound = fold_bound_from_degrees(st.flip_dihedral_bound);
@@ -508,6 +539,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   double best_cos = fig.max_cos_min_angle;
   if (st.protect_smallest_angle) best_pos = m.pos;
 
+  std::vector<Vec3> scratch;
   bool stop = false;
   for (const auto& phase : phases) {
     if (stop) break;
@@ -535,8 +567,9 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
         ctx.cat.inv_mean_edge = fig.mean_edge > 0 ? 1.0 / fig.mean_edge : 0.0;
         ctx.step_cap_global = st.max_step * (st.local_step_cap ? input_mean_diameter : fig.mean_diameter);
         std::size_t corners = 0, creases = 0;
+        if (scratch.size() < m.max_ring) scratch.resize(m.max_ring);
         for (Index i : movers) {
-          const Move_result r = relocate_vertex(m, i, ctx);
+          const Move_result r = relocate_vertex(m, i, ctx, scratch.data());
           category[i] = r.category;
           corners += r.category == Vertex_category::corner;
           creases += r.category == Vertex_category::crease;
@@ -555,8 +588,9 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
         auto movable = [&](vertex_descriptor v) { return category[idx(v)] == Vertex_category::smooth; };
         auto frozen = [&](edge_descriptor e) {
           if (has_ecm && get(ecm, e)) return true;
+          if (all_faces) return false;
           const auto h = halfedge(e, tmesh);
-          return !get(in_range, face(h, tmesh)) || !get(in_range, face(opposite(h, tmesh), tmesh));
+          return get(in_range, face(h, tmesh)) == 0 || get(in_range, face(opposite(h, tmesh), tmesh)) == 0;
         };
         itf.flips = lawson_flips(tmesh, pos_of, movable, frozen, queued, fopt,
                                  st.protect_smallest_angle ? &flips_since_best : nullptr);
@@ -603,14 +637,7 @@ Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
   report.seconds_total = seconds_since(t_start);
   return report;
 }
-
-/// Smooths the whole mesh; see the overload with a face range for the parameters.
-template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters,
-          typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
-                                      internal::is_named_parameters<NamedParameters>::value>>
-Smoothing_report smooth_mesh(TriangleMesh& tmesh, const NamedParameters& np = parameters::default_values()) {
-  return smooth_mesh(faces(tmesh), tmesh, np);
-}
+}  // namespace internal
 
 }  // namespace Renka
 

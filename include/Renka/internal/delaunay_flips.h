@@ -55,7 +55,7 @@ inline double fold_bound_from_degrees(double degrees) {
   return std::sin(0.5 * std::min(degrees, 180.0) * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);
 }
 
-/// Runs Lawson's loop on `tmesh`: all edges queued, each tested with the exact
+/// Runs Lawson's loop on `tmesh`: every edge tested with the exact
 /// predicate and flipped with CGAL::Euler::flip_edge when not locally Delaunay,
 /// the four edges of the new pair requeued. `pos(v)` gives a vertex position,
 /// `movable(v)` whether a vertex is free (not corner, crease or fixed),
@@ -72,33 +72,26 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
   using edge_descriptor = typename GT::edge_descriptor;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
 
+  // Every edge is tested once in storage order; a flip queues the four edges
+  // of its new pair, and that queue is drained before the scan goes on.
   std::vector<edge_descriptor> stack;
-  stack.reserve(num_edges(tmesh));
-  for (edge_descriptor e : edges(tmesh)) {
-    stack.push_back(e);
-    put(queued, e, true);
-  }
-  std::reverse(stack.begin(), stack.end());  // pop in storage order
   const std::size_t cap = opt.max_flips ? opt.max_flips : 100 * num_edges(tmesh);
   std::size_t flips = 0;
-  while (!stack.empty() && flips < cap) {
-    const edge_descriptor e = stack.back();
-    stack.pop_back();
-    put(queued, e, false);
-    if (is_border(e, tmesh) || edge_constrained(e)) continue;
+  auto test_and_flip = [&](edge_descriptor e) {
+    if (is_border(e, tmesh) || edge_constrained(e)) return;
     const halfedge_descriptor h = halfedge(e, tmesh), o = opposite(h, tmesh);
     const auto va = source(h, tmesh), vb = target(h, tmesh);
     const auto vc = target(next(h, tmesh), tmesh), vd = target(next(o, tmesh), tmesh);
-    if (opt.guard == Flip_guard::seed && !movable(va) && !movable(vb)) continue;
+    if (opt.guard == Flip_guard::seed && !movable(va) && !movable(vb)) return;
     const Vec3 &a = pos(va), &b = pos(vb), &c = pos(vc), &d = pos(vd);
-    if (!should_flip(a, b, c, d)) continue;
+    if (!should_flip(a, b, c, d)) return;
     if (opt.guard == Flip_guard::dihedral) {
-      if (fold_height(a, b, c, d) > opt.fold_bound) continue;
+      if (fold_height(a, b, c, d) > opt.fold_bound) return;
       const double before = std::max(max_angle_cosine(a, b, c), max_angle_cosine(b, a, d));
       const double after = std::max(max_angle_cosine(c, d, b), max_angle_cosine(d, c, a));
-      if (after > before) continue;  // the pair's smallest angle would shrink
+      if (after > before) return;  // the pair's smallest angle would shrink
     }
-    if (vc == vd || halfedge(vc, vd, tmesh).second) continue;  // unflippable
+    if (vc == vd || halfedge(vc, vd, tmesh).second) return;  // unflippable
     CGAL::Euler::flip_edge(h, tmesh);
     if (log) log->push_back(h);
     ++flips;
@@ -108,6 +101,16 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
         put(queued, f, true);
         stack.push_back(f);
       }
+    }
+  };
+  for (edge_descriptor e : edges(tmesh)) {  // flips keep the set of edges
+    if (flips >= cap) break;
+    test_and_flip(e);
+    while (!stack.empty() && flips < cap) {
+      const edge_descriptor f = stack.back();
+      stack.pop_back();
+      put(queued, f, false);
+      test_and_flip(f);
     }
   }
   for (const edge_descriptor& e : stack) put(queued, e, false);

@@ -24,6 +24,7 @@ struct Mesh_arrays {
   std::vector<Index> ring_begin;          // CSR offsets, size n + 1
   std::vector<Index> ring;                // cyclic 1-rings, outward (CCW) order
   std::vector<std::array<Index, 3>> tri;  // triangles of the mesh
+  std::size_t max_ring = 0;               // largest 1-ring
 };
 
 /// Rebuilds `ring_begin`, `ring` and `tri` from the mesh. Only vertices with
@@ -38,6 +39,7 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
   using GT = boost::graph_traits<TriangleMesh>;
   const std::size_t nv = m.pos.size();
   m.ring_begin.assign(nv + 1, 0);
+  m.max_ring = 0;
   m.ring.clear();
   m.ring.reserve(2 * num_edges(tmesh));
   m.tri.clear();
@@ -60,6 +62,7 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
       } while (h != h0);
     }
     m.ring_begin[i + 1] = Index(m.ring.size());
+    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
   }
 }
 
@@ -78,20 +81,24 @@ inline Mesh_figures compute_figures(const Mesh_arrays& m, const double* density)
   double sum_edge = 0, sum_diam = 0, sr = 0, srr = 0, min_cos_max = 1;
   for (const auto& t : m.tri) {
     const Vec3 &a = m.pos[t[0]], &b = m.pos[t[1]], &c = m.pos[t[2]];
-    const double lab = norm2(b - a), lbc = norm2(c - b), lca = norm2(a - c);
+    const Vec3 ab = b - a, bc = c - b, ca = a - c;
+    const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
     const double dab = std::sqrt(lab), dbc = std::sqrt(lbc), dca = std::sqrt(lca);
     sum_edge += dab + dbc + dca;
-    sum_diam += std::max(dab, std::max(dbc, dca));
-    const double twice_area = norm(cross(b - a, c - a));
+    const double twice_area = norm(cross(ab, ca));
     f.twice_area_max = std::max(f.twice_area_max, twice_area);
-    f.max_cos_min_angle = std::max(f.max_cos_min_angle, max_angle_cosine(a, b, c));
-    // largest angle: opposite the longest side
-    double cmax;
-    if (lab >= lbc && lab >= lca) cmax = dot(a - c, b - c);
-    else if (lbc >= lca) cmax = dot(b - a, c - a);
-    else cmax = dot(a - b, c - b);
-    const double l = lab >= lbc && lab >= lca ? lbc * lca : (lbc >= lca ? lab * lca : lab * lbc);
-    min_cos_max = std::min(min_cos_max, l > 0 ? cmax / std::sqrt(l) : -1.0);
+    // smallest angle opposite the shortest side, largest opposite the longest;
+    // cos at a = -ab.ca / (|ab| |ca|), at b = -ab.bc / (|ab| |bc|), at c = -bc.ca / (|bc| |ca|)
+    double cmin, cmax;
+    if (lab <= lbc && lab <= lca) cmin = -dot(bc, ca) / (dbc * dca);
+    else if (lbc <= lca) cmin = -dot(ab, ca) / (dab * dca);
+    else cmin = -dot(ab, bc) / (dab * dbc);
+    if (lab >= lbc && lab >= lca) { cmax = -dot(bc, ca) / (dbc * dca); sum_diam += dab; }
+    else if (lbc >= lca) { cmax = -dot(ab, ca) / (dab * dca); sum_diam += dbc; }
+    else { cmax = -dot(ab, bc) / (dab * dbc); sum_diam += dca; }
+    if (!(dab > 0 && dbc > 0 && dca > 0)) { cmin = 1; cmax = -1; }  // a point-like side: angles 0 and 180
+    f.max_cos_min_angle = std::max(f.max_cos_min_angle, cmin);
+    min_cos_max = std::min(min_cos_max, cmax);
     double r = 0.5 * twice_area;
     if (density) r *= (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0;
     sr += r;

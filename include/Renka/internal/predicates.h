@@ -63,6 +63,12 @@ inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, cons
                                               const Vec3& d) {
   {
     const Vec3 u = a - c, v = b - c, w = a - d, z = b - d;
+    // both opposite angles certainly acute: locally Delaunay, no square root needed.
+    // The rounding error of a dot product here is below 4 * 2^-53 (|u|^2 + |v|^2).
+    const double su = norm2(u) + norm2(v), sw = norm2(w) + norm2(z);
+    if (su > 1e-100 && su < 1e100 && sw > 1e-100 && sw < 1e100 && dot(u, v) > 1e-14 * su &&
+        dot(w, z) > 1e-14 * sw)
+      return CGAL::POSITIVE;
     const double lu = norm(u), lv = norm(v), lw = norm(w), lz = norm(z);
     auto in_range = [](double l) { return l > 1e-50 && l < 1e50; };  // no underflow or overflow below
     if (in_range(lu) && in_range(lv) && in_range(lw) && in_range(lz)) {

@@ -93,30 +93,20 @@ struct Star_category {
   Vec3 crease_direction;  // unit eigenvector of l3 (crease vertices only)
 };
 
-/// Shape quality of a triangle in [0, 1], from twice its area and its sides.
-inline double shape_quality(double twice_area, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double s = norm2(b - a) + norm2(c - b) + norm2(a - c);
-  return s > 0 ? std::min(1.0, 2.0 * std::sqrt(3.0) * twice_area / s) : 0.0;
+/// Weight of one triangle of a star in the structure tensor (seed 2.1):
+/// |A_k| / A_max * exp(-g_k / l), times the shape quality with `shape_weighted`.
+/// `twice_area` = |A_k|, `g` = distance from v0 to the barycentre, `sum_sq_sides`
+/// = sum of the squared sides of the triangle.
+inline double tensor_weight(double twice_area, double g, double sum_sq_sides, const Categorization_figures& f) {
+  double w = twice_area * f.inv_area_max * std::exp(-g * f.inv_mean_edge);
+  if (f.detection == Feature_detection::shape_weighted)
+    w *= sum_sq_sides > 0 ? std::min(1.0, 2.0 * std::sqrt(3.0) * twice_area / sum_sq_sides) : 0.0;
+  return w;
 }
 
-/// Categorizes the vertex at `p0` with cyclic 1-ring positions `ring[0..n)`
-/// (seed 2.1): the largest of the saliencies l1 - l2 (smooth),
-/// eps (l2 - l3) (crease) and eps eta l3 (corner) decides.
-template <typename RingPosition>
-Star_category categorize_star(const Vec3& p0, const RingPosition& ring, int n,
-                              const Categorization_figures& f) {
-  Sym3 t;
-  for (int k = 0; k < n; ++k) {
-    const Vec3& a = ring(k);
-    const Vec3& b = ring(k + 1 == n ? 0 : k + 1);
-    const Vec3 ak = cross(a - p0, b - p0);
-    const double len = norm(ak);
-    if (!(len > 0)) continue;
-    const Vec3 bary = (1.0 / 3.0) * (p0 + a + b);
-    double w = len * f.inv_area_max * std::exp(-norm(bary - p0) * f.inv_mean_edge);
-    if (f.detection == Feature_detection::shape_weighted) w *= shape_quality(len, p0, a, b);
-    t.add_outer((1.0 / len) * ak, w);
-  }
+/// The seed's decision from the tensor T = sum w_k n_k n_k^T: the largest of the
+/// saliencies l1 - l2 (smooth), eps (l2 - l3) (crease) and eps eta l3 (corner).
+inline Star_category categorize_tensor(const Sym3& t, const Categorization_figures& f) {
   Star_category out;
   double l1, l2, l3;
   symmetric_eigenvalues(t, l1, l2, l3);
@@ -133,6 +123,25 @@ Star_category categorize_star(const Vec3& p0, const RingPosition& ring, int n,
       out.category = Vertex_category::corner;  // no usable direction: do not move
   }
   return out;
+}
+
+/// Categorizes the vertex at `p0` with cyclic 1-ring positions `ring(0..n)`
+/// (seed 2.1). The sweep builds the same tensor inline (smooth_mesh.h).
+template <typename RingPosition>
+Star_category categorize_star(const Vec3& p0, const RingPosition& ring, int n,
+                              const Categorization_figures& f) {
+  Sym3 t;
+  for (int k = 0; k < n; ++k) {
+    const Vec3& a = ring(k);
+    const Vec3& b = ring(k + 1 == n ? 0 : k + 1);
+    const Vec3 ak = cross(a - p0, b - p0);
+    const double len = norm(ak);
+    if (!(len > 0)) continue;
+    const double g = norm((1.0 / 3.0) * (a + b) - (2.0 / 3.0) * p0);
+    const double sq = norm2(a - p0) + norm2(b - p0) + norm2(b - a);
+    t.add_outer((1.0 / len) * ak, tensor_weight(len, g, sq, f));
+  }
+  return categorize_tensor(t, f);
 }
 
 }  // namespace internal
