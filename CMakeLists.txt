@@ -32,6 +32,12 @@ target_include_directories(Renka INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(Renka INTERFACE CGAL::CGAL)
+# TBB for the multicolour sweeps (number_of_threads); optional
+find_package(TBB QUIET)
+if(TBB_FOUND)
+  include(CGAL_TBB_support)
+  target_link_libraries(Renka INTERFACE CGAL::TBB_support)
+endif()
 target_compile_features(Renka INTERFACE cxx_std_17)
 
 if(RENKA_BUILD_TOOLS)

@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
                               .local_step_cap(false)
                               .flip_guard(Renka::Flip_guard::seed));
   });
+  const double ours_mt = median_seconds(sphere, reps, [&](Mesh& m) {
+    Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area).number_of_iterations(1).number_of_threads(0));
+  });
   const double relax = median_seconds(sphere, reps, [](Mesh& m) {
     PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(1));
   });
@@ -61,12 +64,14 @@ int main(int argc, char** argv) {
   });
   std::printf("%-52s %9.4f s\n", "ours: 1 iteration (2 sweeps + flips), defaults", ours);
   std::printf("%-52s %9.4f s\n", "ours: 1 iteration, seed settings", ours_seed);
+  std::printf("%-52s %9.4f s\n", "ours: 1 iteration, multicolour on all cores", ours_mt);
   std::printf("%-52s %9.4f s\n", "CGAL tangential_relaxation, 1 iteration", relax);
   std::printf("%-52s %9.4f s\n", "CGAL angle_and_area_smoothing (angle only), 1 it.", angle);
   std::printf("breakdown of the last run of ours: smoothing %.4f s, flips %.4f s (%zu flips), total %.4f s\n",
               last.seconds_smoothing, last.seconds_flips, last.flips, last.seconds_total);
   std::printf("ratio ours / tangential_relaxation:   %.2f\n", ours / relax);
   std::printf("ratio ours / angle_and_area_smoothing: %.2f\n", ours / angle);
+  std::printf("ratio ours on all cores / tangential_relaxation: %.2f\n", ours_mt / relax);
   std::printf("speed-up over the seed's 34 s per iteration per 100K vertices: %.0fx\n",
               34.0 * (double(n) / 100000.0) / ours);
   return 0;

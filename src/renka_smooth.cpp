@@ -32,7 +32,8 @@ const char* const usage_text =
     "  --tolerance T         convergence tolerance, same unit (0.005)\n"
     "  --seed-settings       the seed paper's exact rules: plain structure tensor, no guards,\n"
     "                        seed flip bypass, global step cap\n"
-    "  --threads N           accepted; this version smooths on one thread\n"
+    "  --threads N           1: sweeps in storage order (default); N > 1 or 0 (all cores):\n"
+    "                        multicolour sweeps on N threads\n"
     "  --report FILE.json    write the quality and timing report\n"
     "  --quiet               print nothing on success\n"
     "exit status: 0 success, 1 usage error, 2 bad input (nothing is written)\n";
@@ -89,7 +90,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--iterations") o.iterations = parse_int(a, value(), 0);
     else if (a == "--angle-iterations") o.angle_iterations = parse_int(a, value(), 0);
     else if (a == "--sweeps") o.sweeps = parse_int(a, value(), 1);
-    else if (a == "--threads") o.threads = parse_int(a, value(), 1);
+    else if (a == "--threads") o.threads = parse_int(a, value(), 0);
     else if (a == "--epsilon") o.epsilon = parse_double(a, value());
     else if (a == "--eta") o.eta = parse_double(a, value());
     else if (a == "--max-step") o.max_step = parse_double(a, value());
@@ -163,6 +164,7 @@ int main(int argc, char** argv) {
                 .convergence_tolerance(o.tolerance)
                 .use_Delaunay_flips(o.flips)
                 .preserve_volume(o.preserve_volume)
+                .number_of_threads(o.threads)
                 .iteration_visitor([progress](const Renka::Iteration_figures& f) {
                   if (progress)
                     std::fprintf(stderr, "\riteration %3d  alpha_min %6.2f  flips %6zu", f.iteration, f.alpha_min,
@@ -198,6 +200,7 @@ int main(int argc, char** argv) {
     j["output_file"] = o.output;
     j["method"] = o.method_name;
     j["seed_settings"] = o.seed_settings;
+    j["threads"] = o.threads;
     j["input"] = quality_json(before);
     j["output"] = quality_json(after);
     j["output"]["hausdorff_percent"] = h;

@@ -38,6 +38,10 @@ done
 "$tool" "$data/isolated_vertex.off" "$work/iso.off" --quiet
 check "isolated vertex accepted" "[ $? -eq 0 ] && grep -q '^5 5 5' '$work/iso.off' && [ \"\$(sed -n 2p '$work/iso.off' | cut -d' ' -f1)\" = 163 ]"
 
+# multicolour sweeps: the same result on 2 and 4 threads
+"$tool" "$data/sphere162.off" "$work/t2.off" --threads 2 --quiet && "$tool" "$data/sphere162.off" "$work/t4.off" --threads 4 --quiet
+check "threads 2 and 4 agree" "cmp -s '$work/t2.off' '$work/t4.off'"
+
 # bad input: exit 2, one line naming the file, no output
 for f in "$data"/bad/*; do
   rm -f "$work/bad.off"

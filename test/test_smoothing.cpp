@@ -340,3 +340,20 @@ TEST(NeverWorse, GoodMeshesAreNotMadeWorse) {
     std::printf("[ figures  ] %s: alpha %.1f -> %.1f, h %.2f%%\n", name, a0, a1, h);
   }
 }
+
+TEST(Parallel, MulticolourSweepsKeepInvariantsAndDoNotDependOnThreads) {
+  for (const auto& nm : property_meshes()) {
+    Mesh two = nm.mesh, three = nm.mesh;
+    const auto r2 = Renka::smooth_mesh(two, Renka::parameters::number_of_threads(2).number_of_iterations(8));
+    const auto r3 = Renka::smooth_mesh(three, Renka::parameters::number_of_threads(3).number_of_iterations(8));
+    EXPECT_EQ(r2.flips, r3.flips) << nm.name;
+    std::size_t differ = 0;
+    for (V v : two.vertices()) differ += !same_bits(two.point(v), three.point(v));
+    EXPECT_EQ(differ, 0u) << nm.name;
+    check_invariants(nm.mesh, two, [&](V v) { return nm.mesh.is_border(v); }, nm.name + " / 2 threads");
+  }
+  Mesh m = Renka_test::random_sphere(422, 1);
+  Renka::smooth_mesh(m, Renka::parameters::number_of_threads(0).number_of_iterations(60));
+  EXPECT_GE(Renka::mesh_quality(m).alpha_min, 35.0);  // same bound as the sequential order
+  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::number_of_threads(-1)), std::invalid_argument);
+}

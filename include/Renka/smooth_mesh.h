@@ -7,6 +7,7 @@
 #include <Renka/internal/delaunay_flips.h>
 #include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/relocation.h>
+#include <Renka/internal/sweep.h>
 #include <Renka/internal/vertex_categorization.h>
 #include <Renka/parameters.h>
 
@@ -97,6 +98,7 @@ struct Settings {
   bool local_step_cap = true;
   Flip_guard flip_guard = Flip_guard::dihedral;
   double flip_dihedral_bound = 28.0;
+  int number_of_threads = 1;
 };
 
 template <typename NP>
@@ -129,6 +131,8 @@ Settings read_settings(const NP& np) {
   s.flip_guard = choose_parameter(get_parameter(np, internal_np::flip_guard_tag), d.flip_guard);
   s.flip_dihedral_bound = choose_parameter(get_parameter(np, internal_np::flip_dihedral_bound_tag),
                                            d.flip_dihedral_bound);
+  s.number_of_threads = int(choose_parameter(get_parameter(np, internal_np::number_of_threads_tag),
+                                             d.number_of_threads));
   return s;
 }
 
@@ -141,6 +145,7 @@ inline void check_settings(const Settings& s) {
   if (!(s.convergence_tolerance >= 0)) fail("convergence_tolerance must be >= 0");
   if (!(s.feature_epsilon >= 0) || !(s.feature_eta >= 0)) fail("feature_epsilon and feature_eta must be >= 0");
   if (!(s.flip_dihedral_bound >= 0)) fail("flip_dihedral_bound must be >= 0");
+  if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
 }
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -352,6 +357,11 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///   and after the flip, in degrees between the normals of a square folded along its
 ///   diagonal that has the same fold height (see Renka::Flip_guard).
 ///   type: `double`; default: `28`
+/// - `number_of_threads`: 1 sweeps in storage order (the seed's Gauss-Seidel); N > 1 (0: all
+///   cores) sweeps multicolour, a greedy colouring of the vertices in storage order, the
+///   vertices of one colour moving concurrently with TBB. The result depends on the order
+///   (1 or more than 1) but not on N. Needs CGAL_LINKED_WITH_TBB when not 1.
+///   type: `int`; default: `1`
 /// - `vertex_is_constrained_map`: vertices that never move.
 ///   type: readable map vertex -> `bool`; default: none
 /// - `edge_is_constrained_map`: edges never flipped; their end vertices never move.
@@ -540,6 +550,16 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
   if (st.protect_smallest_angle) best_pos = m.pos;
 
   std::vector<Vec3> scratch;
+  int threads = st.number_of_threads;
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads == 0) threads = tbb::this_task_arena::max_concurrency();
+#else
+  if (threads != 1)
+    throw std::invalid_argument("Renka::smooth_mesh: number_of_threads other than 1 needs TBB "
+                                "(link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
+#endif
+  Colouring colouring;
+  bool colouring_stale = true;
   bool stop = false;
   for (const auto& phase : phases) {
     if (stop) break;
@@ -566,19 +586,23 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
         ctx.cat.inv_area_max = fig.twice_area_max > 0 ? 1.0 / fig.twice_area_max : 0.0;
         ctx.cat.inv_mean_edge = fig.mean_edge > 0 ? 1.0 / fig.mean_edge : 0.0;
         ctx.step_cap_global = st.max_step * (st.local_step_cap ? input_mean_diameter : fig.mean_diameter);
-        std::size_t corners = 0, creases = 0;
-        if (scratch.size() < m.max_ring) scratch.resize(m.max_ring);
-        for (Index i : movers) {
-          const Move_result r = relocate_vertex(m, i, ctx, scratch.data());
-          category[i] = r.category;
-          corners += r.category == Vertex_category::corner;
-          creases += r.category == Vertex_category::crease;
-          itf.rejected_moves += r.rejected;
-          m.pos[i] = r.position;
-          max_disp = std::max(max_disp, r.displacement);
+        auto relocate = [&](Index i, Vec3* buf) { return relocate_vertex(m, i, ctx, buf); };
+        Sweep_totals tot;
+        if (threads == 1) {
+          tot = sweep_range(m, movers.data(), movers.data() + movers.size(), relocate, category, scratch);
+        } else {
+#ifdef CGAL_LINKED_WITH_TBB
+          if (colouring_stale) {
+            colouring = colour_movers(m, movers);
+            colouring_stale = false;
+          }
+          tot = sweep_multicolour(m, colouring, relocate, category, threads);
+#endif
         }
-        itf.corners = corners;
-        itf.creases = creases;
+        itf.corners = tot.corners;
+        itf.creases = tot.creases;
+        itf.rejected_moves += tot.rejected;
+        max_disp = std::max(max_disp, tot.max_displacement);
       }
       report.seconds_smoothing += seconds_since(t_smooth);
 
@@ -594,7 +618,10 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
         };
         itf.flips = lawson_flips(tmesh, pos_of, movable, frozen, queued, fopt,
                                  st.protect_smallest_angle ? &flips_since_best : nullptr);
-        if (itf.flips > 0) build_connectivity(tmesh, idx, verts, free_vertex, keep_face, m);
+        if (itf.flips > 0) {
+          build_connectivity(tmesh, idx, verts, free_vertex, keep_face, m);
+          colouring_stale = true;
+        }
         report.seconds_flips += seconds_since(t_flip);
       }
       fig = compute_figures(m, dens);
