@@ -62,6 +62,16 @@ int main(int argc, char** argv) {
   const double angle = median_seconds(sphere, reps, [](Mesh& m) {
     PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(1).use_area_smoothing(false));
   });
+  // marginal cost of an iteration, set-up excluded: (T(6 iterations) - T(1)) / 5, for both
+  Renka::Smoothing_report six;
+  const double ours6 = median_seconds(sphere, reps, [&](Mesh& m) {
+    six = Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area)
+                                    .number_of_iterations(6)
+                                    .convergence_tolerance(0.0));
+  });
+  const double relax6 = median_seconds(sphere, reps, [](Mesh& m) {
+    PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(6));
+  });
   std::printf("%-52s %9.4f s\n", "ours: 1 iteration (2 sweeps + flips), defaults", ours);
   std::printf("%-52s %9.4f s\n", "ours: 1 iteration, seed settings", ours_seed);
   std::printf("%-52s %9.4f s\n", "ours: 1 iteration, multicolour on all cores", ours_mt);
@@ -72,6 +82,9 @@ int main(int argc, char** argv) {
   std::printf("ratio ours / tangential_relaxation:   %.2f\n", ours / relax);
   std::printf("ratio ours / angle_and_area_smoothing: %.2f\n", ours / angle);
   std::printf("ratio ours on all cores / tangential_relaxation: %.2f\n", ours_mt / relax);
+  std::printf("marginal cost of one more iteration: ours %.4f s (%d iterations ran), tangential_relaxation %.4f s, "
+              "ratio %.2f\n",
+              (ours6 - ours) / 5, six.iterations, (relax6 - relax) / 5, (ours6 - ours) / (relax6 - relax));
   std::printf("speed-up over the seed's 34 s per iteration per 100K vertices: %.0fx\n",
               34.0 * (double(n) / 100000.0) / ours);
   return 0;

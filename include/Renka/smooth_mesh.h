@@ -190,8 +190,8 @@ struct Move_result {
 };
 
 /// Relocates vertex i of `m` (seed 2.2, with the guards of smooth_mesh).
-/// `scratch` holds at least as many entries as the largest 1-ring (A_k of the star).
-inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_context& ctx, Vec3* scratch) {
+/// `star` holds at least as many entries as the largest 1-ring.
+inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_context& ctx, Star_entry* star) {
   const Index* ring = m.ring.data() + m.ring_begin[i];
   const int n = int(m.ring_begin[i + 1] - m.ring_begin[i]);
   const Vec3 p0 = m.pos[i];
@@ -199,28 +199,44 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
   out.position = p0;
   if (n < 3) return out;
   auto R = [&](int k) -> const Vec3& { return m.pos[ring[k]]; };
-  // one pass over the star: A_k(v0), the normal of eq. (1), the structure
-  // tensor of 2.1 and the star's mean diameter for the step cap
+  // one pass over the star: A_k(v0), the normal of eq. (1), the star's mean diameter
   Vec3 nsum;
-  Sym3 tensor;
   double diam = 0;
   for (int k = 0; k < n; ++k) {
     const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
     const Vec3 da = a - p0, db = b - p0;
     const Vec3 ak = cross(da, db);
-    scratch[k] = ak;
     nsum += ak;
     const double la = norm2(da), lb = norm2(db), lab = norm2(b - a);
     diam += std::sqrt(std::max(la, std::max(lb, lab)));
     const double len = norm(ak);
-    if (!(len > 0)) continue;
-    const double g = norm((1.0 / 3.0) * (da + db));
-    tensor.add_outer((1.0 / len) * ak, tensor_weight(len, g, la + lb + lab, ctx.cat));
+    star[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
+    star[k].twice_area = len;
+    star[k].sum_sq_sides = la + lb + lab;
   }
   const double nlen = norm(nsum);
   if (!(nlen > 0) || !std::isfinite(nlen)) return out;  // seed 2.2: normal undefined, stay
   const Vec3 nrm = (1.0 / nlen) * nsum;
-  const Star_category sc = categorize_tensor(tensor, ctx.cat);
+  // seed 2.1. Shortcut, exact in arithmetic: if every triangle normal n_k has
+  // sin^2(n_k, n) <= s, then l1 - l2 >= W (1 - 2 s) and l2 + l3 <= W s
+  // (W = sum of weights), so with (1 - 2 s) > max(eps, eps eta) s the vertex
+  // is smooth whatever the weights; a 10% margin keeps rounding out of it.
+  double s_max = 0;
+  for (int k = 0; k < n; ++k)
+    if (star[k].twice_area > 0) {
+      const double c = dot(star[k].unit_normal, nrm);
+      s_max = std::max(s_max, c > 0 ? 1.0 - c * c : 1.0);
+    }
+  Star_category sc;
+  if (!(s_max < 0.9 / (2.0 + std::max(ctx.cat.epsilon, ctx.cat.epsilon * ctx.cat.eta)))) {
+    Sym3 tensor;
+    for (int k = 0; k < n; ++k) {
+      if (!(star[k].twice_area > 0)) continue;
+      const double g = norm((1.0 / 3.0) * (R(k) + R(k + 1 == n ? 0 : k + 1)) - (2.0 / 3.0) * p0);
+      tensor.add_outer(star[k].unit_normal, tensor_weight(star[k].twice_area, g, star[k].sum_sq_sides, ctx.cat));
+    }
+    sc = categorize_tensor(tensor, ctx.cat);
+  }
   out.category = sc.category;
   if (sc.category == Vertex_category::corner) return out;
 
@@ -277,10 +293,9 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
     for (int k = 0; k < n && ok; ++k) {
       const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
       if (ctx.safety) {
-        const Vec3& before = scratch[k];
         const Vec3 after = cross(a - v, b - v);
         // a triangle flat before the move must come out facing along the normal
-        const Vec3& ref = norm2(before) > 0 ? before : nrm;
+        const Vec3& ref = star[k].twice_area > 0 ? star[k].unit_normal : nrm;
         if (!(dot(ref, after) > 0)) ok = false;
       }
     }
@@ -549,7 +564,7 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
   double best_cos = fig.max_cos_min_angle;
   if (st.protect_smallest_angle) best_pos = m.pos;
 
-  std::vector<Vec3> scratch;
+  std::vector<Star_entry> scratch;
   int threads = st.number_of_threads;
 #ifdef CGAL_LINKED_WITH_TBB
   if (threads == 0) threads = tbb::this_task_arena::max_concurrency();
@@ -586,7 +601,7 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
         ctx.cat.inv_area_max = fig.twice_area_max > 0 ? 1.0 / fig.twice_area_max : 0.0;
         ctx.cat.inv_mean_edge = fig.mean_edge > 0 ? 1.0 / fig.mean_edge : 0.0;
         ctx.step_cap_global = st.max_step * (st.local_step_cap ? input_mean_diameter : fig.mean_diameter);
-        auto relocate = [&](Index i, Vec3* buf) { return relocate_vertex(m, i, ctx, buf); };
+        auto relocate = [&](Index i, Star_entry* buf) { return relocate_vertex(m, i, ctx, buf); };
         Sweep_totals tot;
         if (threads == 1) {
           tot = sweep_range(m, movers.data(), movers.data() + movers.size(), relocate, category, scratch);

@@ -66,6 +66,13 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
   }
 }
 
+/// Per-triangle data of the star being relocated (a per-sweep scratch buffer).
+struct Star_entry {
+  Vec3 unit_normal;         // A_k(v0) / |A_k(v0)|, zero for a flat triangle
+  double twice_area = 0;    // |A_k(v0)|
+  double sum_sq_sides = 0;  // sum of the squared sides
+};
+
 /// Figures of the whole mesh read by one sweep and recorded per iteration.
 struct Mesh_figures {
   double twice_area_max = 0;      // A_max of seed 2.1

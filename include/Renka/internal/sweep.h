@@ -35,7 +35,7 @@ struct Sweep_totals {
 /// `relocate(i, scratch)` returns a Move_result-like value for vertex i.
 template <typename Relocate>
 Sweep_totals sweep_range(Mesh_arrays& m, const Index* first, const Index* last, const Relocate& relocate,
-                         std::vector<Vertex_category>& category, std::vector<Vec3>& scratch) {
+                         std::vector<Vertex_category>& category, std::vector<Star_entry>& scratch) {
   Sweep_totals t;
   if (scratch.size() < m.max_ring) scratch.resize(m.max_ring);  // outside the per-vertex loop
   for (const Index* it = first; it != last; ++it) {
@@ -104,7 +104,7 @@ Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Reloc
       const Sweep_totals t = tbb::parallel_reduce(
           tbb::blocked_range<std::size_t>(col.begin[c], col.begin[c + 1], 1024), Sweep_totals(),
           [&](const tbb::blocked_range<std::size_t>& r, Sweep_totals acc) {
-            std::vector<Vec3> scratch;  // per chunk, not per vertex
+            std::vector<Star_entry> scratch;  // per chunk, not per vertex
             acc.add(sweep_range(m, base + r.begin(), base + r.end(), relocate, category, scratch));
             return acc;
           },
