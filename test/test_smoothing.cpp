@@ -357,3 +357,23 @@ TEST(Parallel, MulticolourSweepsKeepInvariantsAndDoNotDependOnThreads) {
   EXPECT_GE(Renka::mesh_quality(m).alpha_min, 35.0);  // same bound as the sequential order
   EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::number_of_threads(-1)), std::invalid_argument);
 }
+
+TEST(Categories, ShapeWeightingDropsScanCornersKeepsCadCreases) {
+  auto count = [](const Mesh& in, Renka::Feature_detection det) {
+    Mesh m = in;  // one sweep that barely moves anything: the categories of the input
+    return Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(1).angle_iterations(0).sweeps_per_iteration(1)
+                                     .use_Delaunay_flips(false).max_step(1e-12).feature_detection(det));
+  };
+  for (const char* scan : {"cow.off", "bones.off", "femur.off"}) {
+    const Mesh in = load_cgal_mesh(scan);
+    const auto plain = count(in, Renka::Feature_detection::structure_tensor);
+    const auto shaped = count(in, Renka::Feature_detection::shape_weighted);
+    EXPECT_LT(shaped.corners, plain.corners) << scan;
+    std::printf("[ figures  ] %s corners: structure tensor %zu, shape weighted %zu\n", scan, plain.corners, shaped.corners);
+  }
+  const Mesh fandisk = load_cgal_mesh("fandisk.off");
+  const auto plain = count(fandisk, Renka::Feature_detection::structure_tensor);
+  const auto shaped = count(fandisk, Renka::Feature_detection::shape_weighted);
+  EXPECT_EQ(shaped.corners, plain.corners);
+  EXPECT_GE(double(shaped.creases), 0.98 * double(plain.creases));
+}

@@ -18,8 +18,10 @@ enum class Vertex_category : std::uint8_t { smooth = 0, crease = 1, corner = 2, 
 enum class Feature_detection {
   /// seed 2.1 exactly: w_k = |A_k| / A_max * exp(-g_k / l)
   structure_tensor,
-  /// the seed's weights times the triangle's shape quality 4 sqrt(3) area / (sum of squared
-  /// sides), so that needles and caps, whose normals are noise, barely vote
+  /// the seed's weights times the square of the triangle's shape quality
+  /// q = 4 sqrt(3) area / (sum of squared sides), so that needles and caps, whose normals
+  /// are noise, barely vote (q^2 against q: fewer spurious corners on scans, the same
+  /// creases on CAD models; see README)
   shape_weighted
 };
 
@@ -94,13 +96,15 @@ struct Star_category {
 };
 
 /// Weight of one triangle of a star in the structure tensor (seed 2.1):
-/// |A_k| / A_max * exp(-g_k / l), times the shape quality with `shape_weighted`.
+/// |A_k| / A_max * exp(-g_k / l), times the squared shape quality with `shape_weighted`.
 /// `twice_area` = |A_k|, `g` = distance from v0 to the barycentre, `sum_sq_sides`
 /// = sum of the squared sides of the triangle.
 inline double tensor_weight(double twice_area, double g, double sum_sq_sides, const Categorization_figures& f) {
   double w = twice_area * f.inv_area_max * std::exp(-g * f.inv_mean_edge);
-  if (f.detection == Feature_detection::shape_weighted)
-    w *= sum_sq_sides > 0 ? std::min(1.0, 2.0 * std::sqrt(3.0) * twice_area / sum_sq_sides) : 0.0;
+  if (f.detection == Feature_detection::shape_weighted) {
+    const double q = sum_sq_sides > 0 ? std::min(1.0, 2.0 * std::sqrt(3.0) * twice_area / sum_sq_sides) : 0.0;
+    w *= q * q;
+  }
   return w;
 }
 
