@@ -138,11 +138,6 @@ int main(int argc, char** argv) {
     std::cerr << "renka-smooth: " << e.what() << "\n" << usage_text;
     return 1;
   }
-  if (o.method == Renka::Method::curvature_density || o.method == Renka::Method::feature_size_density) {
-    std::cerr << "renka-smooth: --method " << o.method_name
-              << " needs density support, which this version does not have yet\n";
-    return 1;
-  }
   renka_cli::Mesh mesh;
   try {
     renka_cli::read_mesh(o.input, mesh);

@@ -62,8 +62,6 @@ check "output = input refused" "[ $? -eq 1 ] && cmp -s '$work/same.off' '$data/s
 check "unknown method exits 1" "[ $? -eq 1 ]"
 "$tool" "$data/sphere162.off" "$work/x.xyz" 2>/dev/null
 check "unknown output format exits 1" "[ $? -eq 1 ] && [ ! -e '$work/x.xyz' ]"
-"$tool" "$data/sphere162.off" "$work/x.off" --method curvature 2>/dev/null
-check "density method without support exits 1" "[ $? -eq 1 ] && [ ! -e '$work/x.off' ]"
 "$tool" "$data/sphere162.off" 2>/dev/null
 check "missing OUTPUT exits 1" "[ $? -eq 1 ]"
 

@@ -276,10 +276,7 @@ TEST(Driver, VisitorStopsTheRun) {
   EXPECT_EQ(rep.history.size(), 2u);
 }
 
-TEST(Driver, DensityMethodsNeedADensityMap) {
-  Mesh m = Renka_test::random_sphere(300, 2);
-  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::method(Method::curvature_density)), std::invalid_argument);
-  EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::method(Method::feature_size_density)), std::invalid_argument);
+TEST(Driver, ConstantDensityIsUniformArea) {
   // a constant density weighs every triangle alike: the uniform-area result
   Mesh a = Renka_test::random_sphere(300, 2), b = a;
   auto dens = b.add_property_map<V, double>("v:rho", 3.0).first;
@@ -288,6 +285,11 @@ TEST(Driver, DensityMethodsNeedADensityMap) {
   double d = 0;
   for (V v : a.vertices()) d = std::max(d, std::sqrt(CGAL::squared_distance(a.point(v), b.point(v))));
   EXPECT_LT(d, 1e-9);
+  auto bad = b.add_property_map<V, double>("v:bad", 0.0).first;
+  EXPECT_THROW(Renka::smooth_mesh(b, Renka::parameters::method(Method::curvature_density).vertex_density_map(bad)),
+               std::invalid_argument);
+  EXPECT_THROW(Renka::smooth_mesh(b, Renka::parameters::method(Method::curvature_density).density_bounds(std::make_pair(2.0, 1.0))),
+               std::invalid_argument);
 }
 
 TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
@@ -376,4 +378,161 @@ TEST(Categories, ShapeWeightingDropsScanCornersKeepsCadCreases) {
   const auto shaped = count(fandisk, Renka::Feature_detection::shape_weighted);
   EXPECT_EQ(shaped.corners, plain.corners);
   EXPECT_GE(double(shaped.creases), 0.98 * double(plain.creases));
+}
+
+// --- densities (seed 2.4) -------------------------------------------------------
+
+namespace {
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+std::vector<double> densities(const Mesh& m, bool curvature) {
+  Mesh c = m;
+  auto d = c.add_property_map<V, double>("v:d", 0.0).first;
+  if (curvature) Renka::curvature_density(c, d);
+  else Renka::feature_size_density(c, d);
+  std::vector<double> out;
+  for (V v : c.vertices()) out.push_back(d[v]);
+  return out;
+}
+std::vector<double> ranks(const std::vector<double>& x) {
+  std::vector<std::size_t> idx(x.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  std::vector<double> r(x.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) r[idx[i]] = double(i);
+  return r;
+}
+double spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::vector<double> a = ranks(x), b = ranks(y);
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) { ma += a[i]; mb += b[i]; }
+  ma /= a.size(); mb /= b.size();
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (a[i] - ma) * (b[i] - mb); saa += (a[i] - ma) * (a[i] - ma); sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return sab / std::sqrt(saa * sbb);
+}
+// largest principal curvature of the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 at p
+double ellipsoid_curvature(const K::Point_3& p, double a, double b, double c) {
+  using Renka::internal::Vec3;
+  const Vec3 g(2 * p.x() / (a * a), 2 * p.y() / (b * b), 2 * p.z() / (c * c));
+  const double lg = Renka::internal::norm(g);
+  const Vec3 n = (1.0 / lg) * g;
+  const double H[3] = {2 / (a * a), 2 / (b * b), 2 / (c * c)};
+  const double nn[3] = {n.x, n.y, n.z};
+  double M[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {  // P H P / |g| with P = I - n n^T
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += ((i == k) - nn[i] * nn[k]) * H[k] * ((k == j) - nn[k] * nn[j]);
+      M[i][j] = s / lg;
+    }
+  Renka::internal::Sym3 S;
+  S.xx = M[0][0]; S.xy = M[0][1]; S.xz = M[0][2]; S.yy = M[1][1]; S.yz = M[1][2]; S.zz = M[2][2];
+  double l1, l2, l3;
+  Renka::internal::symmetric_eigenvalues(S, l1, l2, l3);
+  return l1;
+}
+}  // namespace
+
+TEST(Density, SpheresOfSeveralRadii) {
+  for (double R : {0.5, 1.0, 3.0}) {
+    // the densities are computed on the meshes being smoothed: a random sphere
+    // after a few uniform-area iterations (on the raw hull, needle normals
+    // inflate the largest turning angle per edge length)
+    Mesh m = Renka_test::random_sphere(2000, 21, R);
+    Renka::smooth_mesh(m, Renka::parameters::method(Method::uniform_area).number_of_iterations(10));
+    std::vector<double> lfs;
+    for (double d : densities(m, false)) lfs.push_back(1.0 / std::sqrt(d));
+    EXPECT_NEAR(median(lfs), R, 0.15 * R) << R;
+    EXPECT_NEAR(median(densities(m, true)), 1.0 / R, 0.2 / R) << R;
+  }
+}
+
+TEST(Density, CylinderAwayFromTheEnds) {
+  const double r = 0.5;
+  const Mesh m = Renka_test::cylinder(64, 48, r, 4.0, 0.5, 3);
+  const std::vector<double> fs = densities(m, false), cv = densities(m, true);
+  std::vector<double> lfs, kappa;
+  std::size_t i = 0;
+  for (V v : m.vertices()) {
+    const double z = m.point(v).z();
+    if (z > 1.0 && z < 3.0) {
+      lfs.push_back(1.0 / std::sqrt(fs[i]));
+      kappa.push_back(cv[i]);
+    }
+    ++i;
+  }
+  EXPECT_NEAR(median(lfs), r, 0.15 * r);
+  EXPECT_NEAR(median(kappa), 1.0 / r, 0.2 / r);
+}
+
+TEST(Density, FlatAndDegenerateInputsGiveBoundedDensities) {
+  const Mesh square = Renka_test::random_square(300, 40, 4);
+  for (bool curvature : {true, false}) {
+    for (double d : densities(square, curvature)) {
+      EXPECT_TRUE(std::isfinite(d));
+      EXPECT_GT(d, 0.0);
+    }
+  }
+  // duplicate vertices: two vertices of a sphere at one place
+  Mesh dup = Renka_test::random_sphere(400, 6);
+  auto it = dup.vertices().begin();
+  const V a = *it++, b = *it;
+  dup.point(b) = dup.point(a);
+  for (bool curvature : {true, false})
+    for (double d : densities(dup, curvature)) EXPECT_TRUE(std::isfinite(d) && d > 0);
+  // a single triangle
+  Mesh one;
+  one.add_face(one.add_vertex({0, 0, 0}), one.add_vertex({1, 0, 0}), one.add_vertex({0, 1, 0}));
+  for (bool curvature : {true, false})
+    for (double d : densities(one, curvature)) EXPECT_TRUE(std::isfinite(d) && d > 0);
+  // and smoothing with computed densities runs on them
+  Mesh s = square;
+  Renka::smooth_mesh(s, Renka::parameters::method(Method::feature_size_density).number_of_iterations(3));
+  check_invariants(square, s, [&](V v) { return square.is_border(v); }, "square, feature size");
+}
+
+TEST(Density, EllipsoidIsGraded) {
+  const double A = 3, B = 1, C = 1;
+  const Mesh in = Renka_test::random_ellipsoid(1500, A, B, C, 8);
+  auto correlation = [&](Method meth) {
+    Mesh m = in;
+    // the last iterate (not the best-angle one), long enough for areas to migrate
+    Renka::smooth_mesh(m, Renka::parameters::method(meth).number_of_iterations(200).protect_smallest_angle(false));
+    std::vector<double> area, kappa;
+    for (auto f : m.faces()) {
+      const auto h = m.halfedge(f);
+      const auto& p = m.point(m.source(h));
+      const auto& q = m.point(m.target(h));
+      const auto& r = m.point(m.target(m.next(h)));
+      area.push_back(std::sqrt(CGAL::squared_area(p, q, r)));
+      const K::Point_3 g = CGAL::centroid(p, q, r);
+      const double s = std::sqrt(g.x() * g.x() / (A * A) + g.y() * g.y() / (B * B) + g.z() * g.z() / (C * C));
+      kappa.push_back(ellipsoid_curvature(K::Point_3(g.x() / s, g.y() / s, g.z() / s), A, B, C));
+    }
+    check_invariants(in, m, [](V) { return false; }, "ellipsoid");
+    return spearman(area, kappa);
+  };
+  const double rc = correlation(Method::curvature_density), rf = correlation(Method::feature_size_density),
+               ru = correlation(Method::uniform_area);
+  std::printf("[ figures  ] ellipsoid 3-1-1: Spearman(area, curvature) curvature %.2f, feature size %.2f, uniform %.2f\n",
+              rc, rf, ru);
+  EXPECT_LE(rc, -0.6);
+  EXPECT_LE(rf, -0.6);
+  EXPECT_LT(std::abs(ru), 0.3);
+}
+
+TEST(Density, VariableDensityThenAngleCombination) {
+  // the seed's "Var. density" (Table 5): curvature weights, then angle-based iterations
+  const Mesh in = load_cgal_mesh("fandisk.off");
+  Mesh m = in;
+  Renka::smooth_mesh(m, Renka::parameters::method(Method::curvature_density).number_of_iterations(30));
+  const double after_density = Renka::mesh_quality(m).alpha_min;
+  Renka::smooth_mesh(m, Renka::parameters::method(Method::angle_based).number_of_iterations(5));
+  EXPECT_GE(Renka::mesh_quality(m).alpha_min, after_density);
+  check_invariants(in, m, [](V) { return false; }, "fandisk, var. density");
 }

@@ -4,6 +4,7 @@
 #ifndef RENKA_SMOOTH_MESH_H
 #define RENKA_SMOOTH_MESH_H
 
+#include <Renka/density.h>
 #include <Renka/internal/delaunay_flips.h>
 #include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/relocation.h>
@@ -99,6 +100,8 @@ struct Settings {
   Flip_guard flip_guard = Flip_guard::dihedral;
   double flip_dihedral_bound = 28.0;
   int number_of_threads = 1;
+  bool density_bounds_given = false;
+  std::pair<double, double> density_bounds{0, 0};  // default: per method, see density.h
 };
 
 template <typename NP>
@@ -131,6 +134,11 @@ Settings read_settings(const NP& np) {
   s.flip_guard = choose_parameter(get_parameter(np, internal_np::flip_guard_tag), d.flip_guard);
   s.flip_dihedral_bound = choose_parameter(get_parameter(np, internal_np::flip_dihedral_bound_tag),
                                            d.flip_dihedral_bound);
+  if constexpr (!CGAL::parameters::is_default_parameter<NP, internal_np::density_bounds_t>::value) {
+    s.density_bounds_given = true;
+    const auto b = get_parameter(np, internal_np::density_bounds_tag);
+    s.density_bounds = {double(b.first), double(b.second)};
+  }
   s.number_of_threads = int(choose_parameter(get_parameter(np, internal_np::number_of_threads_tag),
                                              d.number_of_threads));
   return s;
@@ -326,8 +334,7 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///      coordinates and for a vertex index map out of range (a `Surface_mesh`
 ///      with removed elements: call `collect_garbage()` first); a vertex whose
 ///      faces form several umbrellas stays in place
-/// @throws std::invalid_argument for an out-of-range option, or for a density
-///         method without `vertex_density_map`
+/// @throws std::invalid_argument for an out-of-range option or bad density bounds
 ///
 /// Named parameters (name: description; type; default):
 /// - `method`: the smoothing method.
@@ -383,9 +390,14 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///   type: readable map edge -> `bool`; default: none
 /// - `vertex_category_map`: receives each vertex's category from the last sweep.
 ///   type: writable map vertex -> `Renka::Vertex_category`; default: none
-/// - `vertex_density_map`: per-vertex densities; triangle weight = mean of its three
-///   vertex densities. Required by the density methods.
+/// - `vertex_density_map`: fixed per-vertex densities (positive, finite); triangle weight =
+///   mean of its three vertex densities. Without it the density methods compute their
+///   densities (Renka::curvature_density, Renka::feature_size_density) at the start of each
+///   outer iteration, as the seed does.
 ///   type: readable map vertex -> `double`; default: none
+/// - `density_bounds`: (min, max) clamp of computed densities.
+///   type: `std::pair<double, double>`; default: none (density.h: (1e-5, inf) for
+///   curvature, (1 / D^2, inf) for feature size, D the bounding-box diagonal)
 /// - `iteration_visitor`: called after each outer iteration with its Iteration_figures;
 ///   returning `false` stops the run.
 ///   type: callable; default: none
@@ -439,10 +451,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
   const bool density_method =
       st.method == Method::curvature_density || st.method == Method::feature_size_density;
   constexpr bool has_density = !is_default_parameter<NamedParameters, internal_np::vertex_density_map_t>::value;
-  if (density_method && !has_density)
-    throw std::invalid_argument(
-        "Renka::smooth_mesh: the density methods need a vertex_density_map (density support "
-        "is not built into this version)");
+  // the density methods compute their densities each outer iteration (seed 2.4,
+  // step 1 of the loop) unless the caller fixes them with a vertex_density_map
+  const bool compute_density = density_method && !has_density;
 
   if (!CGAL::is_triangle_mesh(tmesh)) throw Invalid_input("the mesh has a face that is not a triangle");
   if (num_faces(tmesh) == 0) {
@@ -528,7 +539,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
     }
     report.seconds_density += seconds_since(t0);
   }
-  const double* dens = has_density ? density.data() : nullptr;
+  if (compute_density) density.assign(nv, 1.0);
+  const double* dens = (has_density || compute_density) ? density.data() : nullptr;
   auto keep_face = [&](face_descriptor f) { return all_faces || get(in_range, f) != 0; };
 
   build_connectivity(tmesh, idx, verts, free_vertex, keep_face, m);
@@ -592,6 +604,18 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
     ctx.safety = st.use_safety_constraints;
     ctx.density = dens;
     for (int it = 0; it < phase.second && !stop; ++it) {
+      if (compute_density && phase.first != Method::angle_based) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<double> d = st.method == Method::curvature_density
+                                    ? curvature_densities(m.pos, m.tri, st.density_bounds_given ? st.density_bounds : default_curvature_bounds())
+                                    : feature_size_densities(m.pos, st.density_bounds_given ? st.density_bounds
+                                                                     : default_feature_size_bounds(bbox_diagonal(m.pos)));
+        density.swap(d);
+        ctx.density = density.data();
+        dens = density.data();
+        report.seconds_density += seconds_since(t0);
+        fig = compute_figures(m, dens);  // sigma and the sweep's figures with the new weights
+      }
       const auto t_smooth = std::chrono::steady_clock::now();
       Iteration_figures itf;
       itf.iteration = report.iterations + 1;

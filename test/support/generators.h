@@ -154,6 +154,38 @@ inline Mesh jittered_box(int n, double jitter, std::uint64_t seed) {
   return m;
 }
 
+/// Random points on the ellipsoid with semi-axes (a, b, c): random sphere
+/// points scaled, triangulated by their convex hull.
+inline Mesh random_ellipsoid(std::size_t n, double a, double b, double c, std::uint64_t seed) {
+  Mesh m = random_sphere(n, seed);
+  for (Vertex v : m.vertices()) {
+    const Point& p = m.point(v);
+    m.point(v) = Point(a * p.x(), b * p.y(), c * p.z());
+  }
+  return m;
+}
+
+/// Open tube of radius r and length h along z: a jittered nu x nv grid.
+inline Mesh cylinder(int nu, int nv, double r, double h, double jitter, std::uint64_t seed) {
+  Rng rng(seed);
+  Mesh m;
+  std::vector<Vertex> id(std::size_t(nu) * (nv + 1));
+  const double two_pi = 6.283185307179586;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const double t = two_pi * (i + jitter * rng.uniform(-0.5, 0.5)) / nu;
+      const double z = h * (j + (j > 0 && j < nv ? jitter * rng.uniform(-0.5, 0.5) : 0.0)) / nv;
+      id[std::size_t(i) * (nv + 1) + j] = m.add_vertex(Point(r * std::cos(t), r * std::sin(t), z));
+    }
+  auto at = [&](int i, int j) { return id[std::size_t((i + nu) % nu) * (nv + 1) + j]; };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
 }  // namespace Renka_test
 
 #endif

@@ -1,0 +1,276 @@
+// Vertex densities for the variable-density methods (seed section 2.4): the
+// largest normal curvature, or 1 / LFS^2 with the local feature size LFS
+// estimated as the distance to the nearer pole of the 3D Voronoi diagram of
+// the vertices (Amenta, Bern and Kamvysselis 1998).
+#ifndef RENKA_DENSITY_H
+#define RENKA_DENSITY_H
+
+#include <Renka/internal/mesh_arrays.h>
+#include <Renka/internal/vec3.h>
+#include <Renka/parameters.h>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace Renka {
+namespace internal {
+
+/// Area-weighted vertex normals (seed eq. 1), unnormalised, from the triangles.
+inline std::vector<Vec3> vertex_normal_sums(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri) {
+  std::vector<Vec3> n(pos.size());
+  for (const auto& t : tri) {
+    const Vec3 a = cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]);
+    n[t[0]] += a;
+    n[t[1]] += a;
+    n[t[2]] += a;
+  }
+  return n;
+}
+
+/// seed 2.4: at each vertex the largest over its edges of turning angle over
+/// edge length, the turning angle measured between the vertex normal and the
+/// neighbour's normal projected onto the plane of the normal and the edge.
+/// Vertices without a defined normal or edge get 0.
+inline std::vector<double> largest_normal_curvature(const std::vector<Vec3>& pos,
+                                                    const std::vector<std::array<Index, 3>>& tri) {
+  std::vector<Vec3> n = vertex_normal_sums(pos, tri);
+  for (Vec3& v : n) {
+    const double l = norm(v);
+    v = l > 0 && std::isfinite(l) ? (1.0 / l) * v : Vec3();
+  }
+  std::vector<double> kappa(pos.size(), 0.0);
+  auto edge = [&](Index v, Index w) {
+    const Vec3 e = pos[w] - pos[v];
+    const double len = norm(e);
+    if (!(len > 0) || norm2(n[v]) == 0 || norm2(n[w]) == 0) return;
+    Vec3 m = cross(n[v], e);  // normal of the plane spanned by n_v and e
+    const double lm = norm(m);
+    if (!(lm > 0)) return;  // the edge runs along the normal: no plane
+    m *= 1.0 / lm;
+    const Vec3 nw = n[w] - dot(n[w], m) * m;
+    const double turn = std::atan2(norm(cross(n[v], nw)), dot(n[v], nw));
+    kappa[v] = std::max(kappa[v], turn / len);
+  };
+  for (const auto& t : tri)
+    for (int k = 0; k < 3; ++k) {  // both directions of every edge, once per incident face
+      edge(t[k], t[(k + 1) % 3]);
+      edge(t[(k + 1) % 3], t[k]);
+    }
+  return kappa;
+}
+
+/// Local feature size at each point: distance to the nearer pole of its
+/// Voronoi cell. Infinity where a side has no pole (flat or nearly flat input,
+/// a triangulation of dimension < 3). Duplicate points share their value.
+/// Two passes over the cells of the Delaunay triangulation (each circumcentre
+/// computed once, cached by the cell base): positive poles, then negative ones.
+inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K>;
+  using Cb = CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<K>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+  using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::size_t n = pos.size();
+  std::vector<double> lfs(n, inf);
+  if (n == 0) return lfs;
+
+  std::vector<std::pair<K::Point_3, std::size_t>> pts;
+  pts.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) pts.emplace_back(K::Point_3(pos[i].x, pos[i].y, pos[i].z), i);
+  const DT dt(pts.begin(), pts.end());  // spatially sorted insertion
+  if (dt.dimension() < 3) return lfs;
+  auto P = [](const K::Point_3& p) { return Vec3(p.x(), p.y(), p.z()); };
+
+  // pass 1: farthest Voronoi vertex, and the outer normals of hull facets
+  std::vector<double> far2(n, -1.0);
+  std::vector<Vec3> far(n), outer(n);
+  std::vector<std::uint8_t> on_hull(n, 0);
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    if (dt.is_infinite(c)) {
+      const int i = c->index(dt.infinite_vertex());
+      const auto v0 = c->vertex((i + 1) & 3), v1 = c->vertex((i + 2) & 3), v2 = c->vertex((i + 3) & 3);
+      const Vec3 q0 = P(v0->point());
+      Vec3 nrm = cross(P(v1->point()) - q0, P(v2->point()) - q0);
+      // orient away from the interior, where the vertex across the facet lies
+      const auto inside = c->neighbor(i);
+      if (dot(P(inside->vertex(inside->index(c))->point()) - q0, nrm) > 0) nrm = -nrm;
+      const double l = norm(nrm);
+      for (const auto& v : {v0, v1, v2}) {
+        on_hull[v->info()] = 1;
+        if (l > 0) outer[v->info()] += (1.0 / l) * nrm;
+      }
+      continue;
+    }
+    const Vec3 cc = P(c->circumcenter());
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t v = c->vertex(k)->info();
+      const double d2 = norm2(cc - pos[v]);
+      if (d2 > far2[v]) {
+        far2[v] = d2;
+        far[v] = cc;
+      }
+    }
+  }
+  // the direction of the positive pole: at infinity along the outer normal on the hull
+  std::vector<Vec3> u(n);
+  for (std::size_t v = 0; v < n; ++v) u[v] = on_hull[v] ? outer[v] : far[v] - pos[v];
+  // pass 2: the farthest Voronoi vertex on the other side
+  std::vector<double> minus2(n, -1.0);
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+    const Vec3 cc = P(c->circumcenter());
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t v = c->vertex(k)->info();
+      const Vec3 d = cc - pos[v];
+      if (dot(d, u[v]) < 0) minus2[v] = std::max(minus2[v], norm2(d));
+    }
+  }
+  std::vector<std::uint8_t> inserted(n, 0);
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    const std::size_t i = v->info();
+    inserted[i] = 1;
+    const double plus = on_hull[i] || far2[i] < 0 ? inf : std::sqrt(far2[i]);
+    const double minus = minus2[i] >= 0 ? std::sqrt(minus2[i]) : inf;
+    lfs[i] = (on_hull[i] && !(norm2(outer[i]) > 0)) ? inf : std::min(plus, minus);
+  }
+  // duplicates were not inserted: they share the value of the vertex they fell on
+  for (std::size_t i = 0; i < n; ++i)
+    if (!inserted[i]) {
+      DT::Locate_type lt;
+      int li, lj;
+      const DT::Cell_handle c = dt.locate(pts[i].first, lt, li, lj);
+      if (lt == DT::VERTEX) lfs[i] = lfs[c->vertex(li)->info()];
+    }
+  return lfs;
+}
+
+inline double bbox_diagonal(const std::vector<Vec3>& pos) {
+  if (pos.empty()) return 0;
+  Vec3 lo = pos[0], hi = pos[0];
+  for (const Vec3& p : pos) {
+    lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
+    hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
+  }
+  return norm(hi - lo);
+}
+
+/// The documented default bounds of each density.
+inline std::pair<double, double> default_curvature_bounds() { return {1e-5, std::numeric_limits<double>::infinity()}; }
+inline std::pair<double, double> default_feature_size_bounds(double diagonal) {
+  // an LFS beyond the bounding-box diagonal (or infinite) counts as the diagonal
+  const double lo = diagonal > 0 ? 1.0 / (diagonal * diagonal) : 1.0;
+  return {lo, std::numeric_limits<double>::infinity()};
+}
+
+inline void check_bounds(const std::pair<double, double>& b) {
+  if (!(b.first > 0) || !(b.second >= b.first) || std::isnan(b.second))
+    throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
+}
+
+inline std::vector<double> curvature_densities(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
+                                               std::pair<double, double> bounds) {
+  check_bounds(bounds);
+  std::vector<double> d = largest_normal_curvature(pos, tri);
+  for (double& x : d) x = std::clamp(std::isfinite(x) ? x : bounds.second, bounds.first, bounds.second);
+  return d;
+}
+
+inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, std::pair<double, double> bounds) {
+  check_bounds(bounds);
+  std::vector<double> d = local_feature_size(pos);
+  for (double& x : d) {
+    const double rho = x > 0 ? 1.0 / (x * x) : std::numeric_limits<double>::infinity();
+    x = std::clamp(std::isnan(rho) ? bounds.first : rho, bounds.first, bounds.second);
+  }
+  return d;
+}
+
+template <typename TriangleMesh, typename NP>
+void mesh_to_arrays(const TriangleMesh& tmesh, const NP& np, std::vector<Vec3>& pos,
+                    std::vector<std::array<Index, 3>>& tri,
+                    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& verts) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tmesh));
+  auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
+  verts.clear();
+  pos.clear();
+  for (auto v : vertices(tmesh)) {
+    put(vindex, v, verts.size());
+    verts.push_back(v);
+    const auto& p = get(vpm, v);
+    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  tri.clear();
+  for (auto f : faces(tmesh)) {
+    const auto h = halfedge(f, tmesh);
+    tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
+                   Index(get(vindex, target(next(h, tmesh), tmesh)))});
+  }
+}
+
+}  // namespace internal
+
+/// Writes into `density` (a writable map vertex -> double) the largest normal
+/// curvature at each vertex (seed 2.4), clamped to `density_bounds`.
+/// Named parameters: `vertex_point_map`; `density_bounds`: a
+/// `std::pair<double, double>` (min, max), default (1e-5, +infinity), the seed's
+/// lower bound on curvature.
+template <typename TriangleMesh, typename VertexDensityMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
+                       const NamedParameters& np = parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  std::vector<internal::Vec3> pos;
+  std::vector<std::array<internal::Index, 3>> tri;
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> verts;
+  internal::mesh_to_arrays(tmesh, np, pos, tri, verts);
+  const auto bounds = choose_parameter(get_parameter(np, internal_np::density_bounds_tag),
+                                       internal::default_curvature_bounds());
+  const std::vector<double> d = internal::curvature_densities(pos, tri, bounds);
+  for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
+}
+
+/// Writes into `density` (a writable map vertex -> double) 1 / LFS^2, with the
+/// local feature size LFS the distance to the nearer pole of a
+/// CGAL::Delaunay_triangulation_3 of the vertices (positive pole: the farthest
+/// Voronoi vertex, at infinity along the mean outer normal for a vertex of the
+/// convex hull; negative pole: the farthest Voronoi vertex on the other side).
+/// Named parameters: `vertex_point_map`; `density_bounds` (min, max), default
+/// (1 / D^2, +infinity) with D the bounding-box diagonal, so that a vertex
+/// with no pole on a side, as on a flat input, gets the lower bound.
+template <typename TriangleMesh, typename VertexDensityMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,
+                          const NamedParameters& np = parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  std::vector<internal::Vec3> pos;
+  std::vector<std::array<internal::Index, 3>> tri;
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> verts;
+  internal::mesh_to_arrays(tmesh, np, pos, tri, verts);
+  const auto bounds = choose_parameter(get_parameter(np, internal_np::density_bounds_tag),
+                                       internal::default_feature_size_bounds(internal::bbox_diagonal(pos)));
+  const std::vector<double> d = internal::feature_size_densities(pos, bounds);
+  for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
+}
+
+}  // namespace Renka
+
+#endif
