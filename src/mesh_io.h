@@ -6,6 +6,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <algorithm>
@@ -150,8 +151,9 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
 }
 
 /// Writes `mesh` to `path` through a temporary file in the same folder,
-/// renamed over `path` only when the write succeeded.
-inline void write_mesh_atomically(const std::string& path, const Mesh& mesh) {
+/// renamed over `path` only when the write succeeded. With `with_properties`
+/// (PLY only) the mesh's simple vertex properties are written too.
+inline void write_mesh_atomically(const std::string& path, const Mesh& mesh, bool with_properties = false) {
   const std::string ext = lower_extension(path);
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
@@ -159,7 +161,15 @@ inline void write_mesh_atomically(const std::string& path, const Mesh& mesh) {
   const std::string tmp = dir + "." + base + ".tmp" + std::to_string(::getpid()) + "." + ext;
   bool ok = false;
   try {
-    ok = CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17));
+    if (with_properties) {
+      std::ofstream os(tmp);
+      os.precision(17);
+      ok = os && CGAL::IO::write_PLY(os, mesh);
+      os.close();
+      ok = ok && !os.fail();
+    } else {
+      ok = CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17));
+    }
   } catch (const std::exception&) {
     ok = false;
   }

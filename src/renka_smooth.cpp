@@ -23,7 +23,9 @@ const char* const usage_text =
     "  --method M            laplacian | sodt | angle | area | hybrid | curvature | feature-size\n"
     "                        (default hybrid)\n"
     "  --iterations N        outer iterations (hybrid: of the area phase; default 30)\n"
-    "  --angle-iterations M  angle-based iterations after the area phase of hybrid (default 5)\n"
+    "  --angle-iterations M  angle-based iterations after the area phase of hybrid (default 5);\n"
+    "                        given with curvature or feature-size, M angle-based iterations follow\n"
+    "                        them (the seed's \"Var. density\")\n"
     "  --sweeps S            smoothing sweeps per iteration (default 2)\n"
     "  --epsilon E --eta H   feature saliency weights of the structure tensor (default 2, 2)\n"
     "  --no-flips            no Delaunay edge flips\n"
@@ -34,6 +36,9 @@ const char* const usage_text =
     "                        seed flip bypass, global step cap\n"
     "  --threads N           1: sweeps in storage order (default); N > 1 or 0 (all cores):\n"
     "                        multicolour sweeps on N threads\n"
+    "  --density-bounds MIN MAX  clamp of the computed densities (curvature, feature-size)\n"
+    "  --write-density       with a .ply OUTPUT: store each vertex's density and category\n"
+    "                        (0 smooth, 1 crease, 2 corner, 3 fixed) as vertex properties\n"
     "  --report FILE.json    write the quality and timing report\n"
     "  --quiet               print nothing on success\n"
     "exit status: 0 success, 1 usage error, 2 bad input (nothing is written)\n";
@@ -49,6 +54,8 @@ struct Options {
   int iterations = 30, angle_iterations = 5, sweeps = 2, threads = 1;
   double epsilon = 2, eta = 2, max_step = 0.05, tolerance = 0.005;
   bool flips = true, preserve_volume = false, seed_settings = false, quiet = false;
+  bool angle_iterations_given = false, write_density = false, bounds_given = false;
+  double density_min = 0, density_max = 0;
 };
 
 double parse_double(const std::string& flag, const char* s) {
@@ -88,7 +95,18 @@ Options parse(int argc, char** argv) {
       o.method = it->second;
     }
     else if (a == "--iterations") o.iterations = parse_int(a, value(), 0);
-    else if (a == "--angle-iterations") o.angle_iterations = parse_int(a, value(), 0);
+    else if (a == "--angle-iterations") {
+      o.angle_iterations = parse_int(a, value(), 0);
+      o.angle_iterations_given = true;
+    }
+    else if (a == "--density-bounds") {
+      o.density_min = parse_double(a, value());
+      o.density_max = parse_double(a, value());
+      if (!(o.density_min > 0) || !(o.density_max >= o.density_min))
+        throw Usage_error("--density-bounds needs 0 < MIN <= MAX");
+      o.bounds_given = true;
+    }
+    else if (a == "--write-density") o.write_density = true;
     else if (a == "--sweeps") o.sweeps = parse_int(a, value(), 1);
     else if (a == "--threads") o.threads = parse_int(a, value(), 0);
     else if (a == "--epsilon") o.epsilon = parse_double(a, value());
@@ -109,6 +127,8 @@ Options parse(int argc, char** argv) {
   if (o.epsilon < 0 || o.eta < 0) throw Usage_error("--epsilon and --eta must be >= 0");
   if (!(o.max_step > 0)) throw Usage_error("--max-step must be positive");
   if (o.tolerance < 0) throw Usage_error("--tolerance must be >= 0");
+  if (o.write_density && renka_cli::lower_extension(o.output) != "ply")
+    throw Usage_error("--write-density needs a .ply OUTPUT");
   if (!renka_cli::writable_extension(renka_cli::lower_extension(o.output)))
     throw Usage_error("cannot write '" + o.output + "': the extension must be .off .obj .ply .stl or .ts");
   struct stat si, so;
@@ -165,26 +185,71 @@ int main(int argc, char** argv) {
                     std::fprintf(stderr, "\riteration %3d  alpha_min %6.2f  flips %6zu", f.iteration, f.alpha_min,
                                  f.flips);
                 });
+  auto category = mesh.add_property_map<renka_cli::Mesh::Vertex_index, Renka::Vertex_category>(
+                          "renka:category", Renka::Vertex_category::fixed).first;
+  const bool density_method =
+      o.method == Renka::Method::curvature_density || o.method == Renka::Method::feature_size_density;
+  const std::pair<double, double> bounds(o.density_min, o.density_max);
   Renka::Smoothing_report rep;
   try {
+    auto run = [&](const auto& params) {
+      auto with_maps = params.vertex_category_map(category);
+      if (o.bounds_given) return Renka::smooth_mesh(mesh, with_maps.density_bounds(bounds));
+      return Renka::smooth_mesh(mesh, with_maps);
+    };
     if (o.seed_settings)
-      rep = Renka::smooth_mesh(mesh, np.feature_detection(Renka::Feature_detection::structure_tensor)
-                                         .use_safety_constraints(false)
-                                         .protect_smallest_angle(false)
-                                         .local_step_cap(false)
-                                         .flip_guard(Renka::Flip_guard::seed));
+      rep = run(np.feature_detection(Renka::Feature_detection::structure_tensor)
+                    .use_safety_constraints(false)
+                    .protect_smallest_angle(false)
+                    .local_step_cap(false)
+                    .flip_guard(Renka::Flip_guard::seed));
     else
-      rep = Renka::smooth_mesh(mesh, np);
+      rep = run(np);
+    if (density_method && o.angle_iterations_given && o.angle_iterations > 0) {
+      // the seed's "Var. density": angle-based iterations on the graded mesh
+      Renka::Smoothing_report more = run(np.method(Renka::Method::angle_based).number_of_iterations(o.angle_iterations));
+      rep.iterations += more.iterations;
+      rep.flips += more.flips;
+      rep.corners = more.corners;
+      rep.creases = more.creases;
+      rep.rejected_moves += more.rejected_moves;
+      rep.converged = more.converged;
+      rep.seconds_smoothing += more.seconds_smoothing;
+      rep.seconds_flips += more.seconds_flips;
+      rep.seconds_total += more.seconds_total;
+      const int offset = int(rep.history.size());
+      for (auto f : more.history) {
+        f.iteration += offset;
+        rep.history.push_back(f);
+      }
+    }
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
     return 2;
   }
   if (progress) std::fprintf(stderr, "\n");
-  const Renka::Mesh_quality after = Renka::mesh_quality(mesh);
+  // the densities of the result (for sigma and --write-density): computed on it
+  auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
+  if (density_method) {
+    const bool curv = o.method == Renka::Method::curvature_density;
+    if (o.bounds_given && curv) Renka::curvature_density(mesh, density, Renka::parameters::density_bounds(bounds));
+    else if (curv) Renka::curvature_density(mesh, density);
+    else if (o.bounds_given) Renka::feature_size_density(mesh, density, Renka::parameters::density_bounds(bounds));
+    else Renka::feature_size_density(mesh, density);
+  }
+  const Renka::Mesh_quality after =
+      density_method ? Renka::mesh_quality(mesh, Renka::parameters::vertex_density_map(density)) : Renka::mesh_quality(mesh);
   const double h = Renka::hausdorff_percent(original, mesh);
 
+  auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
+  for (auto v : mesh.vertices()) cat_out[v] = std::uint8_t(category[v]);
+  mesh.remove_property_map(category);
+  if (!o.write_density) {
+    mesh.remove_property_map(density);
+    mesh.remove_property_map(cat_out);
+  }
   try {
-    renka_cli::write_mesh_atomically(o.output, mesh);
+    renka_cli::write_mesh_atomically(o.output, mesh, o.write_density);
   } catch (const std::exception& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 2;

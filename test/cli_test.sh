@@ -42,6 +42,18 @@ check "isolated vertex accepted" "[ $? -eq 0 ] && grep -q '^5 5 5' '$work/iso.of
 "$tool" "$data/sphere162.off" "$work/t2.off" --threads 2 --quiet && "$tool" "$data/sphere162.off" "$work/t4.off" --threads 4 --quiet
 check "threads 2 and 4 agree" "cmp -s '$work/t2.off' '$work/t4.off'"
 
+# densities: both methods, the Var. density combination, PLY properties
+for m in curvature feature-size; do
+  "$tool" "$data/sphere162.off" "$work/d.ply" --method $m --angle-iterations 2 --write-density --quiet --report "$work/d.json"
+  check "--method $m runs" "[ $? -eq 0 ] && grep -q 'property double density' '$work/d.ply' && grep -q 'property uchar category' '$work/d.ply'"
+done
+"$tool" "$data/sphere162.off" "$work/d.off" --method curvature --density-bounds 0.5 2 --quiet
+check "--density-bounds accepted" "[ $? -eq 0 ]"
+"$tool" "$data/sphere162.off" "$work/d2.off" --method curvature --density-bounds 2 1 2>/dev/null
+check "bad --density-bounds exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d2.off' ]"
+"$tool" "$data/sphere162.off" "$work/d3.off" --write-density 2>/dev/null
+check "--write-density without .ply exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d3.off' ]"
+
 # bad input: exit 2, one line naming the file, no output
 for f in "$data"/bad/*; do
   rm -f "$work/bad.off"
