@@ -78,21 +78,53 @@ inline std::vector<double> largest_normal_curvature(const std::vector<Vec3>& pos
 /// a triangulation of dimension < 3). Duplicate points share their value.
 /// Two passes over the cells of the Delaunay triangulation (each circumcentre
 /// computed once, cached by the cell base): positive poles, then negative ones.
-inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
+/// The triangulation behind local_feature_size(): vertices carry their input
+/// index, cells cache their circumcentre; parallel insertion with TBB.
+struct Pole_triangulation {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+#ifdef CGAL_LINKED_WITH_TBB
+  using Concurrency = CGAL::Parallel_tag;
+#else
+  using Concurrency = CGAL::Sequential_tag;
+#endif
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K>;
   using Cb = CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<K>;
-  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb, Concurrency>;
   using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
+  using Input = std::vector<std::pair<K::Point_3, std::size_t>>;
+
+  static Input input(const std::vector<Vec3>& pos) {
+    Input pts;
+    pts.reserve(pos.size());
+    for (std::size_t i = 0; i < pos.size(); ++i) pts.emplace_back(K::Point_3(pos[i].x, pos[i].y, pos[i].z), i);
+    return pts;
+  }
+  /// Spatially sorted insertion (in parallel with TBB: a lock grid over the bounding box).
+  static void build(DT& dt, const Input& pts) {
+#ifdef CGAL_LINKED_WITH_TBB
+    CGAL::Bbox_3 box;
+    for (const auto& p : pts) box += p.first.bbox();
+    typename DT::Lock_data_structure locks(box, 50);
+    dt.set_lock_data_structure(&locks);
+    dt.insert(pts.begin(), pts.end());
+    dt.set_lock_data_structure(nullptr);
+#else
+    dt.insert(pts.begin(), pts.end());
+#endif
+  }
+};
+
+inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
+  using K = Pole_triangulation::K;
+  using DT = Pole_triangulation::DT;
   const double inf = std::numeric_limits<double>::infinity();
   const std::size_t n = pos.size();
   std::vector<double> lfs(n, inf);
   if (n == 0) return lfs;
 
-  std::vector<std::pair<K::Point_3, std::size_t>> pts;
-  pts.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) pts.emplace_back(K::Point_3(pos[i].x, pos[i].y, pos[i].z), i);
-  const DT dt(pts.begin(), pts.end());  // spatially sorted insertion
+  const Pole_triangulation::Input pts = Pole_triangulation::input(pos);
+  DT dt;
+  Pole_triangulation::build(dt, pts);
   if (dt.dimension() < 3) return lfs;
   auto P = [](const K::Point_3& p) { return Vec3(p.x(), p.y(), p.z()); };
 

@@ -97,7 +97,8 @@ template <typename Relocate>
 Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Relocate& relocate,
                                std::vector<Vertex_category>& category, int threads) {
   Sweep_totals total;
-  tbb::task_arena arena(threads);
+  // more threads than cores cannot help, and TBB warns about them
+  tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
   arena.execute([&] {
     for (std::size_t c = 0; c + 1 < col.begin.size(); ++c) {
       const Index* base = col.order.data();
