@@ -25,6 +25,11 @@ using V = Mesh::Vertex_index;
 
 namespace {
 
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 Mesh load_cgal_mesh(const std::string& name) {
   const std::string path = std::string(RENKA_DATA_DIR) + "/" + name;
   Mesh m;
@@ -263,6 +268,25 @@ TEST(Generic, Polyhedron3) {
   EXPECT_GT(q1.alpha_min, std::max(30.0, q0.alpha_min));
 }
 
+TEST(Generic, DensitiesOnPolyhedron3WithAnAssociativeMap) {
+  using Polyhedron = CGAL::Polyhedron_3<K>;
+  const Mesh sm = Renka_test::random_sphere(800, 2, 2.0);
+  Polyhedron p;
+  CGAL::copy_face_graph(sm, p);
+  using VD = boost::graph_traits<Polyhedron>::vertex_descriptor;
+  std::map<VD, double> store;
+  boost::associative_property_map<std::map<VD, double>> dmap(store);
+  Renka::feature_size_density(p, dmap);
+  std::vector<double> lfs;
+  for (const auto& kv : store) lfs.push_back(1.0 / std::sqrt(kv.second));
+  EXPECT_EQ(lfs.size(), sm.number_of_vertices());
+  EXPECT_NEAR(median(lfs), 2.0, 0.3);
+  Renka::curvature_density(p, dmap);
+  const auto rep = Renka::smooth_mesh(p, Renka::parameters::method(Method::curvature_density).number_of_iterations(5));
+  EXPECT_GT(rep.seconds_density, 0.0);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(p));
+}
+
 TEST(Driver, VisitorStopsTheRun) {
   Mesh m = Renka_test::random_sphere(300, 2);
   int calls = 0;
@@ -383,10 +407,6 @@ TEST(Categories, ShapeWeightingDropsScanCornersKeepsCadCreases) {
 // --- densities (seed 2.4) -------------------------------------------------------
 
 namespace {
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 std::vector<double> densities(const Mesh& m, bool curvature) {
   Mesh c = m;
   auto d = c.add_property_map<V, double>("v:d", 0.0).first;
