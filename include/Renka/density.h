@@ -231,29 +231,31 @@ inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, 
   return d;
 }
 
-template <typename TriangleMesh, typename NP>
-void mesh_to_arrays(const TriangleMesh& tmesh, const NP& np, std::vector<Vec3>& pos,
-                    std::vector<std::array<Index, 3>>& tri,
-                    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& verts) {
+/// Copies positions and triangles of `tmesh` into arrays, lets `compute(pos,
+/// tri)` return one density per vertex, and writes them into `density`.
+template <typename TriangleMesh, typename VertexDensityMap, typename NP, typename Compute>
+void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const NP& np, const Compute& compute) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tmesh));
   auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
-  verts.clear();
-  pos.clear();
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> verts;
+  std::vector<Vec3> pos;
   for (auto v : vertices(tmesh)) {
     put(vindex, v, verts.size());
     verts.push_back(v);
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
-  tri.clear();
+  std::vector<std::array<Index, 3>> tri;
   for (auto f : faces(tmesh)) {
     const auto h = halfedge(f, tmesh);
     tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
                    Index(get(vindex, target(next(h, tmesh), tmesh)))});
   }
+  const std::vector<double> d = compute(pos, tri);
+  for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
 }
 
 }  // namespace internal
@@ -267,16 +269,11 @@ template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
                        const NamedParameters& np = parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  std::vector<internal::Vec3> pos;
-  std::vector<std::array<internal::Index, 3>> tri;
-  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> verts;
-  internal::mesh_to_arrays(tmesh, np, pos, tri, verts);
-  const auto bounds = choose_parameter(get_parameter(np, internal_np::density_bounds_tag),
-                                       internal::default_curvature_bounds());
-  const std::vector<double> d = internal::curvature_densities(pos, tri, bounds);
-  for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
+  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri) {
+    const auto bounds = CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag), internal::default_curvature_bounds());
+    return internal::curvature_densities(pos, tri, bounds);
+  });
 }
 
 /// Writes into `density` (a writable map vertex -> double) 1 / LFS^2, with the
@@ -291,16 +288,12 @@ template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,
                           const NamedParameters& np = parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  std::vector<internal::Vec3> pos;
-  std::vector<std::array<internal::Index, 3>> tri;
-  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> verts;
-  internal::mesh_to_arrays(tmesh, np, pos, tri, verts);
-  const auto bounds = choose_parameter(get_parameter(np, internal_np::density_bounds_tag),
-                                       internal::default_feature_size_bounds(internal::bbox_diagonal(pos)));
-  const std::vector<double> d = internal::feature_size_densities(pos, bounds);
-  for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
+  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto&) {
+    const auto bounds = CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),
+        internal::default_feature_size_bounds(internal::bbox_diagonal(pos)));
+    return internal::feature_size_densities(pos, bounds);
+  });
 }
 
 }  // namespace Renka
