@@ -46,7 +46,10 @@ if(RENKA_BUILD_TOOLS)
   target_link_libraries(renka-smooth PRIVATE Renka::Renka nlohmann_json::nlohmann_json)
   # the tool lands at build/renka-smooth
   set_target_properties(renka-smooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  install(TARGETS renka-smooth RUNTIME DESTINATION bin)
+  add_executable(renka-render src/renka_render.cpp)
+  target_link_libraries(renka-render PRIVATE Renka::Renka)
+  set_target_properties(renka-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  install(TARGETS renka-smooth renka-render RUNTIME DESTINATION bin)
 endif()
 
 if(RENKA_BUILD_TESTS)

@@ -1,0 +1,227 @@
+// renka-render: draws a mesh file as a flat-shaded picture with its edges,
+// without display or GPU: orthographic projection, painter's algorithm, SVG;
+// PNG through rsvg-convert (Debian's librsvg2-bin).
+//
+//   renka-render INPUT OUTPUT.svg|OUTPUT.png [--view AZ EL] [--color none|category|quality|density]
+//                [--size W] [--title TEXT] [--no-edges]
+#include "mesh_io.h"
+
+#include <Renka/density.h>
+#include <Renka/smooth_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <unistd.h>
+
+namespace {
+
+using renka_cli::Mesh;
+using Renka::internal::Vec3;
+using V = Mesh::Vertex_index;
+
+struct Options {
+  std::string input, output, color = "none", title;
+  double az = 30, el = 20;
+  int size = 800;
+  bool edges = true;
+};
+
+struct Rgb {
+  double r, g, b;
+};
+
+Rgb ramp(double t) {  // 0 red, 0.5 yellow, 1 green
+  t = std::clamp(t, 0.0, 1.0);
+  return t < 0.5 ? Rgb{0.85, 0.2 + 1.3 * t, 0.15} : Rgb{0.85 - 1.4 * (t - 0.5), 0.85, 0.15 + 0.3 * (t - 0.5)};
+}
+
+Rgb heat(double t) {  // 0 blue, 1 red
+  t = std::clamp(t, 0.0, 1.0);
+  return {0.15 + 0.75 * t, 0.3 + 0.4 * (1 - std::abs(2 * t - 1)), 0.9 - 0.75 * t};
+}
+
+std::string hex(const Rgb& c, double shade) {
+  char buf[8];
+  auto u = [&](double x) { return int(std::clamp(x * shade, 0.0, 1.0) * 255.0 + 0.5); };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", u(c.r), u(c.g), u(c.b));
+  return buf;
+}
+
+int usage(const std::string& why) {
+  std::cerr << "renka-render: " << why << "\n"
+            << "usage: renka-render INPUT OUTPUT.svg|OUTPUT.png [--view AZ EL] "
+               "[--color none|category|quality|density] [--size W] [--title TEXT] [--no-edges]\n";
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::vector<std::string> pos;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto need = [&](int k) { return i + k < argc; };
+    if (a == "--view" && need(2)) { o.az = std::atof(argv[++i]); o.el = std::atof(argv[++i]); }
+    else if (a == "--color" && need(1)) o.color = argv[++i];
+    else if (a == "--size" && need(1)) o.size = std::max(100, std::atoi(argv[++i]));
+    else if (a == "--title" && need(1)) o.title = argv[++i];
+    else if (a == "--no-edges") o.edges = false;
+    else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
+    else pos.push_back(a);
+  }
+  if (pos.size() != 2) return usage("expected INPUT and OUTPUT");
+  o.input = pos[0];
+  o.output = pos[1];
+  const std::string ext = renka_cli::lower_extension(o.output);
+  if (ext != "svg" && ext != "png") return usage("OUTPUT must end in .svg or .png");
+  if (o.color != "none" && o.color != "category" && o.color != "quality" && o.color != "density")
+    return usage("unknown colouring '" + o.color + "'");
+  Mesh mesh;
+  try {
+    renka_cli::read_mesh(o.input, mesh);
+  } catch (const renka_cli::Bad_input& e) {
+    std::cerr << "renka-render: " << o.input << ": " << e.what() << "\n";
+    return 2;
+  }
+
+  // per-vertex colours: categories from one sweep on a copy that does not move,
+  // densities from the curvature estimate
+  std::vector<int> category(mesh.number_of_vertices(), 0);
+  std::vector<double> density(mesh.number_of_vertices(), 1.0);
+  if (o.color == "category") {
+    Mesh copy = mesh;
+    auto cat = copy.add_property_map<V, Renka::Vertex_category>("v:cat", Renka::Vertex_category::fixed).first;
+    Renka::smooth_mesh(copy, Renka::parameters::method(Renka::Method::uniform_area)
+                                 .number_of_iterations(1)
+                                 .sweeps_per_iteration(1)
+                                 .use_Delaunay_flips(false)
+                                 .max_step(1e-300)
+                                 .vertex_category_map(cat));
+    for (V v : copy.vertices()) category[v.idx()] = int(cat[v]);
+  } else if (o.color == "density") {
+    auto d = mesh.add_property_map<V, double>("v:d", 1.0).first;
+    Renka::curvature_density(mesh, d);
+    for (V v : mesh.vertices()) density[v.idx()] = d[v];
+  }
+
+  // camera: direction from azimuth and elevation (z up), orthographic
+  const double deg = 3.14159265358979323846 / 180.0;
+  const Vec3 dir(std::cos(o.el * deg) * std::cos(o.az * deg), std::cos(o.el * deg) * std::sin(o.az * deg),
+                 std::sin(o.el * deg));
+  const Vec3 right = Renka::internal::norm(Renka::internal::cross(Vec3(0, 0, 1), dir)) > 1e-9
+                         ? (1.0 / Renka::internal::norm(Renka::internal::cross(Vec3(0, 0, 1), dir))) *
+                               Renka::internal::cross(Vec3(0, 0, 1), dir)
+                         : Vec3(1, 0, 0);
+  const Vec3 up = Renka::internal::cross(dir, right);
+  std::vector<Vec3> P(mesh.number_of_vertices());
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (V v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    const Vec3 q(p.x(), p.y(), p.z());
+    P[v.idx()] = Vec3(Renka::internal::dot(q, right), -Renka::internal::dot(q, up), Renka::internal::dot(q, dir));
+    xmin = std::min(xmin, P[v.idx()].x); xmax = std::max(xmax, P[v.idx()].x);
+    ymin = std::min(ymin, P[v.idx()].y); ymax = std::max(ymax, P[v.idx()].y);
+  }
+  const double margin = 0.04, title_h = o.title.empty() ? 0.0 : 0.06;
+  const double span = std::max(xmax - xmin, ymax - ymin);
+  const double scale = span > 0 ? o.size * (1 - 2 * margin) / span : 1.0;
+  const double height = (ymax - ymin) * scale + 2 * margin * o.size + title_h * o.size;
+  auto X = [&](const Vec3& q) { return margin * o.size + (q.x - xmin) * scale + 0.5 * (o.size * (1 - 2 * margin) - (xmax - xmin) * scale); };
+  auto Y = [&](const Vec3& q) { return (margin + title_h) * o.size + (q.y - ymin) * scale; };
+
+  double dmin = 1e300, dmax = -1e300;
+  for (double d : density) { dmin = std::min(dmin, std::log(d)); dmax = std::max(dmax, std::log(d)); }
+
+  struct Item {
+    double depth;
+    std::string svg;
+  };
+  std::vector<Item> items;
+  const double stroke = std::max(0.2, 0.6 * o.size / 800.0 * std::min(1.0, 40.0 / std::sqrt(double(mesh.number_of_faces()) + 1)));
+  for (auto f : mesh.faces()) {
+    V vs[3];
+    int k = 0;
+    for (V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) vs[k++] = v;
+    const Vec3 &a = P[vs[0].idx()], &b = P[vs[1].idx()], &c = P[vs[2].idx()];
+    const auto& pa = mesh.point(vs[0]);
+    const auto& pb = mesh.point(vs[1]);
+    const auto& pc = mesh.point(vs[2]);
+    const Vec3 A(pa.x(), pa.y(), pa.z()), B(pb.x(), pb.y(), pb.z()), C(pc.x(), pc.y(), pc.z());
+    const Vec3 n = Renka::internal::cross(B - A, C - A);
+    const double ln = Renka::internal::norm(n);
+    const double lambert = ln > 0 ? std::abs(Renka::internal::dot(n, dir)) / ln : 0.0;
+    const double shade = 0.35 + 0.65 * lambert;
+    Rgb base{0.78, 0.80, 0.84};
+    if (o.color == "quality") {
+      const double c0 = Renka::internal::max_angle_cosine(A, B, C);
+      base = ramp(std::acos(std::clamp(c0, -1.0, 1.0)) / deg / 60.0);
+    } else if (o.color == "density") {
+      const double t = dmax > dmin ? ((std::log(density[vs[0].idx()]) + std::log(density[vs[1].idx()]) +
+                                       std::log(density[vs[2].idx()])) / 3 - dmin) / (dmax - dmin)
+                                   : 0.5;
+      base = heat(t);
+    }
+    std::ostringstream s;
+    s.precision(2);
+    s << std::fixed << "<polygon points=\"" << X(a) << "," << Y(a) << " " << X(b) << "," << Y(b) << " " << X(c) << ","
+      << Y(c) << "\" fill=\"" << hex(base, shade) << "\"";
+    if (o.edges) s << " stroke=\"#303030\" stroke-width=\"" << stroke << "\" stroke-linejoin=\"round\"";
+    s << "/>\n";
+    // painter's algorithm: larger depth along dir is nearer the camera
+    items.push_back({(a.z + b.z + c.z) / 3.0, s.str()});
+  }
+  if (o.color == "category") {
+    const double r = std::max(1.5, 2.5 * o.size / 800.0);
+    for (V v : mesh.vertices()) {
+      const int c = category[v.idx()];
+      if (c != 1 && c != 2) continue;
+      std::ostringstream s;
+      s.precision(2);
+      s << std::fixed << "<circle cx=\"" << X(P[v.idx()]) << "\" cy=\"" << Y(P[v.idx()]) << "\" r=\"" << (c == 2 ? 1.6 * r : r)
+        << "\" fill=\"" << (c == 2 ? "#e02020" : "#20a040") << "\"/>\n";
+      items.push_back({P[v.idx()].z + 1e-6 * span, s.str()});
+    }
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.depth < y.depth; });
+
+  const std::string svg_path = ext == "svg" ? o.output + ".tmp" + std::to_string(::getpid()) + ".svg"
+                                            : o.output + ".tmp" + std::to_string(::getpid()) + ".svg";
+  {
+    std::ofstream out(svg_path);
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o.size << "\" height=\"" << int(height)
+        << "\" viewBox=\"0 0 " << o.size << " " << int(height) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    if (!o.title.empty())
+      out << "<text x=\"" << o.size / 2 << "\" y=\"" << 0.055 * o.size
+          << "\" font-family=\"sans-serif\" font-size=\"" << 0.035 * o.size << "\" text-anchor=\"middle\">" << o.title
+          << "</text>\n";
+    for (const auto& it : items) out << it.svg;
+    out << "</svg>\n";
+    if (!out) {
+      std::remove(svg_path.c_str());
+      std::cerr << "renka-render: cannot write " << o.output << "\n";
+      return 2;
+    }
+  }
+  if (ext == "svg") {
+    if (std::rename(svg_path.c_str(), o.output.c_str()) != 0) return 2;
+    return 0;
+  }
+  const std::string tmp_png = o.output + ".tmp" + std::to_string(::getpid()) + ".png";
+  const std::string cmd = "rsvg-convert -o '" + tmp_png + "' '" + svg_path + "'";
+  const int rc = std::system(cmd.c_str());
+  std::remove(svg_path.c_str());
+  if (rc != 0 || std::rename(tmp_png.c_str(), o.output.c_str()) != 0) {
+    std::remove(tmp_png.c_str());
+    std::cerr << "renka-render: rsvg-convert failed (install librsvg2-bin)\n";
+    return 2;
+  }
+  return 0;
+}
