@@ -6,3 +6,16 @@ target_link_libraries(sweep_benchmark PRIVATE Renka::Renka)
 add_executable(density_benchmark density_benchmark.cpp)
 target_include_directories(density_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_link_libraries(density_benchmark PRIVATE Renka::Renka)
+
+# the harness behind benchmarks/run
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(renka-harness harness.cpp)
+target_include_directories(renka-harness PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(renka-harness PRIVATE Renka::Renka nlohmann_json::nlohmann_json)
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  # CGAL's area smoothing needs Ceres
+  target_compile_definitions(renka-harness PRIVATE CGAL_PMP_USE_CERES_SOLVER)
+  target_link_libraries(renka-harness PRIVATE Ceres::ceres)
+endif()
+set_target_properties(renka-harness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -3,7 +3,7 @@
 // PNG through rsvg-convert (Debian's librsvg2-bin).
 //
 //   renka-render INPUT OUTPUT.svg|OUTPUT.png [--view AZ EL] [--color none|category|quality|density]
-//                [--size W] [--title TEXT] [--no-edges]
+//                [--size W] [--title TEXT] [--no-edges] [--up x|y|z]
 #include "mesh_io.h"
 
 #include <Renka/density.h>
@@ -31,6 +31,7 @@ struct Options {
   double az = 30, el = 20;
   int size = 800;
   bool edges = true;
+  char up = 'z';
 };
 
 struct Rgb {
@@ -57,7 +58,7 @@ std::string hex(const Rgb& c, double shade) {
 int usage(const std::string& why) {
   std::cerr << "renka-render: " << why << "\n"
             << "usage: renka-render INPUT OUTPUT.svg|OUTPUT.png [--view AZ EL] "
-               "[--color none|category|quality|density] [--size W] [--title TEXT] [--no-edges]\n";
+               "[--color none|category|quality|density] [--size W] [--title TEXT] [--no-edges] [--up x|y|z]\n";
   return 1;
 }
 
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
     else if (a == "--size" && need(1)) o.size = std::max(100, std::atoi(argv[++i]));
     else if (a == "--title" && need(1)) o.title = argv[++i];
     else if (a == "--no-edges") o.edges = false;
+    else if (a == "--up" && need(1)) o.up = argv[++i][0];
     else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
     else pos.push_back(a);
   }
@@ -125,7 +127,8 @@ int main(int argc, char** argv) {
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (V v : mesh.vertices()) {
     const auto& p = mesh.point(v);
-    const Vec3 q(p.x(), p.y(), p.z());
+    // the model's up axis becomes z: a rotation, so normals and lighting stay right
+    const Vec3 q = o.up == 'y' ? Vec3(p.x(), -p.z(), p.y()) : o.up == 'x' ? Vec3(p.y(), p.z(), p.x()) : Vec3(p.x(), p.y(), p.z());
     P[v.idx()] = Vec3(Renka::internal::dot(q, right), -Renka::internal::dot(q, up), Renka::internal::dot(q, dir));
     xmin = std::min(xmin, P[v.idx()].x); xmax = std::max(xmax, P[v.idx()].x);
     ymin = std::min(ymin, P[v.idx()].y); ymax = std::max(ymax, P[v.idx()].y);
@@ -155,7 +158,11 @@ int main(int argc, char** argv) {
     const auto& pb = mesh.point(vs[1]);
     const auto& pc = mesh.point(vs[2]);
     const Vec3 A(pa.x(), pa.y(), pa.z()), B(pb.x(), pb.y(), pb.z()), C(pc.x(), pc.y(), pc.z());
-    const Vec3 n = Renka::internal::cross(B - A, C - A);
+    // lighting from the camera in the rotated frame: rotate the normal alike
+    auto rot = [&](const Vec3& q) {
+      return o.up == 'y' ? Vec3(q.x, -q.z, q.y) : o.up == 'x' ? Vec3(q.y, q.z, q.x) : q;
+    };
+    const Vec3 n = rot(Renka::internal::cross(B - A, C - A));
     const double ln = Renka::internal::norm(n);
     const double lambert = ln > 0 ? std::abs(Renka::internal::dot(n, dir)) / ln : 0.0;
     const double shade = 0.35 + 0.65 * lambert;
