@@ -61,7 +61,7 @@ def one(runs, **kw):
 
 def svg_plot(series, title, ylabel, path):
     """series: list of (label, colour, dash, [y...]) drawn against the iteration count."""
-    W, H, L, R, T, B = 640, 400, 60, 180, 40, 45
+    W, H, L, R, T, B = 820, 420, 60, 270, 40, 45
     ys = [y for _, _, _, v in series for y in v]
     if not ys:
         return
@@ -99,6 +99,37 @@ def svg_plot(series, title, ylabel, path):
         fh.write("\n".join(out))
     subprocess.run(["rsvg-convert", "-o", path, tmp], check=True)
     os.remove(tmp)
+
+
+def contact_sheets(render_dir, figs):
+    """One PNG per mesh with every render of that mesh in a grid (images embedded)."""
+    import base64
+    if not os.path.isdir(render_dir):
+        return []
+    by_mesh = {}
+    for x in sorted(os.listdir(render_dir)):
+        if x.endswith(".png"):
+            by_mesh.setdefault(x.split("__")[0], []).append(x)
+    made = []
+    for mesh, files in by_mesh.items():
+        files.sort(key=lambda x: (0 if "__input" in x else 1 if "__seed" in x else 2 if "__defaults" in x else 3, x))
+        cols, cell = 5, 300
+        rows = (len(files) + cols - 1) // cols
+        parts = [f'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+                 f'width="{cols * cell}" height="{rows * cell}"><rect width="100%" height="100%" fill="white"/>']
+        for i, x in enumerate(files):
+            with open(os.path.join(render_dir, x), "rb") as fh:
+                data = base64.b64encode(fh.read()).decode()
+            parts.append(f'<image x="{(i % cols) * cell}" y="{(i // cols) * cell}" width="{cell}" height="{cell}" '
+                         f'preserveAspectRatio="xMidYMid meet" xlink:href="data:image/png;base64,{data}"/>')
+        parts.append("</svg>")
+        out = os.path.join(figs, f"sheet-{mesh}.png")
+        with open(out + ".svg", "w") as fh:
+            fh.write("".join(parts))
+        subprocess.run(["rsvg-convert", "-o", out, out + ".svg"], check=True)
+        os.remove(out + ".svg")
+        made.append(os.path.basename(out))
+    return made
 
 
 def main():
@@ -202,7 +233,7 @@ def main():
     md.append("")
 
     # convergence plots on the elephant (seed Figures 8-9), ours and the peers
-    colours = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"]
+    colours = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"]
     for key, label, fig in (("alpha", "smallest angle (degrees)", "convergence-alpha.png"),
                             ("gamma", "largest angle (degrees)", "convergence-gamma.png"),
                             ("sigma", "sigma (percent)", "convergence-sigma.png")):
@@ -216,7 +247,7 @@ def main():
         for j, method in enumerate(PEERS):
             r = one(runs, input="elephant-1336", method=method, count="fixed")
             if r:
-                series.append((method.replace("CGAL ", "CGAL: "), colours[4 + j % 3], "2,2", [h[key] for h in r["history"]]))
+                series.append((method.replace("CGAL ", "CGAL: "), colours[4 + j], "2,2", [h[key] for h in r["history"]]))
         svg_plot(series, f"elephant-1336: {label}", label, os.path.join(figs, fig))
 
     md += ["## Convergence (seed Figures 8-9)", "",
@@ -224,6 +255,14 @@ def main():
            "the history shows every iterate, the returned mesh is the best one), CGAL's smoothers dotted.", "",
            "![smallest angle](figures/convergence-alpha.png)", "", "![largest angle](figures/convergence-gamma.png)", "",
            "![sigma](figures/convergence-sigma.png)", ""]
+
+    sheets = contact_sheets(os.path.join(results, "renders"), figs)
+    if sheets:
+        md += ["## Every method on the seed's data sets", "",
+               "Contact sheets of `build/renka-render` images: the input, each of our methods with the seed's settings",
+               "and with the defaults (chosen iteration counts, as in the tables), and CGAL's smoothers.", ""]
+        for x in sheets:
+            md += [f"![{x[6:-4]}](figures/{x})", ""]
 
     renders = sorted(x for x in os.listdir(figs) if x.startswith("render-"))
     if renders:
