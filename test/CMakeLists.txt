@@ -14,5 +14,5 @@ gtest_discover_tests(renka_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 if(RENKA_BUILD_TOOLS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:renka-smooth>
-           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+           ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE:renka-render>)
 endif()

@@ -4,6 +4,7 @@
 set -u
 tool=$1
 data=$2
+render=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -76,6 +77,18 @@ check "unknown method exits 1" "[ $? -eq 1 ]"
 check "unknown output format exits 1" "[ $? -eq 1 ] && [ ! -e '$work/x.xyz' ]"
 "$tool" "$data/sphere162.off" 2>/dev/null
 check "missing OUTPUT exits 1" "[ $? -eq 1 ]"
+
+# the renderer: SVG always, PNG through rsvg-convert
+if [ -n "$render" ]; then
+  for c in none category quality density; do
+    "$render" "$data/sphere162.off" "$work/r-$c.svg" --color $c --title "$c"
+    check "render --color $c" "[ $? -eq 0 ] && grep -q '<polygon' '$work/r-$c.svg'"
+  done
+  "$render" "$data/sphere162.off" "$work/r.png" --up y
+  check "render PNG" "[ $? -eq 0 ] && head -c 8 '$work/r.png' | grep -q PNG"
+  "$render" "$data/bad/quad.off" "$work/bad.png" 2>/dev/null
+  check "render refuses bad input" "[ $? -eq 2 ] && [ ! -e '$work/bad.png' ]"
+fi
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
