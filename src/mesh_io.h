@@ -54,6 +54,8 @@ inline void check_soup(const std::vector<Point>& points, const std::vector<std::
     const Point& p = points[i];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
       throw Bad_input("vertex " + std::to_string(i) + " has a non-finite coordinate");
+    if (std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())}) > 1e100)
+      throw Bad_input("vertex " + std::to_string(i) + " has a coordinate beyond 1e100 (squared areas would overflow; rescale)");
   }
   const std::size_t np = points.size();
   for (std::size_t f = 0; f < polys.size(); ++f) {
@@ -150,6 +152,13 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
     throw Bad_input("the faces do not form a valid halfedge mesh");
 }
 
+/// The temporary file being written, for the signal handler to remove (a
+/// fixed buffer: the handler may only make async-signal-safe calls).
+inline char* pending_temporary() {
+  static char path[4096] = {0};
+  return path;
+}
+
 /// Writes `mesh` to `path` through a temporary file in the same folder,
 /// renamed over `path` only when the write succeeded. With `with_properties`
 /// (PLY only) the mesh's simple vertex properties are written too.
@@ -160,6 +169,7 @@ inline void write_mesh_atomically(const std::string& path, const Mesh& mesh, boo
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   const std::string tmp = dir + "." + base + ".tmp" + std::to_string(::getpid()) + "." + ext;
   bool ok = false;
+  std::snprintf(pending_temporary(), 4096, "%s", tmp.c_str());
   try {
     if (with_properties) {
       std::ofstream os(tmp);
@@ -175,8 +185,10 @@ inline void write_mesh_atomically(const std::string& path, const Mesh& mesh, boo
   }
   if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
+    pending_temporary()[0] = 0;
     throw std::runtime_error("cannot write " + path);
   }
+  pending_temporary()[0] = 0;
 }
 
 }  // namespace renka_cli

@@ -7,6 +7,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <nlohmann/json.hpp>
 
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -40,6 +41,7 @@ const char* const usage_text =
     "  --write-density       with a .ply OUTPUT: store each vertex's density and category\n"
     "                        (0 smooth, 1 crease, 2 corner, 3 fixed) as vertex properties\n"
     "  --report FILE.json    write the quality and timing report\n"
+    "  --in-place            allow OUTPUT to be INPUT (still written atomically)\n"
     "  --quiet               print nothing on success\n"
     "exit status: 0 success, 1 usage error, 2 bad input (nothing is written)\n";
 
@@ -54,7 +56,7 @@ struct Options {
   int iterations = 30, angle_iterations = 5, sweeps = 2, threads = 1;
   double epsilon = 2, eta = 2, max_step = 0.05, tolerance = 0.005;
   bool flips = true, preserve_volume = false, seed_settings = false, quiet = false;
-  bool angle_iterations_given = false, write_density = false, bounds_given = false;
+  bool angle_iterations_given = false, write_density = false, bounds_given = false, in_place = false;
   double density_min = 0, density_max = 0;
 };
 
@@ -107,6 +109,7 @@ Options parse(int argc, char** argv) {
       o.bounds_given = true;
     }
     else if (a == "--write-density") o.write_density = true;
+    else if (a == "--in-place") o.in_place = true;
     else if (a == "--sweeps") o.sweeps = parse_int(a, value(), 1);
     else if (a == "--threads") o.threads = parse_int(a, value(), 0);
     else if (a == "--epsilon") o.epsilon = parse_double(a, value());
@@ -132,9 +135,9 @@ Options parse(int argc, char** argv) {
   if (!renka_cli::writable_extension(renka_cli::lower_extension(o.output)))
     throw Usage_error("cannot write '" + o.output + "': the extension must be .off .obj .ply .stl or .ts");
   struct stat si, so;
-  if (::stat(o.input.c_str(), &si) == 0 && ::stat(o.output.c_str(), &so) == 0 && si.st_dev == so.st_dev &&
-      si.st_ino == so.st_ino)
-    throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it");
+  if (!o.in_place && ::stat(o.input.c_str(), &si) == 0 && ::stat(o.output.c_str(), &so) == 0 &&
+      si.st_dev == so.st_dev && si.st_ino == so.st_ino)
+    throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
   return o;
 }
 
@@ -150,7 +153,16 @@ void print_quality(const char* label, const Renka::Mesh_quality& q) {
 
 }  // namespace
 
+extern "C" void on_signal(int sig) {
+  // leave no partial output: the input is never written, the temporary goes
+  const char* tmp = renka_cli::pending_temporary();
+  if (tmp[0]) ::unlink(tmp);
+  ::_exit(128 + sig);
+}
+
 int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   Options o;
   try {
     o = parse(argc, argv);

@@ -67,6 +67,28 @@ done
 "$tool" "$work/missing.off" "$work/bad.off" 2>/dev/null
 check "missing file exits 2" "[ $? -eq 2 ] && [ ! -e '$work/bad.off' ]"
 
+# inputs that are odd but smoothable: exit 0, no NaN written
+for f in "$data"/accepted/*; do
+  "$tool" "$f" "$work/acc.off" --quiet
+  check "$(basename "$f") accepted" "[ $? -eq 0 ] && ! grep -qi nan '$work/acc.off'"
+done
+
+# --in-place rewrites the input atomically
+cp "$data/sphere162.off" "$work/inplace.off"
+"$tool" "$work/inplace.off" "$work/inplace.off" --in-place --quiet --iterations 2
+check "--in-place" "[ $? -eq 0 ] && ! cmp -s '$work/inplace.off' '$data/sphere162.off' && [ -z \"\$(ls -A '$work' | grep tmp)\" ]"
+
+# an interrupted run leaves the input intact and no output
+cp "$data/sphere162.off" "$work/long.off"
+"$tool" "$work/long.off" "$work/long-out.off" --iterations 100000000 --tolerance 0 --quiet &
+pid=$!
+sleep 0.5
+kill -INT $pid
+wait $pid
+rc=$?
+check "SIGINT exits 130" "[ $rc -eq 130 ]"
+check "SIGINT leaves no output" "[ ! -e '$work/long-out.off' ] && [ -z \"\$(ls -A '$work' | grep tmp)\" ] && cmp -s '$work/long.off' '$data/sphere162.off'"
+
 # usage errors: exit 1
 cp "$data/sphere162.off" "$work/same.off"
 "$tool" "$work/same.off" "$work/same.off" 2>/dev/null

@@ -78,16 +78,24 @@ void check_invariants(const Mesh& in, const Mesh& out, const std::function<bool(
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) ++non_finite;
     if (fixed(v) && !same_bits(p, in.point(v))) ++moved_fixed;
   }
-  for (auto f : out.faces()) {
-    const auto h = out.halfedge(f);
-    const V a = out.source(h), b = out.target(h), c = out.target(out.next(h));
-    const K::Vector_3 n = CGAL::cross_product(out.point(b) - out.point(a), out.point(c) - out.point(a));
-    const K::Vector_3 ref = vn[a] + vn[b] + vn[c];
-    if (!(n * ref > 0)) ++inverted;
-  }
+  // a triangle turned against the input's normals at its vertices; an ugly input
+  // may have some already: the count must not grow
+  auto turned = [&](const Mesh& m) {
+    std::size_t t = 0;
+    for (auto f : m.faces()) {
+      const auto h = m.halfedge(f);
+      const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
+      const K::Vector_3 n = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
+      const K::Vector_3 ref = vn[a] + vn[b] + vn[c];
+      if (!(n * ref > 0)) ++t;
+    }
+    return t;
+  };
+  inverted = turned(out);
+  const std::size_t inverted_before = turned(in);
   EXPECT_EQ(non_finite, 0u);
   EXPECT_EQ(moved_fixed, 0u);
-  EXPECT_EQ(inverted, 0u);
+  EXPECT_LE(inverted, inverted_before);
   EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9);
 }
 
@@ -555,4 +563,73 @@ TEST(Density, VariableDensityThenAngleCombination) {
   Renka::smooth_mesh(m, Renka::parameters::method(Method::angle_based).number_of_iterations(5));
   EXPECT_GE(Renka::mesh_quality(m).alpha_min, after_density);
   check_invariants(in, m, [](V) { return false; }, "fandisk, var. density");
+}
+
+TEST(Stress, RandomMeshesOfGrowingSizeAndUgliness) {
+  // 20 random spheres, larger and uglier each time: radial noise, then some
+  // vertices dragged almost onto a neighbour (needles and caps); every method
+  // with both the defaults and the seed's settings, every invariant checked
+  Renka_test::Rng rng(2024);
+  const std::vector<Method> methods = {Method::laplacian, Method::sodt, Method::angle_based, Method::uniform_area,
+                                       Method::hybrid, Method::curvature_density, Method::feature_size_density};
+  for (int k = 0; k < 20; ++k) {
+    Mesh in = Renka_test::random_sphere(std::size_t(40 + 60 * k), 100 + std::uint64_t(k));
+    const double noise = 0.005 * k, drag = 0.01 * k;  // up to 10% noise and 19% dragged vertices
+    for (V v : in.vertices()) {
+      const auto& p = in.point(v);
+      const double s = 1.0 + noise * rng.uniform(-1.0, 1.0);
+      in.point(v) = K::Point_3(s * p.x(), s * p.y(), s * p.z());
+    }
+    for (V v : in.vertices())
+      if (rng.uniform() < drag) {
+        const V w = in.target(in.next(in.halfedge(v)));
+        const auto& p = in.point(v);
+        const auto& q = in.point(w);
+        const double t = 1.0 - 1e-6 * rng.uniform();
+        in.point(v) = K::Point_3(p.x() + t * (q.x() - p.x()), p.y() + t * (q.y() - p.y()), p.z() + t * (q.z() - p.z()));
+      }
+    for (Method meth : methods) {
+      for (bool seed : {false, true}) {
+        Mesh out = in;
+        auto np = Renka::parameters::method(meth).number_of_iterations(6).check_validity(true);
+        if (seed)
+          Renka::smooth_mesh(out, np.feature_detection(Renka::Feature_detection::structure_tensor)
+                                      .protect_smallest_angle(false)
+                                      .local_step_cap(false)
+                                      .flip_guard(Renka::Flip_guard::seed));
+        else
+          Renka::smooth_mesh(out, np);
+        const std::string what = "stress mesh " + std::to_string(k) + " / " + method_name(meth) + (seed ? " / seed" : "");
+        // the seed's rules promise no angle and no orientation: count, topology, finiteness only
+        if (seed) {
+          ASSERT_EQ(out.number_of_vertices(), in.number_of_vertices()) << what;
+          EXPECT_EQ(euler(out), euler(in)) << what;
+          for (V v : out.vertices()) {
+            const auto& p = out.point(v);
+            EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())) << what;
+          }
+        } else {
+          // the stress meshes surround the origin: a triangle is inverted when its
+          // normal points inwards; dragging made some, smoothing must not add any
+          auto inward = [](const Mesh& m) {
+            std::size_t t = 0;
+            for (auto f : m.faces()) {
+              const auto h = m.halfedge(f);
+              const auto &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+              if (!(CGAL::cross_product(b - a, c - a) * (CGAL::centroid(a, b, c) - CGAL::ORIGIN) > 0)) ++t;
+            }
+            return t;
+          };
+          ASSERT_EQ(out.number_of_vertices(), in.number_of_vertices()) << what;
+          EXPECT_EQ(euler(out), euler(in)) << what;
+          EXPECT_LE(inward(out), inward(in)) << what;
+          EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9) << what;
+          for (V v : out.vertices()) {
+            const auto& p = out.point(v);
+            EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())) << what;
+          }
+        }
+      }
+    }
+  }
 }

@@ -377,6 +377,7 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
       {"local_step_cap", boolean(d.local_step_cap)},
       {"flip_dihedral_bound", num(d.flip_dihedral_bound)},
       {"number_of_threads", num(d.number_of_threads)},
+      {"check_validity", boolean(d.check_validity)},
       {"method", d.method == Renka::Method::hybrid ? "Method::hybrid" : "?"},
       {"feature_detection",
        d.feature_detection == Renka::Feature_detection::shape_weighted ? "Feature_detection::shape_weighted" : "?"},

@@ -30,7 +30,8 @@
   X(vertex_density_map_t, vertex_density_map_tag, vertex_density_map)  \
   X(density_bounds_t, density_bounds_tag, density_bounds)              \
   X(iteration_visitor_t, iteration_visitor_tag, iteration_visitor)    \
-  X(number_of_threads_t, number_of_threads_tag, number_of_threads)
+  X(number_of_threads_t, number_of_threads_tag, number_of_threads)    \
+  X(check_validity_t, check_validity_tag, check_validity)
 
 namespace Renka {
 namespace internal_np {

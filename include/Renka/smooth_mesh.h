@@ -18,6 +18,7 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iterator>
 #include <cmath>
@@ -100,6 +101,7 @@ struct Settings {
   Flip_guard flip_guard = Flip_guard::dihedral;
   double flip_dihedral_bound = 28.0;
   int number_of_threads = 1;
+  bool check_validity = false;
   bool density_bounds_given = false;
   std::pair<double, double> density_bounds{0, 0};  // default: per method, see density.h
 };
@@ -139,6 +141,7 @@ Settings read_settings(const NP& np) {
     const auto b = get_parameter(np, internal_np::density_bounds_tag);
     s.density_bounds = {double(b.first), double(b.second)};
   }
+  s.check_validity = choose_parameter(get_parameter(np, internal_np::check_validity_tag), d.check_validity);
   s.number_of_threads = int(choose_parameter(get_parameter(np, internal_np::number_of_threads_tag),
                                              d.number_of_threads));
   return s;
@@ -155,6 +158,9 @@ inline void check_settings(const Settings& s) {
   if (!(s.flip_dihedral_bound >= 0)) fail("flip_dihedral_bound must be >= 0");
   if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
 }
+
+/// Largest accepted |coordinate|: squares of areas (degree 4) must stay finite.
+constexpr double max_coordinate = 1e100;
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -302,9 +308,11 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
       const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
       if (ctx.safety) {
         const Vec3 after = cross(a - v, b - v);
-        // a triangle flat before the move must come out facing along the normal
+        // a triangle flat before the move must come out facing along the normal,
+        // and one that faced along the normal must not turn away from it
         const Vec3& ref = star[k].twice_area > 0 ? star[k].unit_normal : nrm;
         if (!(dot(ref, after) > 0)) ok = false;
+        if (ok && dot(ref, nrm) > 0 && !(dot(after, nrm) > 0)) ok = false;
       }
     }
     if (ok) {
@@ -331,7 +339,7 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///         `CGAL::Polyhedron_3`) whose faces are all triangles
 /// @pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh`);
 ///      Invalid_input is thrown for a face that is not a triangle, for non-finite
-///      coordinates and for a vertex index map out of range (a `Surface_mesh`
+///      coordinates or coordinates beyond 1e100 in magnitude, and for a vertex index map out of range (a `Surface_mesh`
 ///      with removed elements: call `collect_garbage()` first); a vertex whose
 ///      faces form several umbrellas stays in place
 /// @throws std::invalid_argument for an out-of-range option or bad density bounds
@@ -364,7 +372,8 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 /// - `use_Delaunay_flips`: run Lawson's flips after the sweeps.
 ///   type: `bool`; default: `true`
 /// - `use_safety_constraints`: refuse a move that folds a triangle of the star (its normal
-///   turns against the normal before the move); the move is halved up to three times first.
+///   turns against its normal before the move, or against the vertex normal it agreed
+///   with); the move is halved up to three times first.
 ///   type: `bool`; default: `true`
 /// - `protect_smallest_angle`: return the iterate (the input included) with the largest
 ///   smallest angle (over the faces smoothed) rather than the last one, so that the result is never worse than the
@@ -384,6 +393,9 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
 ///   vertices of one colour moving concurrently with TBB. The result depends on the order
 ///   (1 or more than 1) but not on N. Needs CGAL_LINKED_WITH_TBB when not 1.
 ///   type: `int`; default: `1`
+/// - `check_validity`: debug mode: after every outer iteration check the halfedge structure
+///   (`CGAL::is_valid_polygon_mesh`) and the absence of NaN, and throw std::logic_error if broken.
+///   type: `bool`; default: `false`
 /// - `vertex_is_constrained_map`: vertices that never move.
 ///   type: readable map vertex -> `bool`; default: none
 /// - `edge_is_constrained_map`: edges never flipped; their end vertices never move.
@@ -480,6 +492,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
     m.pos[i] = Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     if (!is_finite(m.pos[i]))
       throw Invalid_input("vertex " + std::to_string(i) + " has a non-finite coordinate");
+    if (std::max({std::abs(m.pos[i].x), std::abs(m.pos[i].y), std::abs(m.pos[i].z)}) > max_coordinate)
+      throw Invalid_input("vertex " + std::to_string(i) + " has a coordinate beyond 1e100, where squared areas "
+                          "overflow; rescale the mesh");
   }
 
   // which vertices may move: interior, all faces selected, not constrained
@@ -664,6 +679,15 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
         report.seconds_flips += seconds_since(t_flip);
       }
       fig = compute_figures(m, dens);
+      if (st.check_validity) {
+        if (!CGAL::is_valid_polygon_mesh(tmesh))
+          throw std::logic_error("Renka::smooth_mesh: invalid halfedge structure after iteration " +
+                                 std::to_string(report.iterations + 1));
+        for (const Vec3& p : m.pos)
+          if (!is_finite(p))
+            throw std::logic_error("Renka::smooth_mesh: non-finite position after iteration " +
+                                   std::to_string(report.iterations + 1));
+      }
       itf.alpha_min = fig.min_angle_deg;
       itf.gamma_max = fig.max_angle_deg;
       itf.sigma = fig.sigma;

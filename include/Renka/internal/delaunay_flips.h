@@ -23,7 +23,8 @@ enum class Flip_guard {
   seed,
   /// skip an edge when the pair is folded (before the flip along ab, after it along cd)
   /// more than a square folded along its diagonal by `flip_dihedral_bound` would be, or when the
-  /// flip would lower the smallest angle of the pair; edges between feature vertices
+  /// flip would lower the smallest angle of the pair or turn a new triangle against the
+  /// old pair's normal; edges between feature vertices
   /// that are not themselves sharp may then flip. The fold is measured by the height
   /// of the tetrahedron abcd (the distance between the lines ab and cd, which bounds
   /// how far the flip moves the surface) over the mean side of the quad, not by the
@@ -87,6 +88,10 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
     if (!should_flip(a, b, c, d)) return;
     if (opt.guard == Flip_guard::dihedral) {
       if (fold_height(a, b, c, d) > opt.fold_bound) return;
+      // the new pair must face the way the old pair faced (no fold-over on a
+      // quad that is not convex)
+      const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
+      if (!(dot(cross(d - c, b - c), old_n) > 0) || !(dot(cross(c - d, a - d), old_n) > 0)) return;
       const double before = std::max(max_angle_cosine(a, b, c), max_angle_cosine(b, a, d));
       const double after = std::max(max_angle_cosine(c, d, b), max_angle_cosine(d, c, a));
       if (after > before) return;  // the pair's smallest angle would shrink
