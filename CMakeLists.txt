@@ -4,6 +4,7 @@ project(Renka VERSION 0.1.0 LANGUAGES CXX)
 option(RENKA_BUILD_TOOLS "Build the renka-smooth command-line tool" ON)
 option(RENKA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RENKA_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(RENKA_SANITIZE "Build tools and tests with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +18,11 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+if(RENKA_SANITIZE)
+  # every target of this build: the tools, the tests, the benchmarks
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # CGAL warns about non-Release builds; the project has none of its own to add
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 

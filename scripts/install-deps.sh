@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs, only those missing.
 set -euo pipefail
-packages=(g++ cmake make ccache python3 libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
+packages=(g++ clang libclang-rt-dev cmake make ccache python3 libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
           libeigen3-dev libtbb-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev librsvg2-bin libceres-dev)
 missing=()
 for p in "${packages[@]}"; do

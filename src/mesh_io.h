@@ -12,7 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cctype>
+#include <cerrno>
+#include <sstream>
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -123,6 +128,88 @@ inline void check_soup(const std::vector<Point>& points, const std::vector<std::
   }
 }
 
+/// Reads an ASCII OFF file (OFF, COFF, NOFF, CNOFF: extra values on a line
+/// are ignored) into a polygon soup, line by line. Our own reader rather than
+/// CGAL 5.5.1's, whose scanner reads out of bounds on malformed COFF and casts
+/// negative indices (both found by fuzzing), and which sizes its arrays from
+/// counts in the file: here every count must fit in the file (an entry takes at
+/// least two bytes), so no claim of billions is allocated for.
+inline void read_off_soup(std::istream& in, std::size_t bytes, std::vector<Point>& points,
+                          std::vector<std::vector<std::size_t>>& polys) {
+  std::string line;
+  std::size_t line_no = 0;
+  std::vector<std::string> tok;
+  auto next_line = [&]() {  // the next line with tokens, comments stripped
+    while (std::getline(in, line)) {
+      ++line_no;
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.resize(hash);
+      tok.clear();
+      std::istringstream ls(line);
+      std::string t;
+      while (ls >> t) tok.push_back(t);
+      if (!tok.empty()) return true;
+    }
+    return false;
+  };
+  auto where = [&]() { return " (line " + std::to_string(line_no) + ")"; };
+  auto count = [&](const std::string& t, const char* what) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
+    if (t.empty() || *end != '\0' || t[0] == '-' || errno != 0)
+      throw Bad_input(std::string("the ") + what + " '" + t.substr(0, 20) + "' is not a count" + where());
+    if (v > bytes / 2)
+      throw Bad_input(std::string("the ") + what + " (" + t.substr(0, 20) + ") cannot fit in a file of " +
+                      std::to_string(bytes) + " bytes");
+    return std::size_t(v);
+  };
+  auto number = [&](const std::string& t) {
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || *end != '\0') throw Bad_input("'" + t.substr(0, 20) + "' is not a number" + where());
+    return v;
+  };
+  if (!next_line()) throw Bad_input("the file holds no OFF header");
+  const std::string head = tok[0];
+  if (head != "OFF" && head != "COFF" && head != "NOFF" && head != "CNOFF")
+  {
+    std::string shown = head.substr(0, 16);
+    for (char& c : shown)
+      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    throw Bad_input("the header is '" + shown + "', not OFF (binary and other variants are not read)");
+  }
+  if (tok.size() > 1 && tok[1] == "BINARY") throw Bad_input("binary OFF is not read");
+  std::vector<std::string> counts(tok.begin() + 1, tok.end());
+  if (counts.size() < 2) {
+    if (!next_line()) throw Bad_input("the OFF header has no counts");
+    counts = tok;
+  }
+  if (counts.size() < 2) throw Bad_input("the OFF header needs vertex and face counts" + where());
+  const std::size_t nv = count(counts[0], "vertex count"), nf = count(counts[1], "face count");
+  points.clear();
+  polys.clear();
+  points.reserve(nv);
+  polys.reserve(nf);
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (!next_line()) throw Bad_input("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (tok.size() < 3) throw Bad_input("vertex " + std::to_string(i) + " has fewer than 3 coordinates" + where());
+    points.emplace_back(number(tok[0]), number(tok[1]), number(tok[2]));
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!next_line()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    const std::size_t k = count(tok[0], "vertex count of a face");
+    if (tok.size() < k + 1) throw Bad_input("face " + std::to_string(f) + " lists fewer than " + tok[0] + " vertices" + where());
+    std::vector<std::size_t> poly(k);
+    for (std::size_t j = 0; j < k; ++j) {
+      poly[j] = count(tok[j + 1], "vertex index");
+      if (poly[j] >= nv)
+        throw Bad_input("face " + std::to_string(f) + " refers to vertex " + tok[j + 1] + " of " + std::to_string(nv));
+    }
+    polys.push_back(std::move(poly));
+  }
+}
+
 /// Reads `path` into `mesh`; throws Bad_input naming the fault.
 inline void read_mesh(const std::string& path, Mesh& mesh) {
   {
@@ -136,8 +223,15 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polys;
   bool ok = false;
+  if (ext == "off") {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::size_t bytes = std::size_t(in.tellg());
+    in.seekg(0);
+    read_off_soup(in, bytes, points, polys);
+    ok = true;
+  }
   try {
-    ok = CGAL::IO::read_polygon_soup(path, points, polys);
+    if (!ok) ok = CGAL::IO::read_polygon_soup(path, points, polys);
   } catch (const std::exception& e) {
     throw Bad_input(std::string("the file cannot be parsed (") + e.what() + ")");
   }

@@ -159,6 +159,25 @@ inline void check_settings(const Settings& s) {
   if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
 }
 
+/// The halfedge structure's own consistency, isolated vertices allowed: every
+/// halfedge's next, prev and opposite agree, every face is a triangle, every
+/// vertex with a halfedge is its target.
+template <typename TriangleMesh>
+bool valid_structure(const TriangleMesh& tmesh) {
+  using GT = boost::graph_traits<TriangleMesh>;
+  for (auto h : halfedges(tmesh)) {
+    if (next(prev(h, tmesh), tmesh) != h || opposite(opposite(h, tmesh), tmesh) == GT::null_halfedge() ||
+        opposite(opposite(h, tmesh), tmesh) != h || target(h, tmesh) != source(next(h, tmesh), tmesh))
+      return false;
+    if (!is_border(h, tmesh) && next(next(next(h, tmesh), tmesh), tmesh) != h) return false;
+  }
+  for (auto v : vertices(tmesh)) {
+    const auto h = halfedge(v, tmesh);
+    if (h != GT::null_halfedge() && target(h, tmesh) != v) return false;
+  }
+  return true;
+}
+
 /// Largest accepted |coordinate|: squares of areas (degree 4) must stay finite.
 constexpr double max_coordinate = 1e100;
 
@@ -506,11 +525,13 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
     for (face_descriptor f : face_range) put(in_range, f, std::uint8_t(1));
   }
   std::vector<std::uint8_t> free_vertex(nv, 1);
+  bool has_isolated = false;
   std::vector<std::uint32_t> in_degree(nv, 0);  // halfedges pointing at each vertex
   for (auto h : halfedges(tmesh)) ++in_degree[idx(target(h, tmesh))];
   for (std::size_t i = 0; i < nv; ++i) {
     const vertex_descriptor v = verts[i];
     if (halfedge(v, tmesh) == GT::null_halfedge()) {  // isolated vertex
+      has_isolated = true;
       free_vertex[i] = 0;
       continue;
     }
@@ -680,7 +701,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
       }
       fig = compute_figures(m, dens);
       if (st.check_validity) {
-        if (!CGAL::is_valid_polygon_mesh(tmesh))
+        // CGAL's tests also reject isolated vertices, which are valid here
+        if (!(has_isolated ? valid_structure(tmesh) : CGAL::is_valid_polygon_mesh(tmesh)))
           throw std::logic_error("Renka::smooth_mesh: invalid halfedge structure after iteration " +
                                  std::to_string(report.iterations + 1));
         for (const Vec3& p : m.pos)
