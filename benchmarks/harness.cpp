@@ -90,12 +90,7 @@ Renka::Smoothing_report run_ours(Mesh& m, const Ours& o, const NP& np, int itera
     return Renka::smooth_mesh(m, np.method(o.method).number_of_iterations(iterations).angle_iterations(angle_iterations));
   Renka::Smoothing_report r = Renka::smooth_mesh(m, np.method(o.method).number_of_iterations(iterations));
   if (o.var_density) {
-    const auto more = Renka::smooth_mesh(m, np.method(Method::angle_based).number_of_iterations(5));
-    r.iterations += more.iterations;
-    r.flips += more.flips;
-    r.seconds_total += more.seconds_total;
-    r.seconds_smoothing += more.seconds_smoothing;
-    r.seconds_flips += more.seconds_flips;
+    r.append(Renka::smooth_mesh(m, np.method(Method::angle_based).number_of_iterations(5)));
   }
   return r;
 }

@@ -44,10 +44,8 @@ inline std::string lower_extension(const std::string& path) {
   return e;
 }
 
-inline bool readable_extension(const std::string& e) {
-  return e == "off" || e == "obj" || e == "ply" || e == "stl" || e == "ts";
-}
-inline bool writable_extension(const std::string& e) {
+/// The formats read and written (the same list both ways).
+inline bool supported_extension(const std::string& e) {
   return e == "off" || e == "obj" || e == "ply" || e == "stl" || e == "ts";
 }
 
@@ -218,7 +216,7 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
     if (probe.peek() == std::ifstream::traits_type::eof()) throw Bad_input("the file is empty");
   }
   const std::string ext = lower_extension(path);
-  if (!readable_extension(ext))
+  if (!supported_extension(ext))
     throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polys;

@@ -132,7 +132,7 @@ Options parse(int argc, char** argv) {
   if (o.tolerance < 0) throw Usage_error("--tolerance must be >= 0");
   if (o.write_density && renka_cli::lower_extension(o.output) != "ply")
     throw Usage_error("--write-density needs a .ply OUTPUT");
-  if (!renka_cli::writable_extension(renka_cli::lower_extension(o.output)))
+  if (!renka_cli::supported_extension(renka_cli::lower_extension(o.output)))
     throw Usage_error("cannot write '" + o.output + "': the extension must be .off .obj .ply .stl or .ts");
   struct stat si, so;
   if (!o.in_place && ::stat(o.input.c_str(), &si) == 0 && ::stat(o.output.c_str(), &so) == 0 &&
@@ -219,21 +219,8 @@ int main(int argc, char** argv) {
       rep = run(np);
     if (density_method && o.angle_iterations_given && o.angle_iterations > 0) {
       // the seed's "Var. density": angle-based iterations on the graded mesh
-      Renka::Smoothing_report more = run(np.method(Renka::Method::angle_based).number_of_iterations(o.angle_iterations));
-      rep.iterations += more.iterations;
-      rep.flips += more.flips;
-      rep.corners = more.corners;
-      rep.creases = more.creases;
-      rep.rejected_moves += more.rejected_moves;
-      rep.converged = more.converged;
-      rep.seconds_smoothing += more.seconds_smoothing;
-      rep.seconds_flips += more.seconds_flips;
-      rep.seconds_total += more.seconds_total;
-      const int offset = int(rep.history.size());
-      for (auto f : more.history) {
-        f.iteration += offset;
-        rep.history.push_back(f);
-      }
+      const Renka::Smoothing_report more = run(np.method(Renka::Method::angle_based).number_of_iterations(o.angle_iterations));
+      rep.append(more);
     }
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";

@@ -558,10 +558,17 @@ TEST(Density, VariableDensityThenAngleCombination) {
   // the seed's "Var. density" (Table 5): curvature weights, then angle-based iterations
   const Mesh in = load_cgal_mesh("fandisk.off");
   Mesh m = in;
-  Renka::smooth_mesh(m, Renka::parameters::method(Method::curvature_density).number_of_iterations(30));
+  Renka::Smoothing_report rep =
+      Renka::smooth_mesh(m, Renka::parameters::method(Method::curvature_density).number_of_iterations(30));
   const double after_density = Renka::mesh_quality(m).alpha_min;
-  Renka::smooth_mesh(m, Renka::parameters::method(Method::angle_based).number_of_iterations(5));
+  const int first = rep.iterations;
+  const Renka::Smoothing_report more =
+      Renka::smooth_mesh(m, Renka::parameters::method(Method::angle_based).number_of_iterations(5));
+  rep.append(more);
   EXPECT_GE(Renka::mesh_quality(m).alpha_min, after_density);
+  EXPECT_EQ(rep.iterations, first + more.iterations);
+  ASSERT_EQ(rep.history.size(), std::size_t(rep.iterations));
+  EXPECT_EQ(rep.history.back().iteration, rep.iterations);
   check_invariants(in, m, [](V) { return false; }, "fandisk, var. density");
 }
 

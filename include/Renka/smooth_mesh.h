@@ -77,6 +77,27 @@ struct Smoothing_report {
   double seconds_flips = 0;       ///< Lawson flips and rebuilding the 1-rings
   double seconds_total = 0;
   std::vector<Iteration_figures> history;  ///< one entry per outer iteration
+
+  /// Appends the report of a run that continued this one (for example the
+  /// angle-based iterations of the seed's "Var. density" after a density method).
+  void append(const Smoothing_report& more) {
+    const int offset = iterations;
+    iterations += more.iterations;
+    converged = more.converged;
+    flips += more.flips;
+    corners = more.corners;
+    creases = more.creases;
+    rejected_moves += more.rejected_moves;
+    returned_iteration = offset + more.returned_iteration;
+    seconds_density += more.seconds_density;
+    seconds_smoothing += more.seconds_smoothing;
+    seconds_flips += more.seconds_flips;
+    seconds_total += more.seconds_total;
+    for (Iteration_figures f : more.history) {
+      f.iteration += offset;
+      history.push_back(f);
+    }
+  }
 };
 
 namespace internal {
@@ -325,14 +346,12 @@ inline Move_result relocate_vertex(const Mesh_arrays& m, Index i, const Sweep_co
     bool ok = true;
     for (int k = 0; k < n && ok; ++k) {
       const Vec3 &a = R(k), &b = R(k + 1 == n ? 0 : k + 1);
-      if (ctx.safety) {
-        const Vec3 after = cross(a - v, b - v);
-        // a triangle flat before the move must come out facing along the normal,
-        // and one that faced along the normal must not turn away from it
-        const Vec3& ref = star[k].twice_area > 0 ? star[k].unit_normal : nrm;
-        if (!(dot(ref, after) > 0)) ok = false;
-        if (ok && dot(ref, nrm) > 0 && !(dot(after, nrm) > 0)) ok = false;
-      }
+      const Vec3 after = cross(a - v, b - v);
+      // a triangle flat before the move must come out facing along the normal,
+      // and one that faced along the normal must not turn away from it
+      const Vec3& ref = star[k].twice_area > 0 ? star[k].unit_normal : nrm;
+      if (!(dot(ref, after) > 0)) ok = false;
+      if (ok && dot(ref, nrm) > 0 && !(dot(after, nrm) > 0)) ok = false;
     }
     if (ok) {
       out.position = v;
