@@ -86,13 +86,9 @@ struct Ours {
 
 template <typename NP>
 Renka::Smoothing_report run_ours(Mesh& m, const Ours& o, const NP& np, int iterations, int angle_iterations) {
-  if (o.method == Method::hybrid)
-    return Renka::smooth_mesh(m, np.method(o.method).number_of_iterations(iterations).angle_iterations(angle_iterations));
-  Renka::Smoothing_report r = Renka::smooth_mesh(m, np.method(o.method).number_of_iterations(iterations));
-  if (o.var_density) {
-    r.append(Renka::smooth_mesh(m, np.method(Method::angle_based).number_of_iterations(5)));
-  }
-  return r;
+  // hybrid: its angle phase; Var. density: a density method, then 5 angle-based iterations
+  const int angle = o.method == Method::hybrid ? angle_iterations : (o.var_density ? 5 : 0);
+  return Renka::smooth_mesh(m, np.method(o.method).number_of_iterations(iterations).angle_iterations(angle));
 }
 
 json history_json(const Renka::Smoothing_report& r) {
@@ -159,11 +155,7 @@ int main(int argc, char** argv) {
                                   {"Curvature density", Method::curvature_density},
                                   {"Feature-size density", Method::feature_size_density},
                                   {"Var. density", Method::curvature_density, true}};
-  const auto seed_np = Renka::parameters::feature_detection(Renka::Feature_detection::structure_tensor)
-                           .use_safety_constraints(false)
-                           .protect_smallest_angle(false)
-                           .local_step_cap(false)
-                           .flip_guard(Renka::Flip_guard::seed);
+  const auto seed_np = Renka::parameters::seed_settings();
   const auto defaults_np = Renka::parameters::protect_smallest_angle(true);
   int done = 0;
   auto progress = [&](const std::string& what) {

@@ -45,13 +45,7 @@ int main(int argc, char** argv) {
     last = Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area).number_of_iterations(1));
   });
   const double ours_seed = median_seconds(sphere, reps, [&](Mesh& m) {
-    Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area)
-                              .number_of_iterations(1)
-                              .feature_detection(Renka::Feature_detection::structure_tensor)
-                              .use_safety_constraints(false)
-                              .protect_smallest_angle(false)
-                              .local_step_cap(false)
-                              .flip_guard(Renka::Flip_guard::seed));
+    Renka::smooth_mesh(m, Renka::parameters::seed_settings().method(Renka::Method::uniform_area).number_of_iterations(1));
   });
   const double ours_mt = median_seconds(sphere, reps, [&](Mesh& m) {
     Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area).number_of_iterations(1).number_of_threads(0));

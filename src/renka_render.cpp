@@ -7,7 +7,8 @@
 #include "mesh_io.h"
 
 #include <Renka/density.h>
-#include <Renka/smooth_mesh.h>
+#include <Renka/categorize_vertices.h>
+#include <Renka/internal/measures.h>
 
 #include <algorithm>
 #include <cmath>
@@ -94,20 +95,15 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  // per-vertex colours: categories from one sweep on a copy that does not move,
-  // densities from the curvature estimate
+  // per-vertex colours: the categories smooth_mesh starts from, densities from
+  // the curvature estimate
   std::vector<int> category(mesh.number_of_vertices(), 0);
   std::vector<double> density(mesh.number_of_vertices(), 1.0);
   if (o.color == "category") {
-    Mesh copy = mesh;
-    auto cat = copy.add_property_map<V, Renka::Vertex_category>("v:cat", Renka::Vertex_category::fixed).first;
-    Renka::smooth_mesh(copy, Renka::parameters::method(Renka::Method::uniform_area)
-                                 .number_of_iterations(1)
-                                 .sweeps_per_iteration(1)
-                                 .use_Delaunay_flips(false)
-                                 .max_step(1e-300)
-                                 .vertex_category_map(cat));
-    for (V v : copy.vertices()) category[v.idx()] = int(cat[v]);
+    auto cat = mesh.add_property_map<V, Renka::Vertex_category>("v:cat", Renka::Vertex_category::fixed).first;
+    Renka::categorize_vertices(mesh, cat);
+    for (V v : mesh.vertices()) category[v.idx()] = int(cat[v]);
+    mesh.remove_property_map(cat);
   } else if (o.color == "density") {
     auto d = mesh.add_property_map<V, double>("v:d", 1.0).first;
     Renka::curvature_density(mesh, d);
@@ -168,8 +164,8 @@ int main(int argc, char** argv) {
     const double shade = 0.35 + 0.65 * lambert;
     Rgb base{0.78, 0.80, 0.84};
     if (o.color == "quality") {
-      const double c0 = Renka::internal::max_angle_cosine(A, B, C);
-      base = ramp(std::acos(std::clamp(c0, -1.0, 1.0)) / deg / 60.0);
+      const auto t = Renka::internal::measure_triangle(A, B, C);
+      base = ramp(Renka::internal::corner_angle_degrees(A, B, C, t.smallest_corner) / 60.0);
     } else if (o.color == "density") {
       const double t = dmax > dmin ? ((std::log(density[vs[0].idx()]) + std::log(density[vs[1].idx()]) +
                                        std::log(density[vs[2].idx()])) / 3 - dmin) / (dmax - dmin)

@@ -19,31 +19,54 @@
 
 namespace {
 
-const char* const usage_text =
-    "usage: renka-smooth INPUT OUTPUT [options]\n"
-    "  --method M            laplacian | sodt | angle | area | hybrid | curvature | feature-size\n"
-    "                        (default hybrid)\n"
-    "  --iterations N        outer iterations (hybrid: of the area phase; default 30)\n"
-    "  --angle-iterations M  angle-based iterations after the area phase of hybrid (default 5);\n"
-    "                        given with curvature or feature-size, M angle-based iterations follow\n"
-    "                        them (the seed's \"Var. density\")\n"
-    "  --sweeps S            smoothing sweeps per iteration (default 2)\n"
-    "  --epsilon E --eta H   feature saliency weights of the structure tensor (default 2, 2)\n"
-    "  --no-flips            no Delaunay edge flips\n"
-    "  --preserve-volume     keep the enclosed volume (implies --no-flips)\n"
-    "  --max-step F          largest move per sweep, fraction of the mean triangle diameter (0.05)\n"
-    "  --tolerance T         convergence tolerance, same unit (0.005)\n"
-    "  --seed-settings       the seed paper's exact rules: plain structure tensor, no guards,\n"
-    "                        seed flip bypass, global step cap\n"
-    "  --threads N           1: sweeps in storage order (default); N > 1 or 0 (all cores):\n"
-    "                        multicolour sweeps on N threads\n"
-    "  --density-bounds MIN MAX  clamp of the computed densities (curvature, feature-size)\n"
-    "  --write-density       with a .ply OUTPUT: store each vertex's density and category\n"
-    "                        (0 smooth, 1 crease, 2 corner, 3 fixed) as vertex properties\n"
-    "  --report FILE.json    write the quality and timing report\n"
-    "  --in-place            allow OUTPUT to be INPUT (still written atomically)\n"
-    "  --quiet               print nothing on success\n"
-    "exit status: 0 success, 1 usage error, 2 bad input (nothing is written)\n";
+// the defaults are the library's (Renka::internal::Settings), printed from there
+std::string usage_text() {
+  const Renka::internal::Settings d;
+  auto num = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  return "usage: renka-smooth INPUT OUTPUT [options]\n"
+         "  --method M            laplacian | sodt | angle | area | hybrid | curvature | feature-size\n"
+         "                        (default hybrid)\n"
+         "  --iterations N        outer iterations (hybrid: of the area phase; default " +
+         num(d.number_of_iterations) +
+         ")\n"
+         "  --angle-iterations M  angle-based iterations after the main phase: of hybrid (default " +
+         num(Renka::internal::default_angle_iterations(Renka::Method::hybrid)) +
+         "),\n"
+         "                        of curvature or feature-size (default " +
+         num(Renka::internal::default_angle_iterations(Renka::Method::curvature_density)) +
+         "; 5 gives the seed's \"Var. density\")\n"
+         "  --sweeps S            smoothing sweeps per iteration (default " +
+         num(d.sweeps_per_iteration) +
+         ")\n"
+         "  --epsilon E --eta H   feature saliency weights of the structure tensor (default " +
+         num(d.feature_epsilon) + ", " + num(d.feature_eta) +
+         ")\n"
+         "  --no-flips            no Delaunay edge flips\n"
+         "  --preserve-volume     keep the enclosed volume (implies --no-flips)\n"
+         "  --max-step F          largest move per sweep, fraction of the mean triangle diameter (default " +
+         num(d.max_step) +
+         ")\n"
+         "  --tolerance T         convergence tolerance, same unit (default " +
+         num(d.convergence_tolerance) +
+         ")\n"
+         "  --seed-settings       the seed paper's exact rules: plain structure tensor, no guards,\n"
+         "                        seed flip bypass, global step cap\n"
+         "  --threads N           1: sweeps in storage order (default " +
+         num(d.number_of_threads) +
+         "); N > 1 or 0 (all cores):\n"
+         "                        multicolour sweeps on N threads\n"
+         "  --density-bounds MIN MAX  clamp of the computed densities (curvature, feature-size)\n"
+         "  --write-density       with a .ply OUTPUT: store each vertex's density and category\n"
+         "                        (0 smooth, 1 crease, 2 corner, 3 fixed) as vertex properties\n"
+         "  --report FILE.json    write the quality and timing report\n"
+         "  --in-place            allow OUTPUT to be INPUT (still written atomically)\n"
+         "  --quiet               print nothing on success\n"
+         "exit status: 0 success, 1 usage error, 2 bad input (nothing is written)\n";
+}
 
 struct Usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -51,13 +74,9 @@ struct Usage_error : std::runtime_error {
 
 struct Options {
   std::string input, output, report;
-  Renka::Method method = Renka::Method::hybrid;
+  Renka::internal::Settings s;  // the library's defaults
   std::string method_name = "hybrid";
-  int iterations = 30, angle_iterations = 5, sweeps = 2, threads = 1;
-  double epsilon = 2, eta = 2, max_step = 0.05, tolerance = 0.005;
-  bool flips = true, preserve_volume = false, seed_settings = false, quiet = false;
-  bool angle_iterations_given = false, write_density = false, bounds_given = false, in_place = false;
-  double density_min = 0, density_max = 0;
+  bool seed_settings = false, quiet = false, write_density = false, in_place = false;
 };
 
 double parse_double(const std::string& flag, const char* s) {
@@ -89,35 +108,30 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw Usage_error(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--help" || a == "-h") { std::cout << usage_text; std::exit(0); }
+    if (a == "--help" || a == "-h") { std::cout << usage_text(); std::exit(0); }
     else if (a == "--method") {
       o.method_name = value();
       auto it = methods.find(o.method_name);
       if (it == methods.end()) throw Usage_error("unknown method '" + o.method_name + "'");
-      o.method = it->second;
+      o.s.method = it->second;
     }
-    else if (a == "--iterations") o.iterations = parse_int(a, value(), 0);
-    else if (a == "--angle-iterations") {
-      o.angle_iterations = parse_int(a, value(), 0);
-      o.angle_iterations_given = true;
-    }
+    else if (a == "--iterations") o.s.number_of_iterations = parse_int(a, value(), 0);
+    else if (a == "--angle-iterations") o.s.angle_iterations = parse_int(a, value(), 0);
     else if (a == "--density-bounds") {
-      o.density_min = parse_double(a, value());
-      o.density_max = parse_double(a, value());
-      if (!(o.density_min > 0) || !(o.density_max >= o.density_min))
-        throw Usage_error("--density-bounds needs 0 < MIN <= MAX");
-      o.bounds_given = true;
+      const double lo = parse_double(a, value()), hi = parse_double(a, value());
+      if (!(lo > 0) || !(hi >= lo)) throw Usage_error("--density-bounds needs 0 < MIN <= MAX");
+      o.s.density_bounds = std::make_pair(lo, hi);
     }
     else if (a == "--write-density") o.write_density = true;
     else if (a == "--in-place") o.in_place = true;
-    else if (a == "--sweeps") o.sweeps = parse_int(a, value(), 1);
-    else if (a == "--threads") o.threads = parse_int(a, value(), 0);
-    else if (a == "--epsilon") o.epsilon = parse_double(a, value());
-    else if (a == "--eta") o.eta = parse_double(a, value());
-    else if (a == "--max-step") o.max_step = parse_double(a, value());
-    else if (a == "--tolerance") o.tolerance = parse_double(a, value());
-    else if (a == "--no-flips") o.flips = false;
-    else if (a == "--preserve-volume") o.preserve_volume = true;
+    else if (a == "--sweeps") o.s.sweeps_per_iteration = parse_int(a, value(), 1);
+    else if (a == "--threads") o.s.number_of_threads = parse_int(a, value(), 0);
+    else if (a == "--epsilon") o.s.feature_epsilon = parse_double(a, value());
+    else if (a == "--eta") o.s.feature_eta = parse_double(a, value());
+    else if (a == "--max-step") o.s.max_step = parse_double(a, value());
+    else if (a == "--tolerance") o.s.convergence_tolerance = parse_double(a, value());
+    else if (a == "--no-flips") o.s.use_Delaunay_flips = false;
+    else if (a == "--preserve-volume") o.s.preserve_volume = true;
     else if (a == "--seed-settings") o.seed_settings = true;
     else if (a == "--report") o.report = value();
     else if (a == "--quiet") o.quiet = true;
@@ -127,9 +141,9 @@ Options parse(int argc, char** argv) {
   if (positional.size() != 2) throw Usage_error("expected INPUT and OUTPUT");
   o.input = positional[0];
   o.output = positional[1];
-  if (o.epsilon < 0 || o.eta < 0) throw Usage_error("--epsilon and --eta must be >= 0");
-  if (!(o.max_step > 0)) throw Usage_error("--max-step must be positive");
-  if (o.tolerance < 0) throw Usage_error("--tolerance must be >= 0");
+  if (o.s.feature_epsilon < 0 || o.s.feature_eta < 0) throw Usage_error("--epsilon and --eta must be >= 0");
+  if (!(o.s.max_step > 0)) throw Usage_error("--max-step must be positive");
+  if (o.s.convergence_tolerance < 0) throw Usage_error("--tolerance must be >= 0");
   if (o.write_density && renka_cli::lower_extension(o.output) != "ply")
     throw Usage_error("--write-density needs a .ply OUTPUT");
   if (!renka_cli::supported_extension(renka_cli::lower_extension(o.output)))
@@ -167,7 +181,7 @@ int main(int argc, char** argv) {
   try {
     o = parse(argc, argv);
   } catch (const Usage_error& e) {
-    std::cerr << "renka-smooth: " << e.what() << "\n" << usage_text;
+    std::cerr << "renka-smooth: " << e.what() << "\n" << usage_text();
     return 1;
   }
   renka_cli::Mesh mesh;
@@ -181,47 +195,34 @@ int main(int argc, char** argv) {
   const Renka::Mesh_quality before = Renka::mesh_quality(mesh);
   const bool progress = !o.quiet && ::isatty(2);
 
-  auto np = Renka::parameters::method(o.method)
-                .number_of_iterations(o.iterations)
-                .angle_iterations(o.angle_iterations)
-                .sweeps_per_iteration(o.sweeps)
-                .feature_epsilon(o.epsilon)
-                .feature_eta(o.eta)
-                .max_step(o.max_step)
-                .convergence_tolerance(o.tolerance)
-                .use_Delaunay_flips(o.flips)
-                .preserve_volume(o.preserve_volume)
-                .number_of_threads(o.threads)
+  const Renka::internal::Settings& st = o.s;
+  auto category = mesh.add_property_map<renka_cli::Mesh::Vertex_index, Renka::Vertex_category>(
+                          "renka:category", Renka::Vertex_category::fixed).first;
+  auto np = Renka::parameters::method(st.method)
+                .number_of_iterations(st.number_of_iterations)
+                .angle_iterations(st.angle_iterations.value_or(Renka::internal::default_angle_iterations(st.method)))
+                .sweeps_per_iteration(st.sweeps_per_iteration)
+                .feature_epsilon(st.feature_epsilon)
+                .feature_eta(st.feature_eta)
+                .max_step(st.max_step)
+                .convergence_tolerance(st.convergence_tolerance)
+                .use_Delaunay_flips(st.use_Delaunay_flips)
+                .preserve_volume(st.preserve_volume)
+                .number_of_threads(st.number_of_threads)
+                .vertex_category_map(category)
                 .iteration_visitor([progress](const Renka::Iteration_figures& f) {
                   if (progress)
                     std::fprintf(stderr, "\riteration %3d  alpha_min %6.2f  flips %6zu", f.iteration, f.alpha_min,
                                  f.flips);
                 });
-  auto category = mesh.add_property_map<renka_cli::Mesh::Vertex_index, Renka::Vertex_category>(
-                          "renka:category", Renka::Vertex_category::fixed).first;
-  const bool density_method =
-      o.method == Renka::Method::curvature_density || o.method == Renka::Method::feature_size_density;
-  const std::pair<double, double> bounds(o.density_min, o.density_max);
+  const bool density_method = st.density_method();
   Renka::Smoothing_report rep;
   try {
     auto run = [&](const auto& params) {
-      auto with_maps = params.vertex_category_map(category);
-      if (o.bounds_given) return Renka::smooth_mesh(mesh, with_maps.density_bounds(bounds));
-      return Renka::smooth_mesh(mesh, with_maps);
+      if (st.density_bounds) return Renka::smooth_mesh(mesh, params.density_bounds(*st.density_bounds));
+      return Renka::smooth_mesh(mesh, params);
     };
-    if (o.seed_settings)
-      rep = run(np.feature_detection(Renka::Feature_detection::structure_tensor)
-                    .use_safety_constraints(false)
-                    .protect_smallest_angle(false)
-                    .local_step_cap(false)
-                    .flip_guard(Renka::Flip_guard::seed));
-    else
-      rep = run(np);
-    if (density_method && o.angle_iterations_given && o.angle_iterations > 0) {
-      // the seed's "Var. density": angle-based iterations on the graded mesh
-      const Renka::Smoothing_report more = run(np.method(Renka::Method::angle_based).number_of_iterations(o.angle_iterations));
-      rep.append(more);
-    }
+    rep = o.seed_settings ? run(np.seed_settings()) : run(np);
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
     return 2;
@@ -230,10 +231,10 @@ int main(int argc, char** argv) {
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
   if (density_method) {
-    const bool curv = o.method == Renka::Method::curvature_density;
-    if (o.bounds_given && curv) Renka::curvature_density(mesh, density, Renka::parameters::density_bounds(bounds));
+    const bool curv = st.method == Renka::Method::curvature_density;
+    if (st.density_bounds && curv) Renka::curvature_density(mesh, density, Renka::parameters::density_bounds(*st.density_bounds));
     else if (curv) Renka::curvature_density(mesh, density);
-    else if (o.bounds_given) Renka::feature_size_density(mesh, density, Renka::parameters::density_bounds(bounds));
+    else if (st.density_bounds) Renka::feature_size_density(mesh, density, Renka::parameters::density_bounds(*st.density_bounds));
     else Renka::feature_size_density(mesh, density);
   }
   const Renka::Mesh_quality after =
@@ -259,7 +260,7 @@ int main(int argc, char** argv) {
     j["output_file"] = o.output;
     j["method"] = o.method_name;
     j["seed_settings"] = o.seed_settings;
-    j["threads"] = o.threads;
+    j["threads"] = st.number_of_threads;
     j["input"] = quality_json(before);
     j["output"] = quality_json(after);
     j["output"]["hausdorff_percent"] = h;
@@ -269,6 +270,7 @@ int main(int argc, char** argv) {
     j["corners"] = rep.corners;
     j["creases"] = rep.creases;
     j["rejected_moves"] = rep.rejected_moves;
+    j["returned_iteration"] = rep.returned_iteration;
     j["seconds"] = {{"total", rep.seconds_total},
                     {"smoothing", rep.seconds_smoothing},
                     {"flips", rep.seconds_flips},

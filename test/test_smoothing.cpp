@@ -2,6 +2,7 @@
 // CGAL's own test meshes (libcgal-demo, unpacked by scripts/fetch-data.sh).
 #include "support/generators.h"
 
+#include <Renka/categorize_vertices.h>
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 
@@ -115,6 +116,20 @@ std::vector<Named_mesh> property_meshes() {
   return v;
 }
 
+struct Category_counts {
+  std::size_t corners = 0, creases = 0, smooth = 0, fixed = 0;
+};
+template <typename CategoryMap>
+Category_counts count_categories(const Mesh& m, const CategoryMap& cat) {
+  Category_counts c;
+  for (V v : m.vertices()) {
+    c.corners += cat[v] == Renka::Vertex_category::corner;
+    c.creases += cat[v] == Renka::Vertex_category::crease;
+    c.smooth += cat[v] == Renka::Vertex_category::smooth;
+    c.fixed += cat[v] == Renka::Vertex_category::fixed;
+  }
+  return c;
+}
 }  // namespace
 
 TEST(Properties, InvariantsOverMeshesAndMethods) {
@@ -348,6 +363,91 @@ TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
   EXPECT_GT(Renka::smooth_mesh(holes).iterations, 0);
 }
 
+TEST(Driver, BadDensityBoundsAreRefusedWhateverTheMethod) {
+  const Mesh in = Renka_test::random_sphere(100, 2);
+  for (Method meth : {Method::uniform_area, Method::hybrid, Method::laplacian, Method::curvature_density}) {
+    for (auto bounds : {std::make_pair(-1.0, 1.0), std::make_pair(2.0, 1.0), std::make_pair(0.0, 0.0),
+                        std::make_pair(1.0, std::nan(""))}) {
+      Mesh m = in;
+      EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::method(meth).density_bounds(bounds)), std::invalid_argument)
+          << method_name(meth) << " " << bounds.first << " " << bounds.second;
+      EXPECT_EQ(m.points()[*m.vertices().begin()], in.points()[*in.vertices().begin()]);  // refused before moving
+    }
+  }
+}
+
+TEST(Driver, CategoriesDescribeTheReturnedIterate) {
+  // with protect_smallest_angle an earlier iterate may be returned: its categories,
+  // not the last sweep's, reach the map and the report
+  int checked_earlier = 0, checked_input = 0;
+  for (const char* name : {"anchor.off", "elephant.off", "fandisk.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh m = in;
+    auto cat = m.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+    const auto rep = Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(12).vertex_category_map(cat));
+    const Category_counts c = count_categories(m, cat);
+    EXPECT_EQ(c.corners, rep.corners) << name;
+    EXPECT_EQ(c.creases, rep.creases) << name;
+    if (rep.returned_iteration > 0) {
+      const auto& h = rep.history[std::size_t(rep.returned_iteration - 1)];
+      EXPECT_EQ(rep.corners, h.corners) << name;
+      EXPECT_EQ(rep.creases, h.creases) << name;
+      checked_earlier += rep.returned_iteration < rep.iterations;
+    } else {
+      // the input returned: its own categories, as categorize_vertices gives them
+      Mesh copy = in;
+      auto c0 = copy.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+      Renka::categorize_vertices(copy, c0);
+      for (V v : m.vertices()) EXPECT_EQ(int(cat[v]), int(c0[v])) << name;
+      ++checked_input;
+    }
+  }
+  EXPECT_GT(checked_earlier + checked_input, 0) << "no mesh returned an earlier iterate: the test checks nothing new";
+}
+
+TEST(Driver, HistoryAndQualityAgree) {
+  // one measure: the last history entry is the quality of the result (last iterate returned),
+  // also on needles, where acos of a cosine and atan2 differ
+  std::vector<Named_mesh> meshes = property_meshes();
+  Mesh needles = Renka_test::random_sphere(300, 9);
+  for (V v : needles.vertices()) {
+    if (v.idx() % 5) continue;
+    const V w = needles.target(needles.next(needles.halfedge(v)));
+    const auto &p = needles.point(v), &q = needles.point(w);
+    needles.point(v) = K::Point_3(p.x() + (1 - 1e-9) * (q.x() - p.x()), p.y() + (1 - 1e-9) * (q.y() - p.y()),
+                                  p.z() + (1 - 1e-9) * (q.z() - p.z()));
+  }
+  meshes.push_back({"needles", needles});
+  for (const auto& nm : meshes) {
+    Mesh m = nm.mesh;
+    const auto rep = Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(3).protect_smallest_angle(false));
+    ASSERT_FALSE(rep.history.empty());
+    const auto q = Renka::mesh_quality(m);
+    EXPECT_EQ(rep.history.back().alpha_min, q.alpha_min) << nm.name;
+    EXPECT_EQ(rep.history.back().gamma_max, q.gamma_max) << nm.name;
+    EXPECT_EQ(rep.history.back().sigma, q.sigma) << nm.name;
+  }
+}
+
+TEST(Categories, CategorizeVerticesMovesNothing) {
+  const Mesh in = Renka_test::jittered_box(6, 0.6, 4);
+  Mesh m = in;
+  auto cat = m.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+  Renka::categorize_vertices(m, cat);
+  for (V v : m.vertices()) EXPECT_TRUE(same_bits(m.point(v), in.point(v)));
+  EXPECT_EQ(m.number_of_faces(), in.number_of_faces());
+  const Category_counts c = count_categories(m, cat);
+  EXPECT_EQ(c.corners, 8u);
+  EXPECT_GT(c.creases, 0u);
+  // constrained vertices come out fixed
+  auto frozen = m.add_property_map<V, bool>("v:frozen", false).first;
+  std::size_t n_frozen = 0;
+  for (V v : m.vertices())
+    if (v.idx() % 3 == 0) frozen[v] = true, ++n_frozen;
+  Renka::categorize_vertices(m, cat, Renka::parameters::vertex_is_constrained_map(frozen));
+  EXPECT_EQ(count_categories(m, cat).fixed, n_frozen);
+}
+
 TEST(Driver, DegenerateStarsStayPut) {
   // a vertex whose neighbours all coincide with it, inside a sphere
   Mesh m = Renka_test::random_sphere(200, 3);
@@ -392,11 +492,13 @@ TEST(Parallel, MulticolourSweepsKeepInvariantsAndDoNotDependOnThreads) {
   EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::number_of_threads(-1)), std::invalid_argument);
 }
 
+
 TEST(Categories, ShapeWeightingDropsScanCornersKeepsCadCreases) {
   auto count = [](const Mesh& in, Renka::Feature_detection det) {
-    Mesh m = in;  // one sweep that barely moves anything: the categories of the input
-    return Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(1).angle_iterations(0).sweeps_per_iteration(1)
-                                     .use_Delaunay_flips(false).max_step(1e-12).feature_detection(det));
+    Mesh m = in;
+    auto cat = m.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+    Renka::categorize_vertices(m, cat, Renka::parameters::feature_detection(det));
+    return count_categories(m, cat);
   };
   for (const char* scan : {"cow.off", "bones.off", "femur.off"}) {
     const Mesh in = load_cgal_mesh(scan);
@@ -555,18 +657,18 @@ TEST(Density, EllipsoidIsGraded) {
 }
 
 TEST(Density, VariableDensityThenAngleCombination) {
-  // the seed's "Var. density" (Table 5): curvature weights, then angle-based iterations
+  // the seed's "Var. density" (Table 5): curvature weights, then angle-based iterations, in one call
   const Mesh in = load_cgal_mesh("fandisk.off");
-  Mesh m = in;
-  Renka::Smoothing_report rep =
-      Renka::smooth_mesh(m, Renka::parameters::method(Method::curvature_density).number_of_iterations(30));
-  const double after_density = Renka::mesh_quality(m).alpha_min;
-  const int first = rep.iterations;
-  const Renka::Smoothing_report more =
-      Renka::smooth_mesh(m, Renka::parameters::method(Method::angle_based).number_of_iterations(5));
-  rep.append(more);
-  EXPECT_GE(Renka::mesh_quality(m).alpha_min, after_density);
-  EXPECT_EQ(rep.iterations, first + more.iterations);
+  Mesh density_only = in, m = in;
+  const auto np = Renka::parameters::method(Method::curvature_density).number_of_iterations(30);
+  const Renka::Smoothing_report first = Renka::smooth_mesh(density_only, np);
+  const Renka::Smoothing_report rep = Renka::smooth_mesh(m, np.angle_iterations(5));
+  EXPECT_EQ(first.history.size(), std::size_t(first.iterations));  // no angle phase by default
+  // the same density phase, then up to 5 angle-based iterations; the best iterate of a superset
+  ASSERT_GT(rep.iterations, first.iterations);
+  EXPECT_LE(rep.iterations, first.iterations + 5);
+  for (int k = 0; k < first.iterations; ++k) EXPECT_EQ(rep.history[k].flips, first.history[k].flips) << k;
+  EXPECT_GE(Renka::mesh_quality(m).alpha_min, Renka::mesh_quality(density_only).alpha_min);
   ASSERT_EQ(rep.history.size(), std::size_t(rep.iterations));
   EXPECT_EQ(rep.history.back().iteration, rep.iterations);
   check_invariants(in, m, [](V) { return false; }, "fandisk, var. density");
@@ -600,10 +702,7 @@ TEST(Stress, RandomMeshesOfGrowingSizeAndUgliness) {
         Mesh out = in;
         auto np = Renka::parameters::method(meth).number_of_iterations(6).check_validity(true);
         if (seed)
-          Renka::smooth_mesh(out, np.feature_detection(Renka::Feature_detection::structure_tensor)
-                                      .protect_smallest_angle(false)
-                                      .local_step_cap(false)
-                                      .flip_guard(Renka::Flip_guard::seed));
+          Renka::smooth_mesh(out, np.seed_settings());
         else
           Renka::smooth_mesh(out, np);
         const std::string what = "stress mesh " + std::to_string(k) + " / " + method_name(meth) + (seed ? " / seed" : "");

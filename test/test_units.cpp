@@ -8,6 +8,7 @@
 #include <Renka/internal/vertex_categorization.h>
 #include <Renka/parameters.h>
 #include <Renka/smooth_mesh.h>
+#include <Renka/internal/settings.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <gtest/gtest.h>
@@ -23,18 +24,45 @@ using Renka_test::Rng;
 
 namespace {
 
-struct Star {
+// The production kernel's measure of the star of p0 with cyclic ring `ring`.
+struct Measured_star {
+  std::vector<Vec3> pos;  // the ring, then p0
+  std::vector<Index> ids;
+  std::vector<Star_entry> scratch;
+  Star star;
+  bool ok = false;
+  Measured_star(const Vec3& p0, const std::vector<Vec3>& ring) : pos(ring), ids(ring.size()), scratch(ring.size()) {
+    pos.push_back(p0);
+    for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = Index(k);
+    ok = measure_star(pos, ids.data(), int(ring.size()), Index(ring.size()), scratch.data(), star);
+  }
+};
+
+Star_category categorize_ring(const Vec3& p0, const std::vector<Vec3>& ring, const Categorization_figures& f) {
+  const Measured_star m(p0, ring);
+  EXPECT_TRUE(m.ok);
+  return categorize_star(m.star, f);
+}
+
+struct Test_star {
   Vec3 p0;
   std::vector<Vec3> ring;
-  auto accessor() const {
-    return [this](int k) -> const Vec3& { return ring[std::size_t(k)]; };
+  std::vector<Index> ids;
+  Ring accessor() const {
+    static const std::vector<Index> iota = [] {
+      std::vector<Index> v(64);
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] = Index(k);
+      return v;
+    }();
+    return Ring{ring.data(), iota.data(), n()};
   }
   int n() const { return int(ring.size()); }
+  Vec3 normal() const { return Measured_star(p0, ring).star.normal; }  // seed eq. (1), as the sweeps take it
 };
 
 // A non-planar star: ring points on a wavy cone around p0.
-Star random_star(Rng& rng, int n, double height) {
-  Star s;
+Test_star random_star(Rng& rng, int n, double height) {
+  Test_star s;
   s.p0 = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.0);
   for (int k = 0; k < n; ++k) {
     const double t = 6.283185307179586 * (k + rng.uniform(-0.3, 0.3)) / n;
@@ -45,7 +73,7 @@ Star random_star(Rng& rng, int n, double height) {
 }
 
 template <typename W>
-double phi(const Star& s, const Vec3& v, const W& w) {
+double phi(const Test_star& s, const Vec3& v, const W& w) {
   double e = 0;
   for (int k = 0; k < s.n(); ++k) {
     const Vec3& a = s.ring[k];
@@ -55,7 +83,7 @@ double phi(const Star& s, const Vec3& v, const W& w) {
   return e;
 }
 
-double sodt_energy(const Star& s, const Vec3& v, const Vec3& n) {
+double sodt_energy(const Test_star& s, const Vec3& v, const Vec3& n) {
   // (P |v - v0|^2 + sum s_k P_k(v)) / 3 with P_k(v) = <A_k(v), n>
   double P = 0, e = 0;
   for (int k = 0; k < s.n(); ++k) {
@@ -93,14 +121,14 @@ TEST(Eigen, ClosedFormMatchesDefinition) {
 TEST(Relocation, PlaneStepIsTheConstrainedMinimiser) {
   Rng rng(11);
   for (int trial = 0; trial < 100; ++trial) {
-    const Star s = random_star(rng, 4 + trial % 6, 0.6);
+    const Test_star s = random_star(rng, 4 + trial % 6, 0.6);
     const auto R = s.accessor();
-    const Vec3 n = (1.0 / norm(area_normal_sum(s.p0, R, s.n()))) * area_normal_sum(s.p0, R, s.n());
+    const Vec3 n = s.normal();
     Vec3 e1, e2;
-    ASSERT_TRUE(tangent_basis(s.p0, R, s.n(), n, e1, e2));
+    ASSERT_TRUE(tangent_basis(s.p0, R, n, e1, e2));
     for (int weighting = 0; weighting < 2; ++weighting) {
       auto w = [&](int k, const Vec3& ek) { return weighting == 0 ? 1.0 : 1.0 / norm(ek) + 0.1 * k; };
-      const Vec3 d = area_step_plane(s.p0, R, s.n(), e1, e2, w);
+      const Vec3 d = area_step_plane(s.p0, R, e1, e2, w);
       EXPECT_NEAR(dot(d, n), 0.0, 1e-12);
       const Vec3 v = s.p0 + d;
       const double best = phi(s, v, w);
@@ -120,11 +148,11 @@ TEST(Relocation, SeedMatrixIsWrongOnCurvedStars) {
   // seed 2.2 uses h = a + c, i.e. A = [[a, -b], [-b, c]]; on a non-planar
   // star its solution is not the minimiser, while ours is (previous test)
   Rng rng(5);
-  const Star s = random_star(rng, 6, 0.8);
+  const Test_star s = random_star(rng, 6, 0.8);
   const auto R = s.accessor();
-  const Vec3 n = (1.0 / norm(area_normal_sum(s.p0, R, s.n()))) * area_normal_sum(s.p0, R, s.n());
+  const Vec3 n = s.normal();
   Vec3 e1, e2;
-  ASSERT_TRUE(tangent_basis(s.p0, R, s.n(), n, e1, e2));
+  ASSERT_TRUE(tangent_basis(s.p0, R, n, e1, e2));
   double a = 0, b = 0, c = 0, f1 = 0, f2 = 0;
   for (int k = 0; k < s.n(); ++k) {
     const Vec3& vk = s.ring[k];
@@ -139,25 +167,25 @@ TEST(Relocation, SeedMatrixIsWrongOnCurvedStars) {
   const double det = a * c - b * b;
   const Vec3 seed = s.p0 + ((c * f1 + b * f2) / det) * e1 + ((b * f1 + a * f2) / det) * e2;
   auto one = [](int, const Vec3&) { return 1.0; };
-  const Vec3 ours = s.p0 + area_step_plane(s.p0, R, s.n(), e1, e2, one);
+  const Vec3 ours = s.p0 + area_step_plane(s.p0, R, e1, e2, one);
   EXPECT_LT(phi(s, ours, one), phi(s, seed, one) - 1e-6);
 }
 
 TEST(Relocation, LineStepIsTheConstrainedMinimiser) {
   Rng rng(13);
   for (int trial = 0; trial < 100; ++trial) {
-    const Star s = random_star(rng, 4 + trial % 6, 0.6);
+    const Test_star s = random_star(rng, 4 + trial % 6, 0.6);
     const auto R = s.accessor();
     Vec3 dir(rng.normal(), rng.normal(), rng.normal());
     dir *= 1.0 / norm(dir);
     auto w = [&](int k, const Vec3& ek) { return 1.0 / norm(ek) + 0.3 * (k % 3); };
-    const Vec3 d = area_step_line(s.p0, R, s.n(), dir, w);
+    const Vec3 d = area_step_line(s.p0, R, dir, w);
     EXPECT_NEAR(norm(cross(d, dir)), 0.0, 1e-12);
     const double best = phi(s, s.p0 + d, w);
     for (double t : {-0.3, -1e-3, 1e-3, 0.3}) EXPECT_GE(phi(s, s.p0 + d + t * dir, w), best - 1e-12 * (1 + best));
   }
   // the seed's denominator (no weights) misses the minimum with non-uniform weights
-  const Star s = random_star(rng, 7, 0.5);
+  const Test_star s = random_star(rng, 7, 0.5);
   const auto R = s.accessor();
   const Vec3 dir(1, 0, 0);
   auto w = [](int k, const Vec3&) { return k % 2 ? 3.0 : 0.5; };
@@ -170,19 +198,19 @@ TEST(Relocation, LineStepIsTheConstrainedMinimiser) {
     den_seed += norm2(ek) - dot(dir, ek) * dot(dir, ek);
   }
   const Vec3 seed = s.p0 + (num / den_seed) * dir;
-  const Vec3 ours = s.p0 + area_step_line(s.p0, R, s.n(), dir, w);
+  const Vec3 ours = s.p0 + area_step_line(s.p0, R, dir, w);
   EXPECT_LT(phi(s, ours, w), phi(s, seed, w) - 1e-9);
 }
 
 TEST(Relocation, SodtStepMinimisesItsEnergy) {
   Rng rng(17);
   for (int trial = 0; trial < 100; ++trial) {
-    const Star s = random_star(rng, 4 + trial % 6, 0.4);
+    const Test_star s = random_star(rng, 4 + trial % 6, 0.4);
     const auto R = s.accessor();
-    const Vec3 n = (1.0 / norm(area_normal_sum(s.p0, R, s.n()))) * area_normal_sum(s.p0, R, s.n());
+    const Vec3 n = s.normal();
     Vec3 e1, e2;
-    ASSERT_TRUE(tangent_basis(s.p0, R, s.n(), n, e1, e2));
-    const Vec3 v = s.p0 + sodt_step_plane(s.p0, R, s.n(), n);
+    ASSERT_TRUE(tangent_basis(s.p0, R, n, e1, e2));
+    const Vec3 v = s.p0 + sodt_step_plane(s.p0, R, n);
     EXPECT_NEAR(dot(v - s.p0, n), 0.0, 1e-12);
     const double best = sodt_energy(s, v, n);
     for (int i = 0; i < 32; ++i) {
@@ -190,7 +218,7 @@ TEST(Relocation, SodtStepMinimisesItsEnergy) {
       EXPECT_GE(sodt_energy(s, v + 1e-2 * (std::cos(t) * e1 + std::sin(t) * e2), n), best - 1e-12);
     }
     const Vec3 dir = (1.0 / std::sqrt(2.0)) * (e1 + n);
-    const Vec3 vl = s.p0 + sodt_step_line(s.p0, R, s.n(), n, dir);
+    const Vec3 vl = s.p0 + sodt_step_line(s.p0, R, n, dir);
     const double bl = sodt_energy(s, vl, n);
     for (double t : {-1e-2, 1e-2}) EXPECT_GE(sodt_energy(s, vl + t * dir, n), bl - 1e-12);
   }
@@ -198,12 +226,12 @@ TEST(Relocation, SodtStepMinimisesItsEnergy) {
 
 TEST(Relocation, LaplacianIsProjectedCentroid) {
   Rng rng(19);
-  const Star s = random_star(rng, 6, 0.5);
+  const Test_star s = random_star(rng, 6, 0.5);
   const auto R = s.accessor();
   const Vec3 n(0, 0, 1);
   Vec3 c;
   for (const Vec3& p : s.ring) c += (1.0 / s.n()) * p;
-  const Vec3 d = laplacian_step_plane(s.p0, R, s.n(), n);
+  const Vec3 d = laplacian_step_plane(s.p0, R, n);
   EXPECT_NEAR(d.x, c.x - s.p0.x, 1e-14);
   EXPECT_NEAR(d.y, c.y - s.p0.y, 1e-14);
   EXPECT_NEAR(d.z, 0.0, 1e-14);
@@ -220,19 +248,16 @@ TEST(Categorization, CubeCornerEdgeAndFace) {
     // corner of the cube at the origin; ring on the three faces, outward normals
     const std::vector<Vec3> corner_ring = {{0.5, 0, 0}, {0.5, 0, 0.5}, {0, 0, 0.5}, {0, 0.5, 0.5},
                                            {0, 0.5, 0}, {0.5, 0.5, 0}};
-    auto Rc = [&](int k) -> const Vec3& { return corner_ring[std::size_t(k)]; };
-    EXPECT_EQ(categorize_star(Vec3(0, 0, 0), Rc, 6, f).category, Renka::Vertex_category::corner);
+        EXPECT_EQ(categorize_ring(Vec3(0, 0, 0), corner_ring, f).category, Renka::Vertex_category::corner);
     // vertex on the edge along x of the faces y = 0 and z = 0
     const std::vector<Vec3> edge_ring = {{-0.5, 0, 0}, {-0.5, 0.5, 0}, {0, 0.5, 0}, {0.5, 0.5, 0},
                                          {0.5, 0, 0},  {0.5, 0, 0.5},  {0, 0, 0.5}, {-0.5, 0, 0.5}};
-    auto Re = [&](int k) -> const Vec3& { return edge_ring[std::size_t(k)]; };
-    const auto ce = categorize_star(Vec3(0, 0, 0), Re, 8, f);
+        const auto ce = categorize_ring(Vec3(0, 0, 0), edge_ring, f);
     EXPECT_EQ(ce.category, Renka::Vertex_category::crease);
     EXPECT_NEAR(std::abs(ce.crease_direction.x), 1.0, 1e-9);
     // inside a face
     const std::vector<Vec3> face_ring = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
-    auto Rf = [&](int k) -> const Vec3& { return face_ring[std::size_t(k)]; };
-    EXPECT_EQ(categorize_star(Vec3(0, 0, 0), Rf, 4, f).category, Renka::Vertex_category::smooth);
+        EXPECT_EQ(categorize_ring(Vec3(0, 0, 0), face_ring, f).category, Renka::Vertex_category::smooth);
   }
 }
 
@@ -341,7 +366,7 @@ TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {
   EXPECT_EQ(Renka::smooth_mesh(some, m, np).iterations, 1);
   EXPECT_GE(Renka::smooth_mesh(some, m).iterations, 1);
   auto cgal_np = CGAL::parameters::number_of_iterations(2);
-  EXPECT_LE(Renka::smooth_mesh(m, cgal_np).iterations, 2 + Settings().angle_iterations);  // hybrid by default
+  EXPECT_LE(Renka::smooth_mesh(m, cgal_np).iterations, 2 + default_angle_iterations(Renka::Method::hybrid));  // hybrid by default
 }
 
 TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
@@ -365,7 +390,7 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
   const std::map<std::string, std::string> used = {
       {"number_of_iterations", num(d.number_of_iterations)},
       {"sweeps_per_iteration", num(d.sweeps_per_iteration)},
-      {"angle_iterations", num(d.angle_iterations)},
+      {"angle_iterations", num(default_angle_iterations(Renka::Method::hybrid))},
       {"max_step", num(d.max_step)},
       {"convergence_tolerance", num(d.convergence_tolerance)},
       {"feature_epsilon", num(d.feature_epsilon)},
@@ -386,6 +411,37 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
     ASSERT_TRUE(documented.count(name)) << name << " is not documented";
     EXPECT_EQ(documented[name], value) << name;
   }
+  // angle_iterations: one default per kind of method
+  std::smatch angle;
+  ASSERT_TRUE(std::regex_search(text, angle, std::regex(R"(default: `(\d+)` after hybrid, `(\d+)` after a density method)")));
+  EXPECT_EQ(angle[1].str(), num(default_angle_iterations(Renka::Method::hybrid)));
+  EXPECT_EQ(angle[2].str(), num(default_angle_iterations(Renka::Method::curvature_density)));
+  EXPECT_EQ(angle[2].str(), num(default_angle_iterations(Renka::Method::feature_size_density)));
+}
+
+TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
+  for (const Settings& s : {read_settings(Renka::parameters::seed_settings()),
+                            read_settings(Renka::parameters::max_step(0.1).seed_settings()),
+                            read_settings(Renka::parameters::seed_settings().max_step(0.1))}) {
+    EXPECT_EQ(s.feature_detection, Renka::Feature_detection::structure_tensor);
+    EXPECT_FALSE(s.use_safety_constraints);
+    EXPECT_FALSE(s.protect_smallest_angle);
+    EXPECT_FALSE(s.local_step_cap);
+    EXPECT_EQ(s.flip_guard, Renka::Flip_guard::seed);
+  }
+  EXPECT_EQ(read_settings(Renka::parameters::max_step(0.1).seed_settings()).max_step, 0.1);
+  EXPECT_EQ(read_settings(Renka::parameters::seed_settings().max_step(0.1)).max_step, 0.1);
+  // the schedule: hybrid is area then angle; a density method gets angle iterations only when asked
+  Settings h;
+  ASSERT_EQ(schedule(h).size(), 2u);
+  EXPECT_EQ(schedule(h)[1].weighting, Weighting::angle);
+  EXPECT_EQ(schedule(h)[1].iterations, 5);
+  Settings d;
+  d.method = Renka::Method::curvature_density;
+  EXPECT_EQ(schedule(d)[0].weighting, Weighting::density);
+  EXPECT_EQ(schedule(d)[1].iterations, 0);
+  d.angle_iterations = 5;
+  EXPECT_EQ(schedule(d)[1].iterations, 5);
 }
 
 // --- the README's example -------------------------------------------------------

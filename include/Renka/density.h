@@ -33,7 +33,7 @@ namespace internal {
 inline std::vector<Vec3> vertex_normal_sums(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri) {
   std::vector<Vec3> n(pos.size());
   for (const auto& t : tri) {
-    const Vec3 a = cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]);
+    const Vec3 a = area_vector(pos[t[0]], pos[t[1]], pos[t[2]]);
     n[t[0]] += a;
     n[t[1]] += a;
     n[t[2]] += a;
@@ -73,11 +73,6 @@ inline std::vector<double> largest_normal_curvature(const std::vector<Vec3>& pos
   return kappa;
 }
 
-/// Local feature size at each point: distance to the nearer pole of its
-/// Voronoi cell. Infinity where a side has no pole (flat or nearly flat input,
-/// a triangulation of dimension < 3). Duplicate points share their value.
-/// Two passes over the cells of the Delaunay triangulation (each circumcentre
-/// computed once, cached by the cell base): positive poles, then negative ones.
 /// The triangulation behind local_feature_size(): vertices carry their input
 /// index, cells cache their circumcentre; parallel insertion with TBB.
 struct Pole_triangulation {
@@ -114,70 +109,92 @@ struct Pole_triangulation {
   }
 };
 
+/// What the passes over the Voronoi vertices gather per input point.
+struct Pole_search {
+  std::vector<double> far2;          // squared distance to the farthest Voronoi vertex (-1: none)
+  std::vector<Vec3> far, outer;      // that vertex; the sum of the unit outer normals of hull facets
+  std::vector<std::uint8_t> on_hull;
+  std::vector<double> minus2;        // squared distance to the negative pole (-1: none)
+  explicit Pole_search(std::size_t n) : far2(n, -1.0), far(n), outer(n), on_hull(n, 0), minus2(n, -1.0) {}
+};
+
+inline Vec3 to_vec3(const Pole_triangulation::K::Point_3& p) { return Vec3(p.x(), p.y(), p.z()); }
+
+/// A hull facet (the finite facet of an infinite cell): its three vertices
+/// are on the hull, and its unit normal, away from the interior, adds to theirs.
+inline void add_hull_facet(const Pole_triangulation::DT::Cell_handle& c, int i, Pole_search& ps) {
+  const auto v0 = c->vertex((i + 1) & 3), v1 = c->vertex((i + 2) & 3), v2 = c->vertex((i + 3) & 3);
+  const Vec3 q0 = to_vec3(v0->point());
+  Vec3 nrm = cross(to_vec3(v1->point()) - q0, to_vec3(v2->point()) - q0);
+  // orient away from the interior, where the vertex across the facet lies
+  const auto inside = c->neighbor(i);
+  if (dot(to_vec3(inside->vertex(inside->index(c))->point()) - q0, nrm) > 0) nrm = -nrm;
+  const double l = norm(nrm);
+  for (const auto& v : {v0, v1, v2}) {
+    ps.on_hull[v->info()] = 1;
+    if (l > 0) ps.outer[v->info()] += (1.0 / l) * nrm;
+  }
+}
+
+/// Pass 1: the farthest Voronoi vertex of each point, and the hull's outer normals.
+inline void positive_poles(const Pole_triangulation::DT& dt, const std::vector<Vec3>& pos, Pole_search& ps) {
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    if (dt.is_infinite(c)) {
+      add_hull_facet(c, c->index(dt.infinite_vertex()), ps);
+      continue;
+    }
+    const Vec3 cc = to_vec3(c->circumcenter());
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t v = c->vertex(k)->info();
+      const double d2 = norm2(cc - pos[v]);
+      if (d2 > ps.far2[v]) {
+        ps.far2[v] = d2;
+        ps.far[v] = cc;
+      }
+    }
+  }
+}
+
+/// Pass 2: the farthest Voronoi vertex on the other side of the positive pole,
+/// which is at infinity along the outer normal for a point of the hull.
+inline void negative_poles(const Pole_triangulation::DT& dt, const std::vector<Vec3>& pos, Pole_search& ps) {
+  std::vector<Vec3> u(pos.size());
+  for (std::size_t v = 0; v < pos.size(); ++v) u[v] = ps.on_hull[v] ? ps.outer[v] : ps.far[v] - pos[v];
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+    const Vec3 cc = to_vec3(c->circumcenter());
+    for (int k = 0; k < 4; ++k) {
+      const std::size_t v = c->vertex(k)->info();
+      const Vec3 d = cc - pos[v];
+      if (dot(d, u[v]) < 0) ps.minus2[v] = std::max(ps.minus2[v], norm2(d));
+    }
+  }
+}
+
+/// Local feature size at each point: distance to the nearer pole of its
+/// Voronoi cell. Infinity where a side has no pole (flat or nearly flat input,
+/// a triangulation of dimension < 3). Duplicate points share their value.
+/// Two passes over the cells of the Delaunay triangulation (each circumcentre
+/// computed once, cached by the cell base): positive poles, then negative ones.
 inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
-  using K = Pole_triangulation::K;
   using DT = Pole_triangulation::DT;
   const double inf = std::numeric_limits<double>::infinity();
   const std::size_t n = pos.size();
   std::vector<double> lfs(n, inf);
   if (n == 0) return lfs;
-
   const Pole_triangulation::Input pts = Pole_triangulation::input(pos);
   DT dt;
   Pole_triangulation::build(dt, pts);
   if (dt.dimension() < 3) return lfs;
-  auto P = [](const K::Point_3& p) { return Vec3(p.x(), p.y(), p.z()); };
-
-  // pass 1: farthest Voronoi vertex, and the outer normals of hull facets
-  std::vector<double> far2(n, -1.0);
-  std::vector<Vec3> far(n), outer(n);
-  std::vector<std::uint8_t> on_hull(n, 0);
-  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
-    if (dt.is_infinite(c)) {
-      const int i = c->index(dt.infinite_vertex());
-      const auto v0 = c->vertex((i + 1) & 3), v1 = c->vertex((i + 2) & 3), v2 = c->vertex((i + 3) & 3);
-      const Vec3 q0 = P(v0->point());
-      Vec3 nrm = cross(P(v1->point()) - q0, P(v2->point()) - q0);
-      // orient away from the interior, where the vertex across the facet lies
-      const auto inside = c->neighbor(i);
-      if (dot(P(inside->vertex(inside->index(c))->point()) - q0, nrm) > 0) nrm = -nrm;
-      const double l = norm(nrm);
-      for (const auto& v : {v0, v1, v2}) {
-        on_hull[v->info()] = 1;
-        if (l > 0) outer[v->info()] += (1.0 / l) * nrm;
-      }
-      continue;
-    }
-    const Vec3 cc = P(c->circumcenter());
-    for (int k = 0; k < 4; ++k) {
-      const std::size_t v = c->vertex(k)->info();
-      const double d2 = norm2(cc - pos[v]);
-      if (d2 > far2[v]) {
-        far2[v] = d2;
-        far[v] = cc;
-      }
-    }
-  }
-  // the direction of the positive pole: at infinity along the outer normal on the hull
-  std::vector<Vec3> u(n);
-  for (std::size_t v = 0; v < n; ++v) u[v] = on_hull[v] ? outer[v] : far[v] - pos[v];
-  // pass 2: the farthest Voronoi vertex on the other side
-  std::vector<double> minus2(n, -1.0);
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    const Vec3 cc = P(c->circumcenter());
-    for (int k = 0; k < 4; ++k) {
-      const std::size_t v = c->vertex(k)->info();
-      const Vec3 d = cc - pos[v];
-      if (dot(d, u[v]) < 0) minus2[v] = std::max(minus2[v], norm2(d));
-    }
-  }
+  Pole_search ps(n);
+  positive_poles(dt, pos, ps);
+  negative_poles(dt, pos, ps);
   std::vector<std::uint8_t> inserted(n, 0);
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
     const std::size_t i = v->info();
     inserted[i] = 1;
-    const double plus = on_hull[i] || far2[i] < 0 ? inf : std::sqrt(far2[i]);
-    const double minus = minus2[i] >= 0 ? std::sqrt(minus2[i]) : inf;
-    lfs[i] = (on_hull[i] && !(norm2(outer[i]) > 0)) ? inf : std::min(plus, minus);
+    const double plus = ps.on_hull[i] || ps.far2[i] < 0 ? inf : std::sqrt(ps.far2[i]);
+    const double minus = ps.minus2[i] >= 0 ? std::sqrt(ps.minus2[i]) : inf;
+    lfs[i] = (ps.on_hull[i] && !(norm2(ps.outer[i]) > 0)) ? inf : std::min(plus, minus);
   }
   // duplicates were not inserted: they share the value of the vertex they fell on
   for (std::size_t i = 0; i < n; ++i)

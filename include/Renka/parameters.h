@@ -7,6 +7,8 @@
 #ifndef RENKA_PARAMETERS_H
 #define RENKA_PARAMETERS_H
 
+#include <Renka/types.h>
+
 #include <CGAL/Named_function_parameters.h>
 
 #include <type_traits>
@@ -67,6 +69,15 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   }
   RENKA_OWN_NAMED_PARAMETERS(RENKA_MEMBER)
 #undef RENKA_MEMBER
+
+  /// This pack with the seed paper's exact rules added (see parameters::seed_settings()).
+  auto seed_settings() const {
+    return feature_detection(Feature_detection::structure_tensor)
+        .use_safety_constraints(false)
+        .protect_smallest_angle(false)
+        .local_step_cap(false)
+        .flip_guard(Flip_guard::seed);
+  }
 };
 
 namespace parameters {
@@ -92,9 +103,13 @@ inline Default_named_parameters default_values() { return Default_named_paramete
 RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
 #undef RENKA_FREE
 
+/// The seed paper's exact rules, where the defaults depart from it: the plain
+/// structure tensor, no safety constraints, the last iterate returned, the
+/// global step cap only, and the seed's flip bypass. Chains like any pack.
+inline auto seed_settings() { return default_values().seed_settings(); }
+
 using CGAL::parameters::choose_parameter;
 using CGAL::parameters::get_parameter;
-using CGAL::parameters::get_parameter_reference;
 using CGAL::parameters::is_default_parameter;
 
 }  // namespace parameters

@@ -2,6 +2,7 @@
 #ifndef RENKA_QUALITY_H
 #define RENKA_QUALITY_H
 
+#include <Renka/internal/measures.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/parameters.h>
 
@@ -31,7 +32,9 @@ struct Mesh_quality {
   std::size_t degenerate = 0;  ///< triangles of zero area
 };
 
-/// Computes Mesh_quality of `tmesh`, any face graph of triangles.
+/// Computes Mesh_quality of `tmesh`, any face graph of triangles, with the
+/// measure the smoother's history uses (internal/measures.h), so that a run's
+/// last `history` entry and the quality of its result agree.
 /// Named parameters: `vertex_point_map`; `vertex_density_map` (readable map
 /// vertex -> double): when given, sigma weighs each area by the mean density
 /// of the triangle's vertices (seed: area over the target area 1 / density).
@@ -41,62 +44,36 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
-  using internal::Vec3;
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tmesh));
   auto P = [&](auto v) {
     const auto& p = get(vpm, v);
-    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    return internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
   constexpr bool has_density = !is_default_parameter<NamedParameters, internal_np::vertex_density_map_t>::value;
-  Mesh_quality out;
-  out.q_min = std::numeric_limits<double>::infinity();
-  out.alpha_min = 180;
-  out.gamma_max = 0;
-  double sr = 0, srr = 0, sq = 0;
-  const double rad = 180.0 / 3.14159265358979323846;
+  internal::Figure_sum sum;
   for (auto f : faces(tmesh)) {
+    // the corners in the order of the smoother's triangles (internal/mesh_arrays.h)
     const auto h = halfedge(f, tmesh);
-    const auto va = source(h, tmesh), vb = target(h, tmesh), vc = target(next(h, tmesh), tmesh);
-    const Vec3 a = P(va), b = P(vb), c = P(vc);
-    const double twice_area = internal::norm(internal::cross(b - a, c - a));
-    const double la = internal::norm(c - b), lb = internal::norm(a - c), lc = internal::norm(b - a);
-    // q = 2 r_in / r_out = 16 A^2 / ((la + lb + lc) la lb lc)
-    const double den = (la + lb + lc) * la * lb * lc;
-    const double q = den > 0 ? 4.0 * twice_area * twice_area / den : 0.0;
-    out.q_min = std::min(out.q_min, q);
-    sq += q;
-    auto angle = [&](const Vec3& o, const Vec3& x, const Vec3& y) {
-      return std::atan2(internal::norm(internal::cross(x - o, y - o)), internal::dot(x - o, y - o)) * rad;
-    };
-    if (twice_area > 0) {
-      for (double x : {angle(a, b, c), angle(b, c, a), angle(c, a, b)}) {
-        out.alpha_min = std::min(out.alpha_min, x);
-        out.gamma_max = std::max(out.gamma_max, x);
-      }
-    } else {  // collinear or coincident corners: angles 0 and 180
-      ++out.degenerate;
-      out.alpha_min = 0;
-      out.gamma_max = 180;
-    }
-    double r = 0.5 * twice_area;
-    out.area += r;
+    const auto va = target(h, tmesh), vb = target(next(h, tmesh), tmesh), vc = source(h, tmesh);
+    double weight = 1.0;
     if constexpr (has_density) {
       auto dm = get_parameter(np, internal_np::vertex_density_map_tag);
-      r *= (double(get(dm, va)) + double(get(dm, vb)) + double(get(dm, vc))) / 3.0;
+      weight = (double(get(dm, va)) + double(get(dm, vb)) + double(get(dm, vc))) / 3.0;
     }
-    sr += r;
-    srr += r * r;
-    ++out.triangles;
+    sum.add(P(va), P(vb), P(vc), weight);
   }
-  if (out.triangles == 0) {
-    out = Mesh_quality();
-    return out;
-  }
-  const double nt = double(out.triangles);
-  out.q_mean = sq / nt;
-  const double mean = sr / nt, var = std::max(0.0, srr / nt - mean * mean);
-  out.sigma = mean > 0 ? 100.0 * std::sqrt(var) / mean : 0.0;
+  const internal::Mesh_figures fig = sum.result();
+  Mesh_quality out;
+  if (fig.triangles == 0) return out;
+  out.q_min = fig.q_min;
+  out.q_mean = fig.q_mean;
+  out.alpha_min = fig.min_angle_deg;
+  out.gamma_max = fig.max_angle_deg;
+  out.sigma = fig.sigma;
+  out.area = fig.area;
+  out.triangles = fig.triangles;
+  out.degenerate = fig.degenerate;
   return out;
 }
 

@@ -2,8 +2,10 @@
 #ifndef RENKA_INTERNAL_DELAUNAY_FLIPS_H
 #define RENKA_INTERNAL_DELAUNAY_FLIPS_H
 
+#include <Renka/internal/measures.h>
 #include <Renka/internal/predicates.h>
 #include <Renka/internal/vec3.h>
+#include <Renka/types.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -17,27 +19,11 @@
 
 namespace Renka {
 
-/// Which edges Lawson's loop leaves alone besides border, user-constrained and unflippable ones.
-enum class Flip_guard {
-  /// seed 2.5: skip every edge joining two constrained vertices (corner, crease, fixed)
-  seed,
-  /// skip an edge when the pair is folded (before the flip along ab, after it along cd)
-  /// more than a square folded along its diagonal by `flip_dihedral_bound` would be, or when the
-  /// flip would lower the smallest angle of the pair or turn a new triangle against the
-  /// old pair's normal; edges between feature vertices
-  /// that are not themselves sharp may then flip. The fold is measured by the height
-  /// of the tetrahedron abcd (the distance between the lines ab and cd, which bounds
-  /// how far the flip moves the surface) over the mean side of the quad, not by the
-  /// normals, which are noise on needle triangles
-  dihedral
-};
-
 namespace internal {
 
 struct Flip_options {
   Flip_guard guard = Flip_guard::dihedral;
   double fold_bound = std::sin(14.0 * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);  // 28 degrees
-  std::size_t max_flips = 0;  // 0: 100 * number of edges
 };
 
 /// Fold of the quad a c b d: distance between the lines ab and cd over the
@@ -76,7 +62,7 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
   // Every edge is tested once in storage order; a flip queues the four edges
   // of its new pair, and that queue is drained before the scan goes on.
   std::vector<edge_descriptor> stack;
-  const std::size_t cap = opt.max_flips ? opt.max_flips : 100 * num_edges(tmesh);
+  const std::size_t cap = 100 * num_edges(tmesh);
   std::size_t flips = 0;
   auto test_and_flip = [&](edge_descriptor e) {
     if (is_border(e, tmesh) || edge_constrained(e)) return;
@@ -92,8 +78,9 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
       // quad that is not convex)
       const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
       if (!(dot(cross(d - c, b - c), old_n) > 0) || !(dot(cross(c - d, a - d), old_n) > 0)) return;
-      const double before = std::max(max_angle_cosine(a, b, c), max_angle_cosine(b, a, d));
-      const double after = std::max(max_angle_cosine(c, d, b), max_angle_cosine(d, c, a));
+      auto cos_smallest = [](const Vec3& x, const Vec3& y, const Vec3& z) { return measure_triangle(x, y, z).cos_smallest; };
+      const double before = std::max(cos_smallest(a, b, c), cos_smallest(b, a, d));
+      const double after = std::max(cos_smallest(c, d, b), cos_smallest(d, c, a));
       if (after > before) return;  // the pair's smallest angle would shrink
     }
     if (vc == vd || halfedge(vc, vd, tmesh).second) return;  // unflippable

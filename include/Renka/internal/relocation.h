@@ -1,31 +1,38 @@
-// Per-vertex minimisers (seed sections 2.2 and 3): each returns the
-// displacement of the centre vertex `p0` of a star with cyclic 1-ring
-// positions ring(0..n), constrained to the tangent plane of unit normal `nrm`
-// or to the line of unit direction `dir`. A zero displacement means "stay".
+// The star kernel: one vertex's move, as the sweeps make it (seed section 2):
+// measure the star once (eq. (1) normal, per-triangle data), categorize it
+// (section 2.1), take the step of the phase's rule (the minimisers of
+// sections 2.2 and 3), guard the move (cap, no fold). Each minimiser returns
+// the displacement of the centre vertex `p0` of a star with cyclic 1-ring
+// `ring`, constrained to the tangent plane of unit normal `nrm` or to the line
+// of unit direction `dir`; a zero displacement means "stay".
 #ifndef RENKA_INTERNAL_RELOCATION_H
 #define RENKA_INTERNAL_RELOCATION_H
 
 #include <Renka/internal/vec3.h>
+#include <Renka/internal/vertex_categorization.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace Renka {
 namespace internal {
 
-/// seed eq. (1): sum of A_k(v0) = (v_k - v0) x (v_{k+1} - v0), unnormalised.
-template <typename Ring>
-Vec3 area_normal_sum(const Vec3& p0, const Ring& ring, int n) {
-  Vec3 s;
-  for (int k = 0; k < n; ++k) s += cross(ring(k) - p0, ring(k + 1 == n ? 0 : k + 1) - p0);
-  return s;
-}
+/// A cyclic 1-ring: the neighbours of a vertex in outward (counter-clockwise) order.
+struct Ring {
+  const Vec3* pos = nullptr;  // positions by vertex index
+  const Index* id = nullptr;  // the neighbours' indices
+  int n = 0;
+  const Vec3& operator()(int k) const { return pos[id[k]]; }
+  int next(int k) const { return k + 1 == n ? 0 : k + 1; }
+};
+
 
 /// Tangent basis e1, e2 = n x e1; e1 from the ring edge whose projection onto
 /// the plane is longest, so that a tiny edge never sets the frame.
-template <typename Ring>
-bool tangent_basis(const Vec3& p0, const Ring& ring, int n, const Vec3& nrm, Vec3& e1, Vec3& e2) {
+inline bool tangent_basis(const Vec3& p0, const Ring& ring, const Vec3& nrm, Vec3& e1, Vec3& e2) {
   double best = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < ring.n; ++k) {
     const Vec3 d = ring(k) - p0;
     const Vec3 t = d - dot(d, nrm) * nrm;
     const double l = norm2(t);
@@ -41,13 +48,13 @@ bool tangent_basis(const Vec3& p0, const Ring& ring, int n, const Vec3& nrm, Vec
 /// v = p0 + s1 e1 + s2 e2. `weight(k, e_k)` gives w_k. The seed builds the
 /// matrix from h = a + c, true only when every e_k lies in the plane; here h
 /// is summed directly, giving A = [[h - c, -b], [-b, h - a]].
-template <typename Ring, typename Weight>
-Vec3 area_step_plane(const Vec3& p0, const Ring& ring, int n, const Vec3& e1, const Vec3& e2,
+template <typename Weight>
+Vec3 area_step_plane(const Vec3& p0, const Ring& ring, const Vec3& e1, const Vec3& e2,
                      const Weight& weight) {
   double h = 0, a = 0, b = 0, c = 0, f1 = 0, f2 = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < ring.n; ++k) {
     const Vec3& vk = ring(k);
-    const Vec3 ek = ring(k + 1 == n ? 0 : k + 1) - vk;
+    const Vec3 ek = ring(ring.next(k)) - vk;
     const double w = weight(k, ek);
     const double ee = norm2(ek), e1k = dot(ek, e1), e2k = dot(ek, e2);
     h += w * ee;
@@ -71,12 +78,12 @@ Vec3 area_step_plane(const Vec3& p0, const Ring& ring, int n, const Vec3& e1, co
 
 /// The same functional along the line p0 + s dir (crease vertex). The
 /// seed's denominator drops the weights; here it is sum w_k (|e_k|^2 - <dir, e_k>^2).
-template <typename Ring, typename Weight>
-Vec3 area_step_line(const Vec3& p0, const Ring& ring, int n, const Vec3& dir, const Weight& weight) {
+template <typename Weight>
+Vec3 area_step_line(const Vec3& p0, const Ring& ring, const Vec3& dir, const Weight& weight) {
   double num = 0, den = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < ring.n; ++k) {
     const Vec3& vk = ring(k);
-    const Vec3 ek = ring(k + 1 == n ? 0 : k + 1) - vk;
+    const Vec3 ek = ring(ring.next(k)) - vk;
     const double w = weight(k, ek);
     const double ee = norm2(ek), de0 = dot(dir, ek);
     const Vec3 d = vk - p0;
@@ -89,57 +96,249 @@ Vec3 area_step_line(const Vec3& p0, const Ring& ring, int n, const Vec3& dir, co
 
 /// Laplacian (seed section 3): the centroid of the ring projected onto the
 /// plane of unit normal `nrm`.
-template <typename Ring>
-Vec3 laplacian_step_plane(const Vec3& p0, const Ring& ring, int n, const Vec3& nrm) {
+inline Vec3 laplacian_step_plane(const Vec3& p0, const Ring& ring, const Vec3& nrm) {
   Vec3 c;
-  for (int k = 0; k < n; ++k) c += ring(k);
-  const Vec3 d = (1.0 / n) * c - p0;
+  for (int k = 0; k < ring.n; ++k) c += ring(k);
+  const Vec3 d = (1.0 / ring.n) * c - p0;
   return d - dot(d, nrm) * nrm;
 }
 
 /// Laplacian along a crease: the centroid projected onto the line.
-template <typename Ring>
-Vec3 laplacian_step_line(const Vec3& p0, const Ring& ring, int n, const Vec3& dir) {
+inline Vec3 laplacian_step_line(const Vec3& p0, const Ring& ring, const Vec3& dir) {
   Vec3 c;
-  for (int k = 0; k < n; ++k) c += ring(k);
-  return dot((1.0 / n) * c - p0, dir) * dir;
+  for (int k = 0; k < ring.n; ++k) c += ring(k);
+  return dot((1.0 / ring.n) * c - p0, dir) * dir;
 }
 
-/// S-ODT (seed section 3, quadratic reading of architecture.md): with
+/// S-ODT (seed section 3), read as a quadratic (our derivation, checked by a test): with
 /// P_k(v) = <A_k(v), n>, P = sum P_k (constant in the plane) and
 /// s_k = |v_k - v0|^2 + |v_{k+1} - v0|^2, the energy
 /// E(v) = (P |v - v0|^2 + sum s_k P_k(v)) / 3 has the unconstrained minimiser
 /// v - v0 = -sum s_k (n x e_k) / (2 P), which already lies in the plane.
-template <typename Ring>
-Vec3 sodt_gradient_sum(const Vec3& p0, const Ring& ring, int n, const Vec3& nrm, double& P) {
+inline Vec3 sodt_gradient_sum(const Vec3& p0, const Ring& ring, const Vec3& nrm, double& P) {
   Vec3 g;
   P = 0;
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < ring.n; ++k) {
     const Vec3& vk = ring(k);
-    const Vec3& vk1 = ring(k + 1 == n ? 0 : k + 1);
+    const Vec3& vk1 = ring(ring.next(k));
     const Vec3 ek = vk1 - vk;
-    P += dot(cross(vk - p0, vk1 - p0), nrm);
+    P += dot(area_vector(p0, vk, vk1), nrm);
     const double sk = norm2(vk - p0) + norm2(vk1 - p0);
     g += sk * cross(nrm, ek);
   }
   return g;
 }
 
-template <typename Ring>
-Vec3 sodt_step_plane(const Vec3& p0, const Ring& ring, int n, const Vec3& nrm) {
+inline Vec3 sodt_step_plane(const Vec3& p0, const Ring& ring, const Vec3& nrm) {
   double P;
-  const Vec3 g = sodt_gradient_sum(p0, ring, n, nrm, P);
+  const Vec3 g = sodt_gradient_sum(p0, ring, nrm, P);
   if (!(P > 0)) return {};
   return (-0.5 / P) * g;
 }
 
 /// S-ODT along a crease: s = -sum s_k <dir, n x e_k> / (2 P).
-template <typename Ring>
-Vec3 sodt_step_line(const Vec3& p0, const Ring& ring, int n, const Vec3& nrm, const Vec3& dir) {
+inline Vec3 sodt_step_line(const Vec3& p0, const Ring& ring, const Vec3& nrm, const Vec3& dir) {
   double P;
-  const Vec3 g = sodt_gradient_sum(p0, ring, n, nrm, P);
+  const Vec3 g = sodt_gradient_sum(p0, ring, nrm, P);
   if (!(P > 0)) return {};
   return (-0.5 * dot(dir, g) / P) * dir;
+}
+
+// --- the star kernel ------------------------------------------------------------
+
+/// Per-triangle data of the star being relocated (a per-sweep scratch buffer).
+struct Star_entry {
+  Vec3 unit_normal;         // A_k(v0) / |A_k(v0)|, zero for a flat triangle
+  double twice_area = 0;    // |A_k(v0)|
+  double sum_sq_sides = 0;  // sum of the squared sides
+};
+
+/// A measured star: centre, ring, the normal of eq. (1) and its triangles.
+struct Star {
+  Vec3 p0;
+  Ring ring;
+  Vec3 normal;              // unit normal of eq. (1)
+  double diameter_sum = 0;  // sum of the triangles' longest sides
+  const Star_entry* tri = nullptr;
+};
+
+/// Measures the star of vertex i in one pass; false when it has no normal
+/// (fewer than three neighbours, or A_k summing to zero: seed 2.2, the vertex stays).
+/// `scratch` holds at least as many entries as the ring.
+inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, int n, Index i, Star_entry* scratch,
+                         Star& s) {
+  s.p0 = pos[i];
+  s.ring = Ring{pos.data(), ring_ids, n};
+  s.tri = scratch;
+  if (n < 3) return false;
+  Vec3 nsum;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
+    const Vec3 ak = area_vector(s.p0, a, b);
+    nsum += ak;
+    const double la = norm2(a - s.p0), lb = norm2(b - s.p0), lab = norm2(b - a);
+    s.diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
+    const double len = norm(ak);
+    scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
+    scratch[k].twice_area = len;
+    scratch[k].sum_sq_sides = la + lb + lab;
+  }
+  const double nlen = norm(nsum);
+  if (!(nlen > 0) || !std::isfinite(nlen)) return false;
+  s.normal = (1.0 / nlen) * nsum;
+  return true;
+}
+
+/// seed 2.1. Shortcut, exact in arithmetic: if every triangle normal n_k has
+/// sin^2(n_k, n) <= s, then l1 - l2 >= W (1 - 2 s) and l2 + l3 <= W s
+/// (W = sum of weights), so with (1 - 2 s) > max(eps, eps eta) s the vertex
+/// is smooth whatever the weights; a 10% margin keeps rounding out of it.
+inline bool surely_smooth(const Star& s, const Categorization_figures& f) {
+  double s_max = 0;
+  for (int k = 0; k < s.ring.n; ++k)
+    if (s.tri[k].twice_area > 0) {
+      const double c = dot(s.tri[k].unit_normal, s.normal);
+      s_max = std::max(s_max, c > 0 ? 1.0 - c * c : 1.0);
+    }
+  return s_max < 0.9 / (2.0 + std::max(f.epsilon, f.epsilon * f.eta));
+}
+
+/// Categorizes a measured star by its normal structure tensor (seed 2.1).
+inline Star_category categorize_star(const Star& s, const Categorization_figures& f) {
+  if (surely_smooth(s, f)) return {};
+  Sym3 tensor;
+  for (int k = 0; k < s.ring.n; ++k) {
+    if (!(s.tri[k].twice_area > 0)) continue;
+    const double g = norm((1.0 / 3.0) * (s.ring(k) + s.ring(s.ring.next(k))) - (2.0 / 3.0) * s.p0);
+    tensor.add_outer(s.tri[k].unit_normal, tensor_weight(s.tri[k].twice_area, g, s.tri[k].sum_sq_sides, f));
+  }
+  return categorize_tensor(tensor, f);
+}
+
+/// The minimiser a phase uses (seed sections 2.2 and 3).
+enum class Step_rule { laplacian, sodt, area };
+/// Triangle weights of the area functional (seed section 2.4).
+enum class Weighting { uniform, angle, density };
+
+/// Shared read-only data of one sweep; the move of one vertex is a pure
+/// function of its 1-ring positions and this (so colour classes move concurrently).
+struct Sweep_context {
+  Step_rule rule = Step_rule::area;
+  Weighting weighting = Weighting::uniform;
+  Categorization_figures cat;
+  double max_step = 0.05;
+  double step_cap_global = 0;  // max_step times the mean diameter used for capping
+  bool local_cap = true;
+  bool preserve_volume = false;
+  bool safety = true;
+  const double* density = nullptr;
+};
+
+struct Move_result {
+  Vec3 position;
+  Vertex_category category = Vertex_category::smooth;
+  double displacement = 0;
+  bool rejected = false;
+};
+
+/// The weight w_k of triangle k of the star of vertex i, e_k its edge opposite v0.
+struct Triangle_weight {
+  const Sweep_context& ctx;
+  const Star& star;
+  Index i;
+  double operator()(int k, const Vec3& ek) const {
+    switch (ctx.weighting) {
+      case Weighting::angle: {
+        const double l = norm(ek);
+        return l > 0 ? 1.0 / l : 0.0;
+      }
+      case Weighting::density:
+        return (ctx.density[i] + ctx.density[star.ring.id[k]] + ctx.density[star.ring.id[star.ring.next(k)]]) / 3.0;
+      default:
+        return 1.0;
+    }
+  }
+};
+
+/// The unconstrained step of the phase's rule, in the tangent plane or along
+/// the crease; false when there is none (the vertex stays).
+inline bool take_step(const Star& s, Index i, const Star_category& sc, const Sweep_context& ctx, Vec3& d) {
+  const bool crease = sc.category == Vertex_category::crease;
+  Vec3 dir = sc.crease_direction;
+  if (crease && ctx.preserve_volume) {  // seed 2.1: keep the volume along a crease too
+    dir = dir - dot(dir, s.normal) * s.normal;
+    const double l = norm(dir);
+    if (!(l > 1e-8)) return false;
+    dir *= 1.0 / l;
+  }
+  const Triangle_weight weight{ctx, s, i};
+  Vec3 e1, e2;
+  switch (ctx.rule) {
+    case Step_rule::laplacian:
+      d = crease ? laplacian_step_line(s.p0, s.ring, dir) : laplacian_step_plane(s.p0, s.ring, s.normal);
+      break;
+    case Step_rule::sodt:
+      d = crease ? sodt_step_line(s.p0, s.ring, s.normal, dir) : sodt_step_plane(s.p0, s.ring, s.normal);
+      break;
+    case Step_rule::area:
+      if (crease) d = area_step_line(s.p0, s.ring, dir, weight);
+      else if (tangent_basis(s.p0, s.ring, s.normal, e1, e2)) d = area_step_plane(s.p0, s.ring, e1, e2, weight);
+      else return false;
+      break;
+  }
+  return is_finite(d);
+}
+
+/// No triangle of the star folds or flattens with the centre at v: a triangle
+/// flat before must come out facing along the normal, and one that faced
+/// along the normal must not turn away from it.
+inline bool keeps_orientation(const Star& s, const Vec3& v) {
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Vec3 after = cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v);
+    const Vec3& ref = s.tri[k].twice_area > 0 ? s.tri[k].unit_normal : s.normal;
+    if (!(dot(ref, after) > 0)) return false;
+    if (dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0)) return false;
+  }
+  return true;
+}
+
+/// Caps the step (seed section 3; with local_cap also by the star's own scale)
+/// and, with the safety constraints, backs off by halving, then stays.
+inline Move_result guard_move(const Star& s, Vec3 d, const Sweep_context& ctx, Move_result out) {
+  double cap = ctx.step_cap_global;
+  if (ctx.local_cap) cap = std::min(cap, ctx.max_step * s.diameter_sum / s.ring.n);  // mean longest side of the star
+  const double len = norm(d);
+  if (len > cap) d *= cap / len;
+  if (!ctx.safety) {
+    out.position = s.p0 + d;
+    out.displacement = norm(d);
+    return out;
+  }
+  double t = 1.0;
+  for (int attempt = 0; attempt < 4; ++attempt, t *= 0.5) {
+    if (keeps_orientation(s, s.p0 + t * d)) {
+      out.position = s.p0 + t * d;
+      out.displacement = t * norm(d);
+      return out;
+    }
+  }
+  out.rejected = true;
+  return out;
+}
+
+/// Moves vertex i of the flat arrays (seed 2.2): measure, categorize, step, guard.
+template <typename Arrays>
+Move_result relocate_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch) {
+  Move_result out;
+  out.position = m.pos[i];
+  Star s;
+  const Index b = m.ring_begin[i];
+  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
+  const Star_category sc = categorize_star(s, ctx.cat);
+  out.category = sc.category;
+  Vec3 d;
+  if (sc.category == Vertex_category::corner || !take_step(s, i, sc, ctx, d)) return out;
+  return guard_move(s, d, ctx, out);
 }
 
 }  // namespace internal

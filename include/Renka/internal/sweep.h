@@ -4,7 +4,7 @@
 #define RENKA_INTERNAL_SWEEP_H
 
 #include <Renka/internal/mesh_arrays.h>
-#include <Renka/internal/vertex_categorization.h>
+#include <Renka/internal/relocation.h>
 
 #include <algorithm>
 #include <cstdint>

@@ -3,9 +3,13 @@
 #define RENKA_INTERNAL_VEC3_H
 
 #include <cmath>
+#include <cstdint>
 
 namespace Renka {
 namespace internal {
+
+/// A vertex index into the flat arrays of a run.
+using Index = std::uint32_t;
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;
@@ -27,22 +31,11 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 inline double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+/// seed eq. (1): twice the area vector (b - a) x (c - a) of the triangle (a, b, c);
+/// A_k(v0) is that of (v0, v_k, v_{k+1}), and the vertex normal is their sum.
+inline Vec3 area_vector(const Vec3& a, const Vec3& b, const Vec3& c) { return cross(b - a, c - a); }
 inline bool is_finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
-}
-
-// Cosine of the smallest interior angle of triangle (a, b, c) (the largest of
-// the three cosines); 1 for a degenerate side. atan2 is kept out of hot loops.
-inline double max_angle_cosine(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, bc = c - b, ca = a - c;
-  const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
-  if (lab == 0 || lbc == 0 || lca == 0) return 1.0;
-  // the smallest angle is opposite the shortest side
-  double d, l1, l2;
-  if (lab <= lbc && lab <= lca) { d = -dot(bc, ca); l1 = lbc; l2 = lca; }
-  else if (lbc <= lca) { d = -dot(ab, ca); l1 = lab; l2 = lca; }
-  else { d = -dot(ab, bc); l1 = lab; l2 = lbc; }
-  return d / std::sqrt(l1 * l2);
 }
 
 }  // namespace internal

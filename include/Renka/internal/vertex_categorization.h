@@ -3,27 +3,13 @@
 #define RENKA_INTERNAL_VERTEX_CATEGORIZATION_H
 
 #include <Renka/internal/vec3.h>
+#include <Renka/types.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 namespace Renka {
-
-/// What the categorization made of a vertex; `fixed` covers border vertices,
-/// user-constrained vertices and end vertices of user-constrained edges.
-enum class Vertex_category : std::uint8_t { smooth = 0, crease = 1, corner = 2, fixed = 3 };
-
-/// How the structure tensor weighs the triangles of a star.
-enum class Feature_detection {
-  /// seed 2.1 exactly: w_k = |A_k| / A_max * exp(-g_k / l)
-  structure_tensor,
-  /// the seed's weights times the square of the triangle's shape quality
-  /// q = 4 sqrt(3) area / (sum of squared sides), so that needles and caps, whose normals
-  /// are noise, barely vote (q^2 against q: fewer spurious corners on scans, the same
-  /// creases on CAD models; see README)
-  shape_weighted
-};
 
 namespace internal {
 
@@ -96,14 +82,15 @@ struct Star_category {
 };
 
 /// Weight of one triangle of a star in the structure tensor (seed 2.1):
-/// |A_k| / A_max * exp(-g_k / l), times the squared shape quality with `shape_weighted`.
+/// |A_k| / A_max * exp(-g_k / l), times the squared shape factor with `shape_weighted`.
 /// `twice_area` = |A_k|, `g` = distance from v0 to the barycentre, `sum_sq_sides`
 /// = sum of the squared sides of the triangle.
 inline double tensor_weight(double twice_area, double g, double sum_sq_sides, const Categorization_figures& f) {
   double w = twice_area * f.inv_area_max * std::exp(-g * f.inv_mean_edge);
   if (f.detection == Feature_detection::shape_weighted) {
-    const double q = sum_sq_sides > 0 ? std::min(1.0, 2.0 * std::sqrt(3.0) * twice_area / sum_sq_sides) : 0.0;
-    w *= q * q;
+    // 4 sqrt(3) area / sum of squared sides: 1 for an equilateral triangle (not the q of quality.h)
+    const double shape = sum_sq_sides > 0 ? std::min(1.0, 2.0 * std::sqrt(3.0) * twice_area / sum_sq_sides) : 0.0;
+    w *= shape * shape;
   }
   return w;
 }
@@ -127,25 +114,6 @@ inline Star_category categorize_tensor(const Sym3& t, const Categorization_figur
       out.category = Vertex_category::corner;  // no usable direction: do not move
   }
   return out;
-}
-
-/// Categorizes the vertex at `p0` with cyclic 1-ring positions `ring(0..n)`
-/// (seed 2.1). The sweep builds the same tensor inline (smooth_mesh.h).
-template <typename RingPosition>
-Star_category categorize_star(const Vec3& p0, const RingPosition& ring, int n,
-                              const Categorization_figures& f) {
-  Sym3 t;
-  for (int k = 0; k < n; ++k) {
-    const Vec3& a = ring(k);
-    const Vec3& b = ring(k + 1 == n ? 0 : k + 1);
-    const Vec3 ak = cross(a - p0, b - p0);
-    const double len = norm(ak);
-    if (!(len > 0)) continue;
-    const double g = norm((1.0 / 3.0) * (a + b) - (2.0 / 3.0) * p0);
-    const double sq = norm2(a - p0) + norm2(b - p0) + norm2(b - a);
-    t.add_outer((1.0 / len) * ak, tensor_weight(len, g, sq, f));
-  }
-  return categorize_tensor(t, f);
 }
 
 }  // namespace internal

@@ -1,0 +1,145 @@
+// The one triangle measure of the package (seed section 3) and the sums of
+// it over a mesh: the sweeps' figures, the iteration history and
+// Renka::mesh_quality all come from here, with one angle convention.
+#ifndef RENKA_INTERNAL_MEASURES_H
+#define RENKA_INTERNAL_MEASURES_H
+
+#include <Renka/internal/vec3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace Renka {
+namespace internal {
+
+/// Sides, area and extreme angles of the triangle (a, b, c). Decisions
+/// compare cosines (no trigonometry in the loops); degrees are taken once,
+/// by corner_angle_degrees(), for the extreme triangle of a mesh.
+struct Triangle_measure {
+  double ab = 0, bc = 0, ca = 0;  // side lengths
+  double twice_area = 0;          // |(b - a) x (a - c)|
+  double longest = 0;             // the triangle's diameter (seed section 3)
+  double cos_smallest = 1;        // cosine of the smallest angle: 1 with a point-like side
+  double cos_largest = -1;        // cosine of the largest angle: -1 with a point-like side
+  int smallest_corner = 0;        // 0, 1, 2: the angle at a, b, c
+  int largest_corner = 0;
+};
+
+inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  Triangle_measure t;
+  const Vec3 ab = b - a, bc = c - b, ca = a - c;
+  const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
+  t.ab = std::sqrt(lab);
+  t.bc = std::sqrt(lbc);
+  t.ca = std::sqrt(lca);
+  t.twice_area = norm(cross(ab, ca));
+  // the angle at a corner, from the sides next to it: cos a = -ab.ca / (|ab| |ca|), ...
+  const std::array<double, 3> cosine = {-dot(ab, ca) / (t.ab * t.ca), -dot(ab, bc) / (t.ab * t.bc),
+                                        -dot(bc, ca) / (t.bc * t.ca)};
+  // the smallest angle is opposite the shortest side, the largest opposite the longest
+  t.smallest_corner = (lab <= lbc && lab <= lca) ? 2 : (lbc <= lca ? 0 : 1);
+  t.largest_corner = (lab >= lbc && lab >= lca) ? 2 : (lbc >= lca ? 0 : 1);
+  const std::array<double, 3> side = {t.bc, t.ca, t.ab};  // opposite a, b, c
+  t.longest = side[t.largest_corner];
+  if (t.ab > 0 && t.bc > 0 && t.ca > 0) {
+    t.cos_smallest = cosine[t.smallest_corner];
+    t.cos_largest = cosine[t.largest_corner];
+  }
+  return t;
+}
+
+/// The angle of triangle (a, b, c) at corner k (0: a, 1: b, 2: c) in degrees,
+/// by atan2, which stays accurate for the needles where a cosine is 1.
+inline double corner_angle_degrees(const Vec3& a, const Vec3& b, const Vec3& c, int k) {
+  const Vec3& o = k == 0 ? a : (k == 1 ? b : c);
+  const Vec3& x = k == 0 ? b : (k == 1 ? c : a);
+  const Vec3& y = k == 0 ? c : (k == 1 ? a : b);
+  return std::atan2(norm(cross(x - o, y - o)), dot(x - o, y - o)) * (180.0 / 3.14159265358979323846);
+}
+
+/// Radius ratio q = 2 r_in / r_out = 16 A^2 / ((a + b + c) a b c), 0 when degenerate.
+inline double radius_ratio(const Triangle_measure& t) {
+  const double den = (t.ab + t.bc + t.ca) * t.ab * t.bc * t.ca;
+  return den > 0 ? 4.0 * t.twice_area * t.twice_area / den : 0.0;
+}
+
+/// Figures of a set of triangles: seed section 3's q, alpha, gamma, sigma, and
+/// the read-only figures the sweeps share (seed 2.1 and section 3).
+struct Mesh_figures {
+  std::size_t triangles = 0;
+  std::size_t degenerate = 0;     // triangles of zero area
+  double twice_area_max = 0;      // A_max of seed 2.1
+  double mean_edge = 0;           // l of seed 2.1
+  double mean_diameter = 0;       // mean longest side (seed section 3)
+  double max_cos_min_angle = -1;  // cosine of the smallest angle, what "better" compares
+  double min_angle_deg = 0, max_angle_deg = 0;
+  double sigma = 0;               // 100 std(r) / mean(r), r = area times the triangle's weight
+  double q_min = 0, q_mean = 0;   // radius ratio
+  double area = 0;                // total area
+};
+
+/// Sums triangles into Mesh_figures; add() in a fixed order gives fixed bits.
+class Figure_sum {
+ public:
+  /// Adds triangle (a, b, c), its area weighted by `weight` in sigma.
+  void add(const Vec3& a, const Vec3& b, const Vec3& c, double weight) {
+    const Triangle_measure t = measure_triangle(a, b, c);
+    f_.triangles += 1;
+    f_.degenerate += t.twice_area > 0 ? 0 : 1;
+    sum_edge_ += t.ab + t.bc + t.ca;
+    sum_diameter_ += t.longest;
+    f_.twice_area_max = std::max(f_.twice_area_max, t.twice_area);
+    if (t.cos_smallest > f_.max_cos_min_angle) {
+      f_.max_cos_min_angle = t.cos_smallest;
+      smallest_ = {a, b, c};
+      smallest_corner_ = t.smallest_corner;
+    }
+    if (t.cos_largest < min_cos_max_angle_) {
+      min_cos_max_angle_ = t.cos_largest;
+      largest_ = {a, b, c};
+      largest_corner_ = t.largest_corner;
+    }
+    const double q = radius_ratio(t);
+    q_min_ = std::min(q_min_, q);
+    sum_q_ += q;
+    f_.area += 0.5 * t.twice_area;
+    double r = 0.5 * t.twice_area;
+    r *= weight;
+    sum_r_ += r;
+    sum_rr_ += r * r;
+  }
+
+  Mesh_figures result() const {
+    Mesh_figures f = f_;
+    if (f.triangles == 0) return f;
+    const double nt = double(f.triangles);
+    f.mean_edge = sum_edge_ / (3 * nt);
+    f.mean_diameter = sum_diameter_ / nt;
+    const double mean = sum_r_ / nt, var = std::max(0.0, sum_rr_ / nt - mean * mean);
+    f.sigma = mean > 0 ? 100.0 * std::sqrt(var) / mean : 0.0;
+    f.q_min = q_min_;
+    f.q_mean = sum_q_ / nt;
+    // a triangle of zero area has the angles 0 and 180
+    const bool flat = f.degenerate > 0;
+    f.min_angle_deg = flat || f.max_cos_min_angle >= 1 ? 0.0 : extreme_angle(smallest_, smallest_corner_);
+    f.max_angle_deg = flat || min_cos_max_angle_ <= -1 ? 180.0 : extreme_angle(largest_, largest_corner_);
+    return f;
+  }
+
+ private:
+  static double extreme_angle(const std::array<Vec3, 3>& t, int corner) {
+    return corner_angle_degrees(t[0], t[1], t[2], corner);
+  }
+  Mesh_figures f_;
+  double sum_edge_ = 0, sum_diameter_ = 0, sum_r_ = 0, sum_rr_ = 0, sum_q_ = 0;
+  double q_min_ = 1e300, min_cos_max_angle_ = 1;
+  std::array<Vec3, 3> smallest_{}, largest_{};
+  int smallest_corner_ = 0, largest_corner_ = 0;
+};
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif

@@ -1,0 +1,142 @@
+// The options of a run, read once from the named parameters, and the
+// schedule of phases they make: the one place that knows what each method runs.
+#ifndef RENKA_INTERNAL_SETTINGS_H
+#define RENKA_INTERNAL_SETTINGS_H
+
+#include <Renka/internal/relocation.h>
+#include <Renka/parameters.h>
+#include <Renka/types.h>
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Renka {
+namespace internal {
+
+/// Angle-based iterations after the main phase when `angle_iterations` is not
+/// given: 5 after hybrid's area phase, none after a density method.
+inline int default_angle_iterations(Method m) { return m == Method::hybrid ? 5 : 0; }
+
+/// Every option of smooth_mesh, with its default. The defaults here are the
+/// ones documented at smooth_mesh() and are checked against it by a test;
+/// the command-line tool takes its defaults from here too.
+struct Settings {
+  Method method = Method::hybrid;
+  int number_of_iterations = 30;
+  int sweeps_per_iteration = 2;
+  std::optional<int> angle_iterations;  // none: default_angle_iterations(method)
+  double max_step = 0.05;
+  double convergence_tolerance = 0.005;
+  double feature_epsilon = 2.0;
+  double feature_eta = 2.0;
+  Feature_detection feature_detection = Feature_detection::shape_weighted;
+  bool preserve_volume = false;
+  bool use_Delaunay_flips = true;
+  bool use_safety_constraints = true;
+  bool protect_smallest_angle = true;
+  bool local_step_cap = true;
+  Flip_guard flip_guard = Flip_guard::dihedral;
+  double flip_dihedral_bound = 28.0;
+  int number_of_threads = 1;
+  bool check_validity = false;
+  std::optional<std::pair<double, double>> density_bounds;  // none: per method, see density.h
+
+  bool density_method() const {
+    return method == Method::curvature_density || method == Method::feature_size_density;
+  }
+};
+
+/// `value` = the parameter `tag` of `np` when given, converted to T.
+template <typename NP, typename Tag, typename T>
+void read_parameter(const NP& np, Tag tag, T& value) {
+  value = T(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), value));
+}
+
+template <typename NP>
+Settings read_settings(const NP& np) {
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  Settings s;
+  read_parameter(np, internal_np::method_tag, s.method);
+  read_parameter(np, CGAL::internal_np::number_of_iterations, s.number_of_iterations);
+  read_parameter(np, internal_np::sweeps_per_iteration_tag, s.sweeps_per_iteration);
+  if constexpr (!is_default_parameter<NP, internal_np::angle_iterations_t>::value)
+    s.angle_iterations = int(get_parameter(np, internal_np::angle_iterations_tag));
+  read_parameter(np, internal_np::max_step_tag, s.max_step);
+  read_parameter(np, internal_np::convergence_tolerance_tag, s.convergence_tolerance);
+  read_parameter(np, internal_np::feature_epsilon_tag, s.feature_epsilon);
+  read_parameter(np, internal_np::feature_eta_tag, s.feature_eta);
+  read_parameter(np, internal_np::feature_detection_tag, s.feature_detection);
+  read_parameter(np, internal_np::preserve_volume_tag, s.preserve_volume);
+  read_parameter(np, CGAL::internal_np::use_Delaunay_flips, s.use_Delaunay_flips);
+  read_parameter(np, CGAL::internal_np::use_safety_constraints, s.use_safety_constraints);
+  read_parameter(np, internal_np::protect_smallest_angle_tag, s.protect_smallest_angle);
+  read_parameter(np, internal_np::local_step_cap_tag, s.local_step_cap);
+  read_parameter(np, internal_np::flip_guard_tag, s.flip_guard);
+  read_parameter(np, internal_np::flip_dihedral_bound_tag, s.flip_dihedral_bound);
+  read_parameter(np, internal_np::number_of_threads_tag, s.number_of_threads);
+  read_parameter(np, internal_np::check_validity_tag, s.check_validity);
+  if constexpr (!is_default_parameter<NP, internal_np::density_bounds_t>::value) {
+    const auto b = get_parameter(np, internal_np::density_bounds_tag);
+    s.density_bounds = std::make_pair(double(b.first), double(b.second));
+  }
+  return s;
+}
+
+/// Refuses options out of range, whatever the method.
+inline void check_settings(const Settings& s) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("Renka::smooth_mesh: " + what); };
+  if (s.number_of_iterations < 0) fail("number_of_iterations must be >= 0");
+  if (s.sweeps_per_iteration < 1) fail("sweeps_per_iteration must be >= 1");
+  if (s.angle_iterations && *s.angle_iterations < 0) fail("angle_iterations must be >= 0");
+  if (!(s.max_step > 0) || !std::isfinite(s.max_step)) fail("max_step must be positive and finite");
+  if (!(s.convergence_tolerance >= 0)) fail("convergence_tolerance must be >= 0");
+  if (!(s.feature_epsilon >= 0) || !(s.feature_eta >= 0)) fail("feature_epsilon and feature_eta must be >= 0");
+  if (!(s.flip_dihedral_bound >= 0)) fail("flip_dihedral_bound must be >= 0");
+  if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
+#ifndef CGAL_LINKED_WITH_TBB
+  if (s.number_of_threads != 1)
+    fail("number_of_threads other than 1 needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
+#endif
+  if (s.density_bounds) {
+    const auto [lo, hi] = *s.density_bounds;
+    if (!(lo > 0) || !(hi >= lo) || std::isnan(hi)) fail("density_bounds must satisfy 0 < min <= max");
+  }
+}
+
+/// One phase of a run: `iterations` outer iterations of one step rule and
+/// weighting; with `from_best` (and protect_smallest_angle) it starts from
+/// the best iterate so far rather than the last.
+struct Phase {
+  Step_rule rule = Step_rule::area;
+  Weighting weighting = Weighting::uniform;
+  int iterations = 0;
+  bool from_best = false;
+};
+
+/// The phases of a method (seed sections 2.4 and 3): hybrid is uniform area,
+/// then angle-based iterations; a density method may be followed by
+/// angle-based iterations too (the seed's "Var. density", Table 5), which
+/// grade on from the density phase's best iterate: late density iterates can
+/// be far worse (fandisk: smallest angle 19 degrees after one iteration, 8 after 30).
+inline std::vector<Phase> schedule(const Settings& s) {
+  const int n = s.number_of_iterations;
+  const int angle = s.angle_iterations.value_or(default_angle_iterations(s.method));
+  switch (s.method) {
+    case Method::laplacian: return {{Step_rule::laplacian, Weighting::uniform, n}};
+    case Method::sodt: return {{Step_rule::sodt, Weighting::uniform, n}};
+    case Method::angle_based: return {{Step_rule::area, Weighting::angle, n}};
+    case Method::uniform_area: return {{Step_rule::area, Weighting::uniform, n}};
+    case Method::hybrid: return {{Step_rule::area, Weighting::uniform, n}, {Step_rule::area, Weighting::angle, angle}};
+    default: return {{Step_rule::area, Weighting::density, n}, {Step_rule::area, Weighting::angle, angle, true}};
+  }
+}
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif
