@@ -14,10 +14,11 @@
 #include <type_traits>
 
 // Our own parameters: (tag type, tag value, member / free function name).
-#define RENKA_OWN_NAMED_PARAMETERS(X)                                  \
+// Those of RENKA_SETTING_PARAMETERS are read as they are into the member of
+// the same name of Renka::internal::Settings (internal/settings.h).
+#define RENKA_SETTING_PARAMETERS(X)                                    \
   X(method_t, method_tag, method)                                      \
   X(sweeps_per_iteration_t, sweeps_per_iteration_tag, sweeps_per_iteration) \
-  X(angle_iterations_t, angle_iterations_tag, angle_iterations)        \
   X(max_step_t, max_step_tag, max_step)                                \
   X(convergence_tolerance_t, convergence_tolerance_tag, convergence_tolerance) \
   X(feature_epsilon_t, feature_epsilon_tag, feature_epsilon)           \
@@ -28,12 +29,16 @@
   X(local_step_cap_t, local_step_cap_tag, local_step_cap)              \
   X(flip_guard_t, flip_guard_tag, flip_guard)                          \
   X(flip_dihedral_bound_t, flip_dihedral_bound_tag, flip_dihedral_bound) \
+  X(number_of_threads_t, number_of_threads_tag, number_of_threads)    \
+  X(check_validity_t, check_validity_tag, check_validity)
+
+#define RENKA_OWN_NAMED_PARAMETERS(X)                                  \
+  RENKA_SETTING_PARAMETERS(X)                                          \
+  X(angle_iterations_t, angle_iterations_tag, angle_iterations)        \
   X(vertex_category_map_t, vertex_category_map_tag, vertex_category_map) \
   X(vertex_density_map_t, vertex_density_map_tag, vertex_density_map)  \
   X(density_bounds_t, density_bounds_tag, density_bounds)              \
-  X(iteration_visitor_t, iteration_visitor_tag, iteration_visitor)    \
-  X(number_of_threads_t, number_of_threads_tag, number_of_threads)    \
-  X(check_validity_t, check_validity_tag, check_validity)
+  X(iteration_visitor_t, iteration_visitor_tag, iteration_visitor)
 
 namespace Renka {
 namespace internal_np {

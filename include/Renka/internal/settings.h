@@ -61,25 +61,15 @@ Settings read_settings(const NP& np) {
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   Settings s;
-  read_parameter(np, internal_np::method_tag, s.method);
   read_parameter(np, CGAL::internal_np::number_of_iterations, s.number_of_iterations);
-  read_parameter(np, internal_np::sweeps_per_iteration_tag, s.sweeps_per_iteration);
-  if constexpr (!is_default_parameter<NP, internal_np::angle_iterations_t>::value)
-    s.angle_iterations = int(get_parameter(np, internal_np::angle_iterations_tag));
-  read_parameter(np, internal_np::max_step_tag, s.max_step);
-  read_parameter(np, internal_np::convergence_tolerance_tag, s.convergence_tolerance);
-  read_parameter(np, internal_np::feature_epsilon_tag, s.feature_epsilon);
-  read_parameter(np, internal_np::feature_eta_tag, s.feature_eta);
-  read_parameter(np, internal_np::feature_detection_tag, s.feature_detection);
-  read_parameter(np, internal_np::preserve_volume_tag, s.preserve_volume);
   read_parameter(np, CGAL::internal_np::use_Delaunay_flips, s.use_Delaunay_flips);
   read_parameter(np, CGAL::internal_np::use_safety_constraints, s.use_safety_constraints);
-  read_parameter(np, internal_np::protect_smallest_angle_tag, s.protect_smallest_angle);
-  read_parameter(np, internal_np::local_step_cap_tag, s.local_step_cap);
-  read_parameter(np, internal_np::flip_guard_tag, s.flip_guard);
-  read_parameter(np, internal_np::flip_dihedral_bound_tag, s.flip_dihedral_bound);
-  read_parameter(np, internal_np::number_of_threads_tag, s.number_of_threads);
-  read_parameter(np, internal_np::check_validity_tag, s.check_validity);
+#define RENKA_READ_SETTING(X, TAG, NAME) read_parameter(np, internal_np::TAG, s.NAME);
+  RENKA_SETTING_PARAMETERS(RENKA_READ_SETTING)
+#undef RENKA_READ_SETTING
+  // the optional ones: their defaults depend on the method
+  if constexpr (!is_default_parameter<NP, internal_np::angle_iterations_t>::value)
+    s.angle_iterations = int(get_parameter(np, internal_np::angle_iterations_tag));
   if constexpr (!is_default_parameter<NP, internal_np::density_bounds_t>::value) {
     const auto b = get_parameter(np, internal_np::density_bounds_tag);
     s.density_bounds = std::make_pair(double(b.first), double(b.second));
