@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -46,24 +47,24 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   using CGAL::parameters::is_default_parameter;
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tmesh));
-  auto P = [&](auto v) {
-    const auto& p = get(vpm, v);
-    return internal::Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
   constexpr bool has_density = !is_default_parameter<NamedParameters, internal_np::vertex_density_map_t>::value;
-  internal::Figure_sum sum;
-  for (auto f : faces(tmesh)) {
-    // the corners in the order of the smoother's triangles (internal/mesh_arrays.h)
-    const auto h = halfedge(f, tmesh);
-    const auto va = target(h, tmesh), vb = target(next(h, tmesh), tmesh), vc = source(h, tmesh);
-    double weight = 1.0;
-    if constexpr (has_density) {
-      auto dm = get_parameter(np, internal_np::vertex_density_map_tag);
-      weight = (double(get(dm, va)) + double(get(dm, vb)) + double(get(dm, vc))) / 3.0;
-    }
-    sum.add(P(va), P(vb), P(vc), weight);
+  // flat arrays, the corners in the order of the smoother's triangles (internal/mesh_arrays.h)
+  auto vindex = get(CGAL::dynamic_vertex_property_t<internal::Index>(), tmesh);
+  std::vector<internal::Vec3> pos;
+  std::vector<double> density;
+  for (auto v : vertices(tmesh)) {
+    put(vindex, v, internal::Index(pos.size()));
+    const auto& p = get(vpm, v);
+    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    if constexpr (has_density) density.push_back(double(get(get_parameter(np, internal_np::vertex_density_map_tag), v)));
   }
-  const internal::Mesh_figures fig = sum.result();
+  std::vector<std::array<internal::Index, 3>> tri;
+  tri.reserve(num_faces(tmesh));
+  for (auto f : faces(tmesh)) {
+    const auto h = halfedge(f, tmesh);
+    tri.push_back({get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh)), get(vindex, source(h, tmesh))});
+  }
+  const internal::Mesh_figures fig = internal::measure_triangles(pos, tri, has_density ? density.data() : nullptr, true);
   Mesh_quality out;
   if (fig.triangles == 0) return out;
   out.q_min = fig.q_min;

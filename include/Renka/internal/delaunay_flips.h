@@ -78,9 +78,8 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
       // quad that is not convex)
       const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
       if (!(dot(cross(d - c, b - c), old_n) > 0) || !(dot(cross(c - d, a - d), old_n) > 0)) return;
-      auto cos_smallest = [](const Vec3& x, const Vec3& y, const Vec3& z) { return measure_triangle(x, y, z).cos_smallest; };
-      const double before = std::max(cos_smallest(a, b, c), cos_smallest(b, a, d));
-      const double after = std::max(cos_smallest(c, d, b), cos_smallest(d, c, a));
+      const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
+      const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
       if (after > before) return;  // the pair's smallest angle would shrink
     }
     if (vc == vd || halfedge(vc, vd, tmesh).second) return;  // unflippable

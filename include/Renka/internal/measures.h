@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace Renka {
 namespace internal {
@@ -27,6 +28,21 @@ struct Triangle_measure {
   int largest_corner = 0;
 };
 
+/// The corner (0: a, 1: b, 2: c) of the smallest angle, opposite the shortest
+/// side; from the squared sides.
+inline int smallest_corner(double lab, double lbc, double lca) {
+  return (lab <= lbc && lab <= lca) ? 2 : (lbc <= lca ? 0 : 1);
+}
+
+/// Cosine of the angle at corner k, from the edge vectors ab = b - a, bc, ca
+/// and the side lengths: cos a = -ab.ca / (|ab| |ca|), and so on.
+inline double corner_cosine(const Vec3& ab, const Vec3& bc, const Vec3& ca, double dab, double dbc, double dca,
+                            int k) {
+  if (k == 0) return -dot(ab, ca) / (dab * dca);
+  if (k == 1) return -dot(ab, bc) / (dab * dbc);
+  return -dot(bc, ca) / (dbc * dca);
+}
+
 inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   Triangle_measure t;
   const Vec3 ab = b - a, bc = c - b, ca = a - c;
@@ -35,19 +51,34 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
   t.bc = std::sqrt(lbc);
   t.ca = std::sqrt(lca);
   t.twice_area = norm(cross(ab, ca));
-  // the angle at a corner, from the sides next to it: cos a = -ab.ca / (|ab| |ca|), ...
-  const std::array<double, 3> cosine = {-dot(ab, ca) / (t.ab * t.ca), -dot(ab, bc) / (t.ab * t.bc),
-                                        -dot(bc, ca) / (t.bc * t.ca)};
-  // the smallest angle is opposite the shortest side, the largest opposite the longest
-  t.smallest_corner = (lab <= lbc && lab <= lca) ? 2 : (lbc <= lca ? 0 : 1);
-  t.largest_corner = (lab >= lbc && lab >= lca) ? 2 : (lbc >= lca ? 0 : 1);
-  const std::array<double, 3> side = {t.bc, t.ca, t.ab};  // opposite a, b, c
-  t.longest = side[t.largest_corner];
+  t.smallest_corner = smallest_corner(lab, lbc, lca);
+  // the largest angle is opposite the longest side
+  if (lab >= lbc && lab >= lca) {
+    t.largest_corner = 2;
+    t.longest = t.ab;
+  } else if (lbc >= lca) {
+    t.largest_corner = 0;
+    t.longest = t.bc;
+  } else {
+    t.largest_corner = 1;
+    t.longest = t.ca;
+  }
   if (t.ab > 0 && t.bc > 0 && t.ca > 0) {
-    t.cos_smallest = cosine[t.smallest_corner];
-    t.cos_largest = cosine[t.largest_corner];
+    t.cos_smallest = corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, t.smallest_corner);
+    t.cos_largest = corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, t.largest_corner);
   }
   return t;
+}
+
+/// measure_triangle(a, b, c).cos_smallest, with only the square roots it needs.
+inline double cos_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, bc = c - b, ca = a - c;
+  const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
+  if (!(lab > 0 && lbc > 0 && lca > 0)) return 1.0;
+  const int k = smallest_corner(lab, lbc, lca);
+  // the two sides at corner k
+  const double dab = k == 2 ? 0.0 : std::sqrt(lab), dbc = k == 0 ? 0.0 : std::sqrt(lbc), dca = k == 1 ? 0.0 : std::sqrt(lca);
+  return corner_cosine(ab, bc, ca, dab, dbc, dca, k);
 }
 
 /// The angle of triangle (a, b, c) at corner k (0: a, 1: b, 2: c) in degrees,
@@ -76,14 +107,18 @@ struct Mesh_figures {
   double max_cos_min_angle = -1;  // cosine of the smallest angle, what "better" compares
   double min_angle_deg = 0, max_angle_deg = 0;
   double sigma = 0;               // 100 std(r) / mean(r), r = area times the triangle's weight
-  double q_min = 0, q_mean = 0;   // radius ratio
-  double area = 0;                // total area
+  double q_min = 0, q_mean = 0;   // radius ratio (Figure_sum with_quality)
+  double area = 0;                // total area (Figure_sum with_quality)
 };
 
 /// Sums triangles into Mesh_figures; add() in a fixed order gives fixed bits.
+/// The radius ratio q and the area are summed only `with_quality` (the sweeps do not read them).
 class Figure_sum {
  public:
-  /// Adds triangle (a, b, c), its area weighted by `weight` in sigma.
+  explicit Figure_sum(bool with_quality = true) : with_q_(with_quality) {}
+
+  /// Adds triangle (a, b, c), its area weighted by `weight` in sigma; the
+  /// corners must outlive result(), which reads those of the extreme triangles.
   void add(const Vec3& a, const Vec3& b, const Vec3& c, double weight) {
     const Triangle_measure t = measure_triangle(a, b, c);
     f_.triangles += 1;
@@ -93,18 +128,20 @@ class Figure_sum {
     f_.twice_area_max = std::max(f_.twice_area_max, t.twice_area);
     if (t.cos_smallest > f_.max_cos_min_angle) {
       f_.max_cos_min_angle = t.cos_smallest;
-      smallest_ = {a, b, c};
+      smallest_ = {&a, &b, &c};
       smallest_corner_ = t.smallest_corner;
     }
     if (t.cos_largest < min_cos_max_angle_) {
       min_cos_max_angle_ = t.cos_largest;
-      largest_ = {a, b, c};
+      largest_ = {&a, &b, &c};
       largest_corner_ = t.largest_corner;
     }
-    const double q = radius_ratio(t);
-    q_min_ = std::min(q_min_, q);
-    sum_q_ += q;
-    f_.area += 0.5 * t.twice_area;
+    if (with_q_) {
+      const double q = radius_ratio(t);
+      q_min_ = std::min(q_min_, q);
+      sum_q_ += q;
+      f_.area += 0.5 * t.twice_area;
+    }
     double r = 0.5 * t.twice_area;
     r *= weight;
     sum_r_ += r;
@@ -119,8 +156,10 @@ class Figure_sum {
     f.mean_diameter = sum_diameter_ / nt;
     const double mean = sum_r_ / nt, var = std::max(0.0, sum_rr_ / nt - mean * mean);
     f.sigma = mean > 0 ? 100.0 * std::sqrt(var) / mean : 0.0;
-    f.q_min = q_min_;
-    f.q_mean = sum_q_ / nt;
+    if (with_q_) {
+      f.q_min = q_min_;
+      f.q_mean = sum_q_ / nt;
+    }
     // a triangle of zero area has the angles 0 and 180
     const bool flat = f.degenerate > 0;
     f.min_angle_deg = flat || f.max_cos_min_angle >= 1 ? 0.0 : extreme_angle(smallest_, smallest_corner_);
@@ -129,15 +168,28 @@ class Figure_sum {
   }
 
  private:
-  static double extreme_angle(const std::array<Vec3, 3>& t, int corner) {
-    return corner_angle_degrees(t[0], t[1], t[2], corner);
+  static double extreme_angle(const std::array<const Vec3*, 3>& t, int corner) {
+    return corner_angle_degrees(*t[0], *t[1], *t[2], corner);
   }
+  bool with_q_;
   Mesh_figures f_;
   double sum_edge_ = 0, sum_diameter_ = 0, sum_r_ = 0, sum_rr_ = 0, sum_q_ = 0;
   double q_min_ = 1e300, min_cos_max_angle_ = 1;
-  std::array<Vec3, 3> smallest_{}, largest_{};
+  std::array<const Vec3*, 3> smallest_{}, largest_{};  // the extreme triangles' corners
   int smallest_corner_ = 0, largest_corner_ = 0;
 };
+
+/// Figures of the triangles `tri` of the points `pos`; `density` (by point)
+/// may be null for uniform density.
+inline Mesh_figures measure_triangles(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
+                                      const double* density, bool with_quality) {
+  Figure_sum sum(with_quality);
+  for (const auto& t : tri) {
+    const double weight = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
+    sum.add(pos[t[0]], pos[t[1]], pos[t[2]], weight);
+  }
+  return sum.result();
+}
 
 }  // namespace internal
 }  // namespace Renka

@@ -65,12 +65,7 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
 
 /// Figures of the triangles of `m`; `density` may be null (uniform density).
 inline Mesh_figures compute_figures(const Mesh_arrays& m, const double* density) {
-  Figure_sum sum;
-  for (const auto& t : m.tri) {
-    const double weight = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
-    sum.add(m.pos[t[0]], m.pos[t[1]], m.pos[t[2]], weight);
-  }
-  return sum.result();
+  return measure_triangles(m.pos, m.tri, density, false);
 }
 
 }  // namespace internal

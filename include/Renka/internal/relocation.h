@@ -171,18 +171,23 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
   s.ring = Ring{pos.data(), ring_ids, n};
   s.tri = scratch;
   if (n < 3) return false;
+  // locals, not members of s, in the loop: the stores into scratch cannot alias them
+  const Vec3 p0 = s.p0;
+  const Ring ring = s.ring;
   Vec3 nsum;
+  double diameter_sum = 0;
   for (int k = 0; k < n; ++k) {
-    const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
-    const Vec3 ak = area_vector(s.p0, a, b);
+    const Vec3 &a = ring(k), &b = ring(ring.next(k));
+    const Vec3 ak = area_vector(p0, a, b);
     nsum += ak;
-    const double la = norm2(a - s.p0), lb = norm2(b - s.p0), lab = norm2(b - a);
-    s.diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
+    const double la = norm2(a - p0), lb = norm2(b - p0), lab = norm2(b - a);
+    diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
     const double len = norm(ak);
     scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
     scratch[k].twice_area = len;
     scratch[k].sum_sq_sides = la + lb + lab;
   }
+  s.diameter_sum = diameter_sum;
   const double nlen = norm(nsum);
   if (!(nlen > 0) || !std::isfinite(nlen)) return false;
   s.normal = (1.0 / nlen) * nsum;
@@ -204,7 +209,7 @@ inline bool surely_smooth(const Star& s, const Categorization_figures& f) {
 }
 
 /// Categorizes a measured star by its normal structure tensor (seed 2.1).
-inline Star_category categorize_star(const Star& s, const Categorization_figures& f) {
+RENKA_HOT_INLINE Star_category categorize_star(const Star& s, const Categorization_figures& f) {
   if (surely_smooth(s, f)) return {};
   Sym3 tensor;
   for (int k = 0; k < s.ring.n; ++k) {
@@ -262,7 +267,7 @@ struct Triangle_weight {
 
 /// The unconstrained step of the phase's rule, in the tangent plane or along
 /// the crease; false when there is none (the vertex stays).
-inline bool take_step(const Star& s, Index i, const Star_category& sc, const Sweep_context& ctx, Vec3& d) {
+RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc, const Sweep_context& ctx, Vec3& d) {
   const bool crease = sc.category == Vertex_category::crease;
   Vec3 dir = sc.crease_direction;
   if (crease && ctx.preserve_volume) {  // seed 2.1: keep the volume along a crease too

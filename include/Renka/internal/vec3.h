@@ -5,6 +5,16 @@
 #include <cmath>
 #include <cstdint>
 
+// The star kernel's steps are separate functions for reading and testing, but
+// one vertex's move in the hot loop: they are inlined into it, as one function.
+#if defined(__GNUC__) || defined(__clang__)
+#define RENKA_HOT_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define RENKA_HOT_INLINE __forceinline
+#else
+#define RENKA_HOT_INLINE inline
+#endif
+
 namespace Renka {
 namespace internal {
 
