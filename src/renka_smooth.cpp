@@ -30,7 +30,7 @@ std::string usage_text() {
   return "usage: renka-smooth INPUT OUTPUT [options]\n"
          "  --method M            laplacian | sodt | angle | area | hybrid | curvature | feature-size\n"
          "                        (default hybrid)\n"
-         "  --iterations N        outer iterations (hybrid: of the area phase; default " +
+         "  --iterations N        outer iterations of the main phase (default " +
          num(d.number_of_iterations) +
          ")\n"
          "  --angle-iterations M  angle-based iterations after the main phase: of hybrid (default " +

@@ -29,6 +29,33 @@ assert r["output"]["alpha_min"] >= r["input"]["alpha_min"], r
 assert len(r["history"]) == r["iterations"] > 0
 PY
 
+# --help prints the library's documented defaults (include/Renka/smooth_mesh.h)
+"$tool" --help > "$work/help.txt"
+python3 - "$work/help.txt" "$data/../../include/Renka/smooth_mesh.h" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: --help defaults"; }
+import re, sys
+help_text, header = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+doc = dict(re.findall(r"/// - `(\w+)`:[\s\S]*?default: `([^`]*)`", header))
+angle = re.search(r"default: `(\d+)` after hybrid, `(\d+)` after a density method", header)
+want = {"--iterations": doc["number_of_iterations"], "--sweeps": doc["sweeps_per_iteration"],
+        "--max-step": doc["max_step"], "--tolerance": doc["convergence_tolerance"],
+        "--threads": doc["number_of_threads"], "--epsilon": doc["feature_epsilon"] + ", " + doc["feature_eta"]}
+for flag, value in want.items():
+    line = next(l for l in help_text.splitlines() if l.strip().startswith(flag))
+    assert "(default " + value in line, (flag, value, line)
+assert "of hybrid (default %s)" % angle.group(1) in help_text, help_text
+assert "(default %s;" % angle.group(2) in help_text, help_text
+PY
+
+# the seed's "Var. density" is one run: density iterations, then the angle-based ones
+"$tool" "$data/sphere162.off" "$work/vd.off" --method curvature --iterations 4 --angle-iterations 3 --report "$work/vd.json" --quiet
+check "var. density run exits 0" "[ $? -eq 0 ]"
+python3 - "$work/vd.json" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: var. density report"; }
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert 4 < r["iterations"] <= 7 and len(r["history"]) == r["iterations"], r["iterations"]
+assert 0 <= r["returned_iteration"] <= r["iterations"], r
+PY
+
 # every output format the tool claims
 for ext in obj ply stl; do
   "$tool" "$data/sphere162.off" "$work/out.$ext" --quiet --iterations 2

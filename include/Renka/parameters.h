@@ -13,36 +13,23 @@
 
 #include <type_traits>
 
-// Our own parameters: (tag type, tag value, member / free function name).
-// Those of RENKA_SETTING_PARAMETERS are read as they are into the member of
-// the same name of Renka::internal::Settings (internal/settings.h).
-#define RENKA_SETTING_PARAMETERS(X)                                    \
-  X(method_t, method_tag, method)                                      \
-  X(sweeps_per_iteration_t, sweeps_per_iteration_tag, sweeps_per_iteration) \
-  X(max_step_t, max_step_tag, max_step)                                \
-  X(convergence_tolerance_t, convergence_tolerance_tag, convergence_tolerance) \
-  X(feature_epsilon_t, feature_epsilon_tag, feature_epsilon)           \
-  X(feature_eta_t, feature_eta_tag, feature_eta)                       \
-  X(feature_detection_t, feature_detection_tag, feature_detection)     \
-  X(preserve_volume_t, preserve_volume_tag, preserve_volume)           \
-  X(protect_smallest_angle_t, protect_smallest_angle_tag, protect_smallest_angle) \
-  X(local_step_cap_t, local_step_cap_tag, local_step_cap)              \
-  X(flip_guard_t, flip_guard_tag, flip_guard)                          \
-  X(flip_dihedral_bound_t, flip_dihedral_bound_tag, flip_dihedral_bound) \
-  X(number_of_threads_t, number_of_threads_tag, number_of_threads)    \
-  X(check_validity_t, check_validity_tag, check_validity)
+// Our own parameters, by name N: tag type N_t, tag value N_tag, member and
+// free function N. Those of RENKA_SETTING_PARAMETERS are read as they are into
+// the member N of Renka::internal::Settings (internal/settings.h).
+#define RENKA_SETTING_PARAMETERS(X)                                            \
+  X(method) X(sweeps_per_iteration) X(max_step) X(convergence_tolerance)       \
+  X(feature_epsilon) X(feature_eta) X(feature_detection)                       \
+  X(preserve_volume) X(protect_smallest_angle) X(local_step_cap)               \
+  X(flip_guard) X(flip_dihedral_bound) X(number_of_threads) X(check_validity)
 
-#define RENKA_OWN_NAMED_PARAMETERS(X)                                  \
-  RENKA_SETTING_PARAMETERS(X)                                          \
-  X(angle_iterations_t, angle_iterations_tag, angle_iterations)        \
-  X(vertex_category_map_t, vertex_category_map_tag, vertex_category_map) \
-  X(vertex_density_map_t, vertex_density_map_tag, vertex_density_map)  \
-  X(density_bounds_t, density_bounds_tag, density_bounds)              \
-  X(iteration_visitor_t, iteration_visitor_tag, iteration_visitor)
+#define RENKA_OWN_NAMED_PARAMETERS(X)                                          \
+  RENKA_SETTING_PARAMETERS(X)                                                  \
+  X(angle_iterations) X(density_bounds) X(iteration_visitor)                   \
+  X(vertex_category_map) X(vertex_density_map)
 
 namespace Renka {
 namespace internal_np {
-#define RENKA_DECLARE_TAG(X, Y, Z) enum X { Y };
+#define RENKA_DECLARE_TAG(N) enum N##_t { N##_tag };
 RENKA_OWN_NAMED_PARAMETERS(RENKA_DECLARE_TAG)
 #undef RENKA_DECLARE_TAG
 }  // namespace internal_np
@@ -67,10 +54,10 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
 
-#define RENKA_MEMBER(X, Y, Z)                                  \
-  template <typename K>                                        \
-  Named_parameters<K, internal_np::X, self> Z(const K& k) const { \
-    return Named_parameters<K, internal_np::X, self>(k, *this); \
+#define RENKA_MEMBER(N)                                              \
+  template <typename K>                                              \
+  Named_parameters<K, internal_np::N##_t, self> N(const K& k) const { \
+    return Named_parameters<K, internal_np::N##_t, self>(k, *this);   \
   }
   RENKA_OWN_NAMED_PARAMETERS(RENKA_MEMBER)
 #undef RENKA_MEMBER
@@ -100,10 +87,10 @@ inline Default_named_parameters default_values() { return Default_named_paramete
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
 
-#define RENKA_FREE(X, Y, Z)                                    \
-  template <typename K>                                        \
-  Named_parameters<K, internal_np::X> Z(const K& k) {          \
-    return Named_parameters<K, internal_np::X>(k);             \
+#define RENKA_FREE(N)                                        \
+  template <typename K>                                      \
+  Named_parameters<K, internal_np::N##_t> N(const K& k) {    \
+    return Named_parameters<K, internal_np::N##_t>(k);       \
   }
 RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
 #undef RENKA_FREE

@@ -64,7 +64,7 @@ Settings read_settings(const NP& np) {
   read_parameter(np, CGAL::internal_np::number_of_iterations, s.number_of_iterations);
   read_parameter(np, CGAL::internal_np::use_Delaunay_flips, s.use_Delaunay_flips);
   read_parameter(np, CGAL::internal_np::use_safety_constraints, s.use_safety_constraints);
-#define RENKA_READ_SETTING(X, TAG, NAME) read_parameter(np, internal_np::TAG, s.NAME);
+#define RENKA_READ_SETTING(N) read_parameter(np, internal_np::N##_tag, s.N);
   RENKA_SETTING_PARAMETERS(RENKA_READ_SETTING)
 #undef RENKA_READ_SETTING
   // the optional ones: their defaults depend on the method
