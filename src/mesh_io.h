@@ -35,6 +35,37 @@ struct Bad_input : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Reads feature edges for --features: one pair of vertex indices (0-based,
+/// in the order of the mesh file) per line, '#' to the end of a line is a
+/// comment. Bad_input names the line of a pair that is not an edge of `mesh`.
+template <typename Mesh, typename EdgeMap>
+void read_feature_edges(const std::string& path, const Mesh& mesh, EdgeMap& constrained) {
+  std::ifstream in(path);
+  if (!in) throw Bad_input("cannot read the features file " + path);
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ls(line);
+    long long a = 0, b = 0;
+    std::string rest;
+    if (!(ls >> a)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
+      throw Bad_input(path + " line " + std::to_string(n) + ": not a pair of vertex indices");
+    }
+    if (!(ls >> b) || (ls >> rest))
+      throw Bad_input(path + " line " + std::to_string(n) + ": not a pair of vertex indices");
+    const long long nv = static_cast<long long>(mesh.number_of_vertices());
+    if (a < 0 || b < 0 || a >= nv || b >= nv)
+      throw Bad_input(path + " line " + std::to_string(n) + ": vertex index out of range (the mesh has " +
+                      std::to_string(nv) + " vertices)");
+    const auto h = mesh.halfedge(typename Mesh::Vertex_index(std::uint32_t(a)), typename Mesh::Vertex_index(std::uint32_t(b)));
+    if (h == Mesh::null_halfedge())
+      throw Bad_input(path + " line " + std::to_string(n) + ": " + std::to_string(a) + " " + std::to_string(b) +
+                      " is not an edge of the mesh");
+    constrained[mesh.edge(h)] = true;
+  }
+}
+
 inline std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');

@@ -45,6 +45,13 @@ std::string usage_text() {
          "  --epsilon E --eta H   feature saliency weights of the structure tensor (default " +
          num(d.feature_epsilon) + ", " + num(d.feature_eta) +
          ")\n"
+         "  --sharp-angle DEG     features: the edges whose faces' normals differ by more than DEG\n"
+         "                        degrees (default " + num(d.sharp_angle) + "); creases slide along them, corners stay\n"
+         "  --features FILE       features: the edges of FILE, one pair of vertex indices (0-based,\n"
+         "                        as in INPUT) per line; '#' starts a comment\n"
+         "  --structure-tensor    no feature edges: categorize by the shape-weighted structure tensor\n"
+         "                        every sweep (the releases before 0.2)\n"
+         "  --no-project          do not project moved vertices back onto the input surface\n"
          "  --no-flips            no Delaunay edge flips\n"
          "  --preserve-volume     keep the enclosed volume (implies --no-flips)\n"
          "  --max-step F          largest move per sweep, fraction of the mean triangle diameter (default " +
@@ -76,6 +83,7 @@ struct Options {
   std::string input, output, report;
   Renka::internal::Settings s;  // the library's defaults
   std::string method_name = "hybrid";
+  std::string features;  // --features FILE
   bool seed_settings = false, quiet = false, write_density = false, in_place = false;
 };
 
@@ -131,6 +139,14 @@ Options parse(int argc, char** argv) {
     else if (a == "--max-step") o.s.max_step = parse_double(a, value());
     else if (a == "--tolerance") o.s.convergence_tolerance = parse_double(a, value());
     else if (a == "--no-flips") o.s.use_Delaunay_flips = false;
+    else if (a == "--no-project") o.s.do_project = false;
+    else if (a == "--structure-tensor") o.s.feature_detection = Renka::Feature_detection::shape_weighted;
+    else if (a == "--sharp-angle") {
+      o.s.sharp_angle = parse_double(a, value());
+      if (!(o.s.sharp_angle >= 0 && o.s.sharp_angle <= 180)) throw Usage_error("--sharp-angle needs 0 <= DEG <= 180");
+      o.s.feature_detection = Renka::Feature_detection::sharp_edges;
+    }
+    else if (a == "--features") o.features = value();
     else if (a == "--preserve-volume") o.s.preserve_volume = true;
     else if (a == "--seed-settings") o.seed_settings = true;
     else if (a == "--report") o.report = value();
@@ -208,6 +224,9 @@ int main(int argc, char** argv) {
                 .convergence_tolerance(st.convergence_tolerance)
                 .use_Delaunay_flips(st.use_Delaunay_flips)
                 .preserve_volume(st.preserve_volume)
+                .do_project(st.do_project)
+                .feature_detection(st.feature_detection)
+                .sharp_angle(st.sharp_angle)
                 .number_of_threads(st.number_of_threads)
                 .vertex_category_map(category)
                 .iteration_visitor([progress](const Renka::Iteration_figures& f) {
@@ -218,13 +237,22 @@ int main(int argc, char** argv) {
   const bool density_method = st.density_method();
   Renka::Smoothing_report rep;
   try {
-    auto run = [&](const auto& params) {
+    auto run_with_bounds = [&](const auto& params) {
       if (st.density_bounds) return Renka::smooth_mesh(mesh, params.density_bounds(*st.density_bounds));
       return Renka::smooth_mesh(mesh, params);
+    };
+    auto run = [&](const auto& params) {
+      if (o.features.empty()) return run_with_bounds(params);
+      auto constrained = mesh.add_property_map<renka_cli::Mesh::Edge_index, bool>("e:renka-feature", false).first;
+      renka_cli::read_feature_edges(o.features, mesh, constrained);
+      return run_with_bounds(params.edge_is_constrained_map(constrained));
     };
     rep = o.seed_settings ? run(np.seed_settings()) : run(np);
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
+    return 2;
+  } catch (const renka_cli::Bad_input& e) {  // the features file
+    std::cerr << "renka-smooth: " << e.what() << "\n";
     return 2;
   }
   if (progress) std::fprintf(stderr, "\n");

@@ -143,15 +143,37 @@ TEST(Properties, InvariantsOverMeshesAndMethods) {
   }
 }
 
+double fraction_under_30(const Mesh& m) {
+  std::size_t n = 0, under = 0;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const auto &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+    under += std::min({CGAL::approximate_angle(b, a, c), CGAL::approximate_angle(a, b, c),
+                       CGAL::approximate_angle(a, c, b)}) < 30.0;
+    ++n;
+  }
+  return n ? double(under) / double(n) : 0.0;
+}
+
 TEST(Properties, SmallestAngleRaisedOnBadMeshes) {
   for (const auto& nm : property_meshes()) {
-    Mesh out = nm.mesh;
-    Renka::smooth_mesh(out);
-    const double before = Renka::mesh_quality(nm.mesh).alpha_min, after = Renka::mesh_quality(out).alpha_min;
+    const double before = Renka::mesh_quality(nm.mesh).alpha_min;
+    // the seed's methods, free to leave the input (the former defaults): the smallest angle up by 5 degrees
+    Mesh free = nm.mesh;
+    Renka::smooth_mesh(free, Renka::parameters::do_project(false).feature_detection(Renka::Feature_detection::shape_weighted));
+    const double after_free = Renka::mesh_quality(free).alpha_min;
     if (before < 20)
-      EXPECT_GT(after, before + 5) << nm.name;
+      EXPECT_GT(after_free, before + 5) << nm.name;
     else  // elephant.off starts at 30 degrees: never worse
-      EXPECT_GE(after, before) << nm.name;
+      EXPECT_GE(after_free, before) << nm.name;
+    // the defaults keep the shape: never worse, and fewer triangles under 30 degrees
+    Mesh kept = nm.mesh;
+    Renka::smooth_mesh(kept);
+    const double f0 = fraction_under_30(nm.mesh), f1 = fraction_under_30(kept);
+    EXPECT_GE(Renka::mesh_quality(kept).alpha_min, before) << nm.name;
+    EXPECT_LE(f1, f0) << nm.name;
+    std::printf("[ figures  ] %s: alpha %.1f -> %.1f free, %.1f kept; under 30 degrees %.2f -> %.2f kept\n",
+                nm.name.c_str(), before, after_free, Renka::mesh_quality(kept).alpha_min, f0, f1);
   }
 }
 
@@ -179,8 +201,9 @@ TEST(Properties, PreserveVolumeKeepsTheVolume) {
 TEST(Quality, RandomSphereReachesTheBounds) {
   const Mesh in = Renka_test::random_sphere(422, 1);
   Mesh hybrid = in, area = in;
-  Renka::smooth_mesh(hybrid, Renka::parameters::method(Method::hybrid).number_of_iterations(60));
-  Renka::smooth_mesh(area, Renka::parameters::method(Method::uniform_area).number_of_iterations(60));
+  // the seed's sphere: samples of a smooth surface, free to leave the input facets
+  Renka::smooth_mesh(hybrid, Renka::parameters::method(Method::hybrid).number_of_iterations(60).do_project(false));
+  Renka::smooth_mesh(area, Renka::parameters::method(Method::uniform_area).number_of_iterations(60).do_project(false));
   const auto qh = Renka::mesh_quality(hybrid), qa = Renka::mesh_quality(area);
   EXPECT_GE(qh.alpha_min, 35.0);
   EXPECT_GE(qh.q_min, 0.75);
@@ -200,29 +223,52 @@ TEST(Quality, RandomSquareReachesTheBounds) {
   check_invariants(in, hybrid, [&](V v) { return in.is_border(v); }, "square hybrid");
 }
 
-TEST(Constraints, ConstrainedVerticesAndEdgesStay) {
+TEST(Constraints, ConstrainedEdgesHoldTheirPolylines) {
+  // CGAL's relax_constraints meaning: a constrained edge never flips; a vertex on
+  // two of them slides along their polyline (a crease), on one or three or more
+  // it stays (a corner), and so does a constrained vertex
   const Mesh in = Renka_test::jittered_torus(30, 14, 0.8, 9);
   Mesh out = in;
   auto vcm = out.add_property_map<V, bool>("v:c", false).first;
   auto ecm = out.add_property_map<Mesh::Edge_index, bool>("e:c", false).first;
+  auto cat = out.add_property_map<V, Renka::Vertex_category>("v:cat").first;
   std::size_t i = 0;
   for (V v : out.vertices()) vcm[v] = (i++ % 7 == 0);
-  std::vector<std::pair<V, V>> frozen;
+  std::vector<std::pair<V, V>> constrained;
   i = 0;
   for (auto e : out.edges())
-    if (i++ % 11 == 0) {
+    if (i++ % 11 == 0 || (out.source(out.halfedge(e)).idx() + 1 == out.target(out.halfedge(e)).idx())) {
       ecm[e] = true;
-      frozen.push_back({out.vertex(e, 0), out.vertex(e, 1)});
+      constrained.push_back({out.vertex(e, 0), out.vertex(e, 1)});
     }
-  auto rep = Renka::smooth_mesh(out, Renka::parameters::vertex_is_constrained_map(vcm).edge_is_constrained_map(ecm));
+  auto rep = Renka::smooth_mesh(out, Renka::parameters::vertex_is_constrained_map(vcm).edge_is_constrained_map(ecm)
+                                         .vertex_category_map(cat));
   EXPECT_GT(rep.flips, 0u);
-  std::set<V> ends;
-  for (auto& pr : frozen) {
+  std::map<V, std::vector<std::pair<V, V>>> at;
+  for (auto& pr : constrained) {
     EXPECT_TRUE(CGAL::halfedge(pr.first, pr.second, out).second) << "a constrained edge was flipped";
-    ends.insert(pr.first);
-    ends.insert(pr.second);
+    at[pr.first].push_back(pr);
+    at[pr.second].push_back(pr);
   }
-  check_invariants(in, out, [&](V v) { return vcm[v] || ends.count(v) > 0; }, "constrained torus");
+  std::size_t creases_moved = 0;
+  for (V v : out.vertices()) {
+    if (!at.count(v) || vcm[v]) continue;
+    if (at[v].size() != 2) {
+      EXPECT_EQ(int(cat[v]), int(Renka::Vertex_category::corner));
+      continue;
+    }
+    if (cat[v] != Renka::Vertex_category::crease) continue;  // a polyline that turns sharply: a corner
+    // on one of the input segments of its polyline (the model keeps the input's)
+    double d = 1e300;
+    for (auto& [a, b] : at[v]) {
+      const K::Segment_3 seg(in.point(a), in.point(b));
+      d = std::min(d, std::sqrt(CGAL::squared_distance(seg, out.point(v))));
+    }
+    EXPECT_LE(d, 1e-9) << "crease vertex off its polyline";
+    creases_moved += !same_bits(out.point(v), in.point(v));
+  }
+  EXPECT_GT(creases_moved, 0u) << "no crease vertex slid: the test checks nothing";
+  check_invariants(in, out, [&](V v) { return vcm[v] || (at.count(v) && at[v].size() != 2); }, "constrained torus");
 }
 
 TEST(Constraints, FaceRangeLeavesTheRestAlone) {
@@ -283,7 +329,7 @@ TEST(Generic, Polyhedron3) {
   Polyhedron p;
   CGAL::copy_face_graph(sm, p);
   const auto q0 = Renka::mesh_quality(p);
-  const auto rep = Renka::smooth_mesh(p, Renka::parameters::method(Method::hybrid).number_of_iterations(30));
+  const auto rep = Renka::smooth_mesh(p, Renka::parameters::method(Method::hybrid).number_of_iterations(30).do_project(false));
   const auto q1 = Renka::mesh_quality(p);
   EXPECT_GT(rep.flips, 0u);
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(p));
@@ -487,7 +533,7 @@ TEST(Parallel, MulticolourSweepsKeepInvariantsAndDoNotDependOnThreads) {
     check_invariants(nm.mesh, two, [&](V v) { return nm.mesh.is_border(v); }, nm.name + " / 2 threads");
   }
   Mesh m = Renka_test::random_sphere(422, 1);
-  Renka::smooth_mesh(m, Renka::parameters::number_of_threads(0).number_of_iterations(60));
+  Renka::smooth_mesh(m, Renka::parameters::number_of_threads(0).number_of_iterations(60).do_project(false));
   EXPECT_GE(Renka::mesh_quality(m).alpha_min, 35.0);  // same bound as the sequential order
   EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::number_of_threads(-1)), std::invalid_argument);
 }
@@ -574,7 +620,7 @@ TEST(Density, SpheresOfSeveralRadii) {
     // after a few uniform-area iterations (on the raw hull, needle normals
     // inflate the largest turning angle per edge length)
     Mesh m = Renka_test::random_sphere(2000, 21, R);
-    Renka::smooth_mesh(m, Renka::parameters::method(Method::uniform_area).number_of_iterations(10));
+    Renka::smooth_mesh(m, Renka::parameters::method(Method::uniform_area).number_of_iterations(10).do_project(false));
     std::vector<double> lfs;
     for (double d : densities(m, false)) lfs.push_back(1.0 / std::sqrt(d));
     EXPECT_NEAR(median(lfs), R, 0.15 * R) << R;
@@ -632,7 +678,7 @@ TEST(Density, EllipsoidIsGraded) {
   auto correlation = [&](Method meth) {
     Mesh m = in;
     // the last iterate (not the best-angle one), long enough for areas to migrate
-    Renka::smooth_mesh(m, Renka::parameters::method(meth).number_of_iterations(200).protect_smallest_angle(false));
+    Renka::smooth_mesh(m, Renka::parameters::method(meth).number_of_iterations(200).protect_smallest_angle(false).do_project(false));
     std::vector<double> area, kappa;
     for (auto f : m.faces()) {
       const auto h = m.halfedge(f);

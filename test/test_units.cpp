@@ -405,7 +405,9 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
       {"check_validity", boolean(d.check_validity)},
       {"method", d.method == Renka::Method::hybrid ? "Method::hybrid" : "?"},
       {"feature_detection",
-       d.feature_detection == Renka::Feature_detection::shape_weighted ? "Feature_detection::shape_weighted" : "?"},
+       d.feature_detection == Renka::Feature_detection::sharp_edges ? "Feature_detection::sharp_edges" : "?"},
+      {"sharp_angle", num(d.sharp_angle)},
+      {"do_project", boolean(d.do_project)},
       {"flip_guard", d.flip_guard == Renka::Flip_guard::dihedral ? "Flip_guard::dihedral" : "?"}};
   for (const auto& [name, value] : used) {
     ASSERT_TRUE(documented.count(name)) << name << " is not documented";
@@ -428,6 +430,7 @@ TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
     EXPECT_FALSE(s.protect_smallest_angle);
     EXPECT_FALSE(s.local_step_cap);
     EXPECT_EQ(s.flip_guard, Renka::Flip_guard::seed);
+    EXPECT_FALSE(s.do_project);
   }
   EXPECT_EQ(read_settings(Renka::parameters::max_step(0.1).seed_settings()).max_step, 0.1);
   EXPECT_EQ(read_settings(Renka::parameters::seed_settings().max_step(0.1)).max_step, 0.1);

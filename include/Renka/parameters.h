@@ -18,7 +18,7 @@
 // the member N of Renka::internal::Settings (internal/settings.h).
 #define RENKA_SETTING_PARAMETERS(X)                                            \
   X(method) X(sweeps_per_iteration) X(max_step) X(convergence_tolerance)       \
-  X(feature_epsilon) X(feature_eta) X(feature_detection)                       \
+  X(feature_epsilon) X(feature_eta) X(feature_detection) X(sharp_angle)        \
   X(preserve_volume) X(protect_smallest_angle) X(local_step_cap)               \
   X(flip_guard) X(flip_dihedral_bound) X(number_of_threads) X(check_validity)
 
@@ -65,6 +65,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   /// This pack with the seed paper's exact rules added (see parameters::seed_settings()).
   auto seed_settings() const {
     return feature_detection(Feature_detection::structure_tensor)
+        .do_project(false)
         .use_safety_constraints(false)
         .protect_smallest_angle(false)
         .local_step_cap(false)
@@ -96,8 +97,9 @@ RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
 #undef RENKA_FREE
 
 /// The seed paper's exact rules, where the defaults depart from it: the plain
-/// structure tensor, no safety constraints, the last iterate returned, the
-/// global step cap only, and the seed's flip bypass. Chains like any pack.
+/// structure tensor, no projection onto the input, no safety constraints, the
+/// last iterate returned, the global step cap only, and the seed's flip bypass.
+/// Chains like any pack.
 inline auto seed_settings() { return default_values().seed_settings(); }
 
 using CGAL::parameters::choose_parameter;

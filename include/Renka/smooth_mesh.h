@@ -92,9 +92,24 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   type: `double`; default: `2`
 /// - `feature_eta`: the seed's eta: extra weight of the corner saliency.
 ///   type: `double`; default: `2`
-/// - `feature_detection`: the structure tensor's triangle weights; `shape_weighted`
-///   discounts badly shaped triangles, `structure_tensor` is the seed's.
-///   type: `Renka::Feature_detection`; default: `Feature_detection::shape_weighted`
+/// - `feature_detection`: how the vertices without a constrained edge are categorized.
+///   `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, next to
+///   a flat edge (within 5 degrees) on both faces and not a loose single edge, are taken as
+///   constrained edges (see `edge_is_constrained_map`), found on the input and kept for the
+///   run; every other vertex is smooth. `shape_weighted` (the structure tensor discounting badly
+///   shaped triangles) and `structure_tensor` (the seed's) categorize every vertex at every
+///   sweep, with no feature edges. Ignored for the edges when `edge_is_constrained_map` is given.
+///   type: `Renka::Feature_detection`; default: `Feature_detection::sharp_edges`
+/// - `sharp_angle`: with `Feature_detection::sharp_edges`, the angle in degrees between the
+///   normals of an edge's faces above which it is a feature edge; a feature line turning by
+///   more than it at a vertex makes that vertex a corner.
+///   type: `double`; default: `60`
+/// - `do_project`: keep the input surface for the run and project every move back onto it,
+///   near where the vertex was: a crease vertex onto its feature polyline, any other onto the
+///   triangles; a move that takes a triangle's centroid, or a flip that takes the new edge's
+///   midpoint, farther than 0.1% of the bounding-box diagonal from the input (and farther than
+///   it was) is refused. `preserve_volume(true)` wins: no projection, the volume is kept.
+///   type: `bool`; default: `true`
 /// - `preserve_volume`: no flips and crease moves projected into the tangent plane,
 ///   so the enclosed volume changes only by rounding (seed Theorem 1).
 ///   type: `bool`; default: `false`
@@ -105,8 +120,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   with); the move is halved up to three times first.
 ///   type: `bool`; default: `true`
 /// - `protect_smallest_angle`: return the iterate (the input included) with the largest
-///   smallest angle (over the faces smoothed) rather than the last one, so that the result is never worse than the
-///   input in smallest angle; later flips are undone and positions restored.
+///   smallest angle over the triangles that can change (those of the faces smoothed with a
+///   vertex that may move) rather than the last one, so that the result is never worse than
+///   the input there; later flips are undone and positions restored.
 ///   type: `bool`; default: `true`
 /// - `local_step_cap`: cap a move also by `max_step` times the star's mean diameter, and
 ///   measure the global cap on the input rather than the current mesh.
@@ -127,8 +143,11 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   type: `bool`; default: `false`
 /// - `vertex_is_constrained_map`: vertices that never move.
 ///   type: readable map vertex -> `bool`; default: none
-/// - `edge_is_constrained_map`: edges never flipped; their end vertices never move.
-///   type: readable map edge -> `bool`; default: none
+/// - `edge_is_constrained_map`: feature edges, with CGAL's `relax_constraints` meaning: a
+///   constrained edge never flips; a vertex on two of them is a crease and slides along their
+///   polyline (unless it turns by more than `sharp_angle` there); a vertex on one, or on three
+///   or more, is a corner and stays.
+///   type: readable map edge -> `bool`; default: none (see `feature_detection`)
 /// - `vertex_category_map`: receives each vertex's category in the returned iterate: from
 ///   the last sweep of its iteration, or, when the input is returned, from categorizing it.
 ///   type: writable map vertex -> `Renka::Vertex_category`; default: none

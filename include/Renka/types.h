@@ -23,12 +23,17 @@ enum class Method {
 };
 
 /// What the categorization made of a vertex; `fixed` covers border vertices,
-/// user-constrained vertices and end vertices of user-constrained edges.
+/// user-constrained vertices and vertices of a part not smoothed.
 enum class Vertex_category : std::uint8_t { smooth = 0, crease = 1, corner = 2, fixed = 3 };
 
-/// How the structure tensor weighs the triangles of a star.
+/// How the vertices without a constrained edge are categorized.
 enum class Feature_detection {
-  /// seed 2.1 exactly: w_k = |A_k| / A_max * exp(-g_k / l)
+  /// the edges whose two faces' normals differ by more than `sharp_angle` are
+  /// constrained, as `edge_is_constrained_map` edges are: a vertex on two of them is a
+  /// crease and slides along their polyline, one on one or three or more is a corner;
+  /// every other vertex is smooth. Measured on the input and kept for the run.
+  sharp_edges,
+  /// seed 2.1 exactly, every sweep: the normal structure tensor with w_k = |A_k| / A_max * exp(-g_k / l)
   structure_tensor,
   /// the seed's weights times the square of the triangle's shape factor
   /// 4 sqrt(3) area / (sum of squared sides), so that needles and caps, whose normals

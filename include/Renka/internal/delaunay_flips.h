@@ -48,13 +48,21 @@ inline double fold_bound_from_degrees(double degrees) {
 /// `movable(v)` whether a vertex is free (not corner, crease or fixed),
 /// `edge_constrained(e)` whether the user froze an edge. Appends each flipped
 /// halfedge to `log` when given (flipping them again in reverse order undoes
-/// the phase). Returns the number of flips.
+/// the phase); `new_edge_allowed(c, d)` may refuse the new edge cd (one that
+/// leaves the input surface). Returns the number of flips.
+/// Accepts every new edge (no input surface to stay close to).
+struct Any_new_edge {
+  template <typename Vertex>
+  bool operator()(Vertex, Vertex) const { return true; }
+};
+
 template <typename TriangleMesh, typename Position, typename Movable, typename EdgeConstrained,
-          typename EdgeFlag>
+          typename EdgeFlag, typename NewEdgeAllowed = Any_new_edge>
 std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable& movable,
                          const EdgeConstrained& edge_constrained, EdgeFlag& queued,
                          const Flip_options& opt,
-                         std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>* log = nullptr) {
+                         std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>* log = nullptr,
+                         const NewEdgeAllowed& new_edge_allowed = NewEdgeAllowed()) {
   using GT = boost::graph_traits<TriangleMesh>;
   using edge_descriptor = typename GT::edge_descriptor;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
@@ -83,6 +91,7 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
       if (after > before) return;  // the pair's smallest angle would shrink
     }
     if (vc == vd || halfedge(vc, vd, tmesh).second) return;  // unflippable
+    if (!new_edge_allowed(vc, vd)) return;
     CGAL::Euler::flip_edge(h, tmesh);
     if (log) log->push_back(h);
     ++flips;

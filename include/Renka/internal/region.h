@@ -5,12 +5,14 @@
 #define RENKA_INTERNAL_REGION_H
 
 #include <Renka/internal/vec3.h>
+#include <Renka/types.h>
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Named_function_parameters.h>
 #include <boost/graph/graph_traits.hpp>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,52 +27,78 @@ class Region {
   using edge_descriptor = typename GT::edge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
   // a halfedge is `inside` when its face is smoothed, `constrained` when its
-  // edge is also one the caller constrained, `outside` otherwise (a border
-  // halfedge, or a face left alone); flips inside the region keep it valid
+  // edge is also a feature (given by the caller, or a sharp edge), `outside`
+  // otherwise (a border halfedge, or a face left alone); flips inside the
+  // region keep it valid, and feature edges never flip
   enum Status : std::uint8_t { outside = 0, inside = 1, constrained = 2 };
   using Status_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_halfedge_property_t<std::uint8_t>>::type;
 
  public:
-  /// The faces of `faces` (every face when `whole`), less what the named
-  /// parameters `vertex_is_constrained_map` and `edge_is_constrained_map` hold.
-  /// `index(v)` is the vertex index of v, `verts[i]` the vertex of index i.
-  template <typename FaceRange, typename VertexIndex, typename NamedParameters>
-  Region(TriangleMesh& tmesh, const FaceRange& faces, bool whole, const VertexIndex& index,
-         const std::vector<vertex_descriptor>& verts, const NamedParameters& np)
+  /// The faces of `faces` (every face when `whole`); `is_feature(e)` tells
+  /// the feature edges, and the named parameter `vertex_is_constrained_map`
+  /// the vertices that stay. `index(v)` is the vertex index of v, `verts[i]`
+  /// the vertex of index i, `pos[i]` its position; a feature line turning at a
+  /// vertex by an angle whose cosine is below `cos_corner` makes it a corner.
+  template <typename FaceRange, typename IsFeature, typename VertexIndex, typename NamedParameters>
+  Region(TriangleMesh& tmesh, const FaceRange& faces, bool whole, const IsFeature& is_feature,
+         const VertexIndex& index, const std::vector<vertex_descriptor>& verts, const std::vector<Vec3>& pos,
+         double cos_corner, const NamedParameters& np)
       : tmesh_(tmesh), status_(get(CGAL::dynamic_halfedge_property_t<std::uint8_t>(), tmesh)) {
     mark_faces(faces, whole);
+    mark_features(is_feature, index);
+    mark_roles(index, verts);
+    for (std::size_t i = 0; i < verts.size(); ++i)
+      if (role_[i] == Vertex_category::crease && turns_sharply(pos, i, cos_corner)) {
+        role_[i] = Vertex_category::corner;
+        crease_ends_[i] = {none, none};
+      }
     using CGAL::parameters::get_parameter;
-    using CGAL::parameters::is_default_parameter;
-    if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value)
-      mark_constrained_edges(get_parameter(np, CGAL::internal_np::edge_is_constrained));
-    mark_movable(index, verts);
-    if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value) {
+    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                          CGAL::internal_np::vertex_is_constrained_t>::value) {
       auto vcm = get_parameter(np, CGAL::internal_np::vertex_is_constrained);
       for (std::size_t i = 0; i < verts.size(); ++i)
-        if (get(vcm, verts[i])) movable_[i] = 0;
+        if (get(vcm, verts[i])) role_[i] = Vertex_category::fixed;
     }
-    for (std::size_t i = 0; i < verts.size(); ++i)
-      if (movable_[i]) movers_.push_back(Index(i));
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      if (movable(i)) movers_.push_back(Index(i));
+      corners_ += role_[i] == Vertex_category::corner;
+    }
   }
 
   /// The face is smoothed: it counts in the figures, its interior vertices may move.
   bool selected(face_descriptor f) const { return get(status_, halfedge(f, tmesh_)) != outside; }
-  /// The edge lies between two smoothed faces and is not constrained.
+  /// The edge lies between two smoothed faces and is not a feature.
   bool flippable(edge_descriptor e) const {
     const halfedge_descriptor h = halfedge(e, tmesh_);
     return get(status_, h) == inside && get(status_, opposite(h, tmesh_)) == inside;
   }
-  /// Vertex i may move: every face around it is smoothed, none of its edges is
-  /// on the border or constrained, it is not constrained, its star is one umbrella
-  /// of three triangles or more.
-  bool movable(std::size_t i) const { return movable_[i] != 0; }
-  const std::vector<std::uint8_t>& movable_flags() const { return movable_; }
+  /// What vertex i is before any sweep: fixed (on the border, next to a face
+  /// not smoothed, constrained, a non-manifold or degenerate star), a corner (on
+  /// one feature edge, or three or more), a crease (on two), else smooth.
+  Vertex_category role(std::size_t i) const { return role_[i]; }
+  /// Vertex i may move: smooth or crease.
+  bool movable(std::size_t i) const {
+    return role_[i] == Vertex_category::smooth || role_[i] == Vertex_category::crease;
+  }
   /// The movable vertices in storage order.
   const std::vector<Index>& movers() const { return movers_; }
+  /// For a crease vertex, the other ends of its two feature edges (else none, none).
+  const std::vector<std::array<Index, 2>>& crease_ends() const { return crease_ends_; }
+  /// The feature edges inside the region, as vertex index pairs.
+  const std::vector<std::array<Index, 2>>& feature_segments() const { return segments_; }
+  std::size_t corners() const { return corners_; }
   /// The mesh has a vertex without faces.
   bool has_isolated_vertex() const { return has_isolated_; }
 
+  static constexpr Index none = Index(-1);
+
  private:
+  bool turns_sharply(const std::vector<Vec3>& pos, std::size_t i, double cos_corner) const {
+    const Vec3 in = pos[i] - pos[crease_ends_[i][0]], out = pos[crease_ends_[i][1]] - pos[i];
+    const double l = norm(in) * norm(out);
+    return !(l > 0) || dot(in, out) < cos_corner * l;
+  }
+
   template <typename FaceRange>
   void mark_faces(const FaceRange& faces, bool whole) {
     for (halfedge_descriptor h : halfedges(tmesh_))
@@ -81,41 +109,53 @@ class Region {
         put(status_, h, std::uint8_t(inside));
   }
 
-  template <typename EdgeConstraintMap>
-  void mark_constrained_edges(const EdgeConstraintMap& ecm) {
+  template <typename IsFeature, typename VertexIndex>
+  void mark_features(const IsFeature& is_feature, const VertexIndex& index) {
     for (edge_descriptor e : edges(tmesh_)) {
-      if (!get(ecm, e)) continue;
-      for (halfedge_descriptor h : {halfedge(e, tmesh_), opposite(halfedge(e, tmesh_), tmesh_)})
-        if (get(status_, h) == inside) put(status_, h, std::uint8_t(constrained));
+      const halfedge_descriptor h = halfedge(e, tmesh_), o = opposite(h, tmesh_);
+      if ((get(status_, h) == outside && get(status_, o) == outside) || !is_feature(e)) continue;
+      for (halfedge_descriptor g : {h, o})
+        if (get(status_, g) == inside) put(status_, g, std::uint8_t(constrained));
+      segments_.push_back({Index(index(source(h, tmesh_))), Index(index(target(h, tmesh_)))});
     }
   }
 
   template <typename VertexIndex>
-  void mark_movable(const VertexIndex& index, const std::vector<vertex_descriptor>& verts) {
+  void mark_roles(const VertexIndex& index, const std::vector<vertex_descriptor>& verts) {
     const std::size_t nv = verts.size();
-    movable_.assign(nv, 1);
+    role_.assign(nv, Vertex_category::smooth);
+    crease_ends_.assign(nv, {none, none});
     std::vector<std::uint32_t> in_degree(nv, 0);  // halfedges pointing at each vertex
     for (halfedge_descriptor h : halfedges(tmesh_)) ++in_degree[index(target(h, tmesh_))];
     for (std::size_t i = 0; i < nv; ++i) {
       if (halfedge(verts[i], tmesh_) == GT::null_halfedge()) {  // an isolated vertex
         has_isolated_ = true;
-        movable_[i] = 0;
+        role_[i] = Vertex_category::fixed;
         continue;
       }
-      std::size_t degree = 0;
+      std::size_t degree = 0, features = 0;
+      bool outer = false;
       for (halfedge_descriptor h : CGAL::halfedges_around_target(verts[i], tmesh_)) {
         ++degree;
-        if (get(status_, h) != inside) movable_[i] = 0;
+        outer = outer || get(status_, h) == outside;
+        if (get(status_, h) == constrained && features++ < 2)
+          crease_ends_[i][features - 1] = Index(index(source(h, tmesh_)));
       }
       // several umbrellas (a non-manifold vertex: the walk misses halfedges) or a degenerate star: stay
-      if (degree != in_degree[i] || degree < 3) movable_[i] = 0;
+      if (outer || degree != in_degree[i] || degree < 3) role_[i] = Vertex_category::fixed;
+      else if (features == 2) role_[i] = Vertex_category::crease;
+      else if (features > 0) role_[i] = Vertex_category::corner;
+      if (role_[i] != Vertex_category::crease) crease_ends_[i] = {none, none};
     }
   }
 
   TriangleMesh& tmesh_;
   Status_map status_;
-  std::vector<std::uint8_t> movable_;
+  std::vector<Vertex_category> role_;
+  std::vector<std::array<Index, 2>> crease_ends_;
+  std::vector<std::array<Index, 2>> segments_;
   std::vector<Index> movers_;
+  std::size_t corners_ = 0;
   bool has_isolated_ = false;
 };
 

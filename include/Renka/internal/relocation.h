@@ -8,11 +8,14 @@
 #ifndef RENKA_INTERNAL_RELOCATION_H
 #define RENKA_INTERNAL_RELOCATION_H
 
+#include <Renka/internal/surface_model.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/internal/vertex_categorization.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace Renka {
@@ -231,6 +234,12 @@ struct Sweep_context {
   Step_rule rule = Step_rule::area;
   Weighting weighting = Weighting::uniform;
   Categorization_figures cat;
+  bool tensor = true;          // categorize by the structure tensor (else: smooth) unless a crease
+  const std::array<Index, 2>* crease_ends = nullptr;  // by vertex: a crease's feature neighbours
+  const Surface_model* model = nullptr;               // project onto the input when given
+  const Index* home = nullptr;                        // by vertex: its triangle or segment of the model
+  const double* surface_tolerance = nullptr;  // by vertex: how far from the input its triangles may always be
+  const std::uint8_t* curved = nullptr;  // by vertex: the input around it bends enough to leave
   double max_step = 0.05;
   double step_cap_global = 0;  // max_step times the mean diameter used for capping
   bool local_cap = true;
@@ -244,7 +253,22 @@ struct Move_result {
   Vertex_category category = Vertex_category::smooth;
   double displacement = 0;
   bool rejected = false;
+  Index home = 0;  // the model's triangle or segment of the new position
 };
+
+/// The category of a measured star: a crease along its two feature edges,
+/// else the structure tensor's verdict (seed 2.1), or smooth without it.
+RENKA_HOT_INLINE Star_category star_category(const Star& s, Index i, const Sweep_context& ctx) {
+  Star_category sc;
+  if (ctx.crease_ends && ctx.crease_ends[i][0] != Surface_model::none) {
+    const Vec3 d = s.ring.pos[ctx.crease_ends[i][1]] - s.ring.pos[ctx.crease_ends[i][0]];
+    const double l = norm(d);
+    sc.category = l > 0 ? Vertex_category::crease : Vertex_category::corner;
+    if (l > 0) sc.crease_direction = (1.0 / l) * d;
+    return sc;
+  }
+  return ctx.tensor ? categorize_star(s, ctx.cat) : sc;
+}
 
 /// The weight w_k of triangle k of the star of vertex i, e_k its edge opposite v0.
 struct Triangle_weight {
@@ -307,23 +331,58 @@ inline bool keeps_orientation(const Star& s, const Vec3& v) {
   return true;
 }
 
-/// Caps the step (seed section 3; with local_cap also by the star's own scale)
-/// and, with the safety constraints, backs off by halving, then stays.
-inline Move_result guard_move(const Star& s, Vec3 d, const Sweep_context& ctx, Move_result out) {
+/// The position v on the input, near the vertex's last projection: on its
+/// feature polyline for a crease along feature edges, else on the surface.
+inline Vec3 project(const Sweep_context& ctx, Index i, const Vec3& v, Index& home) {
+  home = ctx.home[i];
+  if (home == Surface_model::none) return v;
+  const bool on_feature = ctx.crease_ends && ctx.crease_ends[i][0] != Surface_model::none;
+  return on_feature ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
+}
+
+/// A triangle of the input near the vertex: its home, or for a crease (whose
+/// home is a feature segment) one at the vertex in the input.
+inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
+  const bool on_feature = ctx.crease_ends && ctx.crease_ends[i][0] != Surface_model::none;
+  return on_feature ? ctx.model->face_at(i) : home;
+}
+
+/// With the model: the star around v stays as close to the input as it was
+/// around p0, or within its tolerance: no triangle's centroid moves off
+/// the input surface (a vertex sliding off a tip would cut it).
+inline bool stays_on_input(const Star& s, Index i, Index face, const Vec3& v, const Sweep_context& ctx) {
+  if (face == Surface_model::none) return true;
+  const double tol = ctx.surface_tolerance[i];
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Vec3 a = s.ring(k) + s.ring(s.ring.next(k));
+    const Vec3 c_new = (1.0 / 3.0) * (a + v);
+    if (ctx.model->distance_bound(c_new, face) <= tol) continue;  // the usual case: cheap
+    Index f_new = face, f_old = face;
+    const double d_new = norm(ctx.model->project_to_surface(c_new, f_new) - c_new);
+    if (d_new <= tol) continue;
+    const Vec3 c_old = (1.0 / 3.0) * (a + s.p0);
+    if (d_new > norm(ctx.model->project_to_surface(c_old, f_old) - c_old)) return false;
+  }
+  return true;
+}
+
+/// Caps the step (seed section 3; with local_cap also by the star's own scale),
+/// projects it onto the input when asked to and, with the safety constraints,
+/// backs off by halving, then stays.
+inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_context& ctx, Move_result out) {
   double cap = ctx.step_cap_global;
   if (ctx.local_cap) cap = std::min(cap, ctx.max_step * s.diameter_sum / s.ring.n);  // mean longest side of the star
   const double len = norm(d);
   if (len > cap) d *= cap / len;
-  if (!ctx.safety) {
-    out.position = s.p0 + d;
-    out.displacement = norm(d);
-    return out;
-  }
   double t = 1.0;
   for (int attempt = 0; attempt < 4; ++attempt, t *= 0.5) {
-    if (keeps_orientation(s, s.p0 + t * d)) {
-      out.position = s.p0 + t * d;
-      out.displacement = t * norm(d);
+    Vec3 v = s.p0 + t * d;
+    if (ctx.model) v = project(ctx, i, v, out.home);
+    const bool check_surface = ctx.model && ctx.curved[i];
+    if ((!ctx.safety || keeps_orientation(s, v)) &&
+        (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx))) {
+      out.position = v;
+      out.displacement = ctx.model ? norm(v - s.p0) : t * norm(d);
       return out;
     }
   }
@@ -339,11 +398,11 @@ Move_result relocate_vertex(const Arrays& m, Index i, const Sweep_context& ctx, 
   Star s;
   const Index b = m.ring_begin[i];
   if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
-  const Star_category sc = categorize_star(s, ctx.cat);
+  const Star_category sc = star_category(s, i, ctx);
   out.category = sc.category;
   Vec3 d;
   if (sc.category == Vertex_category::corner || !take_step(s, i, sc, ctx, d)) return out;
-  return guard_move(s, d, ctx, out);
+  return guard_move(s, i, d, ctx, out);
 }
 
 }  // namespace internal

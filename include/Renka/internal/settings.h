@@ -33,7 +33,9 @@ struct Settings {
   double convergence_tolerance = 0.005;
   double feature_epsilon = 2.0;
   double feature_eta = 2.0;
-  Feature_detection feature_detection = Feature_detection::shape_weighted;
+  Feature_detection feature_detection = Feature_detection::sharp_edges;
+  double sharp_angle = 60.0;  // degrees between the normals of an edge's faces
+  bool do_project = true;
   bool preserve_volume = false;
   bool use_Delaunay_flips = true;
   bool use_safety_constraints = true;
@@ -44,6 +46,10 @@ struct Settings {
   int number_of_threads = 1;
   bool check_validity = false;
   std::optional<std::pair<double, double>> density_bounds;  // none: per method, see density.h
+
+  /// Vertices move on the input surface: do_project, unless preserve_volume,
+  /// whose exact volume property a projection would break.
+  bool projects() const { return do_project && !preserve_volume; }
 
   bool density_method() const {
     return method == Method::curvature_density || method == Method::feature_size_density;
@@ -64,6 +70,7 @@ Settings read_settings(const NP& np) {
   read_parameter(np, CGAL::internal_np::number_of_iterations, s.number_of_iterations);
   read_parameter(np, CGAL::internal_np::use_Delaunay_flips, s.use_Delaunay_flips);
   read_parameter(np, CGAL::internal_np::use_safety_constraints, s.use_safety_constraints);
+  read_parameter(np, CGAL::internal_np::do_project, s.do_project);
 #define RENKA_READ_SETTING(N) read_parameter(np, internal_np::N##_tag, s.N);
   RENKA_SETTING_PARAMETERS(RENKA_READ_SETTING)
 #undef RENKA_READ_SETTING
@@ -87,6 +94,7 @@ inline void check_settings(const Settings& s) {
   if (!(s.convergence_tolerance >= 0)) fail("convergence_tolerance must be >= 0");
   if (!(s.feature_epsilon >= 0) || !(s.feature_eta >= 0)) fail("feature_epsilon and feature_eta must be >= 0");
   if (!(s.flip_dihedral_bound >= 0)) fail("flip_dihedral_bound must be >= 0");
+  if (!(s.sharp_angle >= 0 && s.sharp_angle <= 180)) fail("sharp_angle must be in [0, 180]");
   if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
 #ifndef CGAL_LINKED_WITH_TBB
   if (s.number_of_threads != 1)

@@ -7,10 +7,12 @@
 
 #include <Renka/density.h>
 #include <Renka/internal/delaunay_flips.h>
+#include <Renka/internal/features.h>
 #include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/region.h>
 #include <Renka/internal/relocation.h>
 #include <Renka/internal/settings.h>
+#include <Renka/internal/surface_model.h>
 #include <Renka/internal/sweep.h>
 #include <Renka/types.h>
 
@@ -147,18 +149,25 @@ class Smoother {
     }
   }
 
-  /// Selects the part to smooth (Region) and takes the input's figures.
+  /// Selects the part to smooth (Region) with its features: the caller's
+  /// `edge_is_constrained_map`, else with Feature_detection::sharp_edges the
+  /// sharp edges of the input; keeps the input surface when projecting; takes
+  /// the input's figures.
   template <typename FaceRange, typename NamedParameters>
   void select(const FaceRange& faces, bool whole, const NamedParameters& np) {
-    region_.emplace(tmesh_, faces, whole, [this](vertex_descriptor v) { return index(v); }, verts_, np);
+    const Edge_flag_map features = find_features(np);
+    auto is_feature = [&](edge_descriptor e) { return get(features, e) != 0; };
+    const double cos_sharp = std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0);
+    region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
+                    cos_sharp, np);
     rebuild_rings();
     fig_ = compute_figures(m_, density());
     input_mean_diameter_ = fig_.mean_diameter;
-    category_.assign(verts_.size(), Vertex_category::fixed);
-    for (Index i : region_->movers()) category_[i] = Vertex_category::smooth;
+    for (std::size_t i = 0; i < verts_.size(); ++i) category_.push_back(region_->role(i));
+    if (st_.projects()) keep_input_surface();
     if (st_.protect_smallest_angle) {
       best_.pos = m_.pos;
-      best_.max_cos_min_angle = fig_.max_cos_min_angle;
+      best_.max_cos_min_angle = changeable_max_cos();
     }
   }
 
@@ -181,20 +190,20 @@ class Smoother {
   /// Categorizes the current positions, moving nothing (seed 2.1).
   void categorize() {
     const Stopwatch watch(report_.seconds_smoothing);
-    category_.assign(verts_.size(), Vertex_category::fixed);
     rebuild_rings();
     fig_ = compute_figures(m_, density());
-    const Categorization_figures cat = context(Phase()).cat;
+    const Sweep_context ctx = context(Phase());
     scratch_.resize(std::max(scratch_.size(), m_.max_ring));
-    report_.corners = report_.creases = 0;
+    category_.clear();
+    for (std::size_t i = 0; i < verts_.size(); ++i) category_.push_back(region_->role(i));
     for (Index i : region_->movers()) {
       Star s;
       const Index b = m_.ring_begin[i];
       const bool ok = measure_star(m_.pos, m_.ring.data() + b, int(m_.ring_begin[i + 1] - b), i, scratch_.data(), s);
-      category_[i] = ok ? categorize_star(s, cat).category : Vertex_category::smooth;
-      report_.corners += category_[i] == Vertex_category::corner;
-      report_.creases += category_[i] == Vertex_category::crease;
+      category_[i] = ok ? star_category(s, i, ctx).category : Vertex_category::smooth;
     }
+    report_.corners = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::corner));
+    report_.creases = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::crease));
   }
 
   /// Writes the positions of the vertices that may move.
@@ -226,6 +235,116 @@ class Smoother {
   /// The 1-rings and triangles of the flat arrays anew, after flips.
   void rebuild_rings() {
     build_connectivity(tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_, *region_, m_);
+  }
+
+  /// Cosine of the smallest angle of the triangles a run can change, those with
+  /// a vertex that may move: what "better" compares (a triangle of three
+  /// corners would otherwise hold the whole run back to the input).
+  double changeable_max_cos() const {
+    double c = -1;
+    for (const auto& t : m_.tri)
+      if (region_->movable(t[0]) || region_->movable(t[1]) || region_->movable(t[2]))
+        c = std::max(c, cos_smallest_angle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]));
+    return c;
+  }
+
+  /// The feature edges: the caller's `edge_is_constrained_map`, else with
+  /// Feature_detection::sharp_edges the sharp edges of the input less their
+  /// loose short fragments (prune_loose_features), else none.
+  template <typename NamedParameters>
+  Edge_flag_map find_features(const NamedParameters& np) const {
+    using CGAL::parameters::get_parameter;
+    Edge_flag_map features = get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh_);
+    for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(0));
+    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                          CGAL::internal_np::edge_is_constrained_t>::value) {
+      auto ecm = get_parameter(np, CGAL::internal_np::edge_is_constrained);
+      for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(get(ecm, e) ? 1 : 0));
+    } else if (st_.feature_detection == Feature_detection::sharp_edges) {
+      const double cos_sharp = std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0);
+      const double cos_flat = std::cos(flat_degrees * 3.14159265358979323846 / 180.0);
+      // a face next to a feature edge has a flat edge too (CAD faces are planar;
+      // a sharp edge among bent ones is a scan's noise)
+      auto has_flat_edge = [&](halfedge_descriptor g) {
+        return !is_sharp(edge(next(g, tmesh_), tmesh_), cos_flat) || !is_sharp(edge(prev(g, tmesh_), tmesh_), cos_flat);
+      };
+      std::vector<edge_descriptor> sharp;
+      std::vector<std::array<Index, 2>> ends;
+      for (edge_descriptor e : edges(tmesh_))
+        if (is_sharp(e, cos_sharp) && has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))) {
+          sharp.push_back(e);
+          ends.push_back({Index(index(source(e, tmesh_))), Index(index(target(e, tmesh_)))});
+        }
+      const std::vector<std::uint8_t> keep = prune_loose_features(ends, verts_.size(), min_feature_edges);
+      for (std::size_t k = 0; k < sharp.size(); ++k) put(features, sharp[k], keep[k]);
+    }
+    return features;
+  }
+
+  /// An edge whose faces' normals differ by less than this is flat (degrees).
+  static constexpr double flat_degrees = 5.0;
+
+  /// A loose chain of sharp edges shorter than this is noise (prune_loose_features).
+  static constexpr int min_feature_edges = 2;
+
+  /// The edge's faces' normals differ by more than the sharp angle (cosine given).
+  bool is_sharp(edge_descriptor e, double cos_sharp) const {
+    const halfedge_descriptor h = halfedge(e, tmesh_), o = opposite(h, tmesh_);
+    if (is_border(h, tmesh_) || is_border(o, tmesh_)) return false;
+    auto normal = [this](halfedge_descriptor g) {
+      return area_vector(m_.pos[index(target(g, tmesh_))], m_.pos[index(target(next(g, tmesh_), tmesh_))],
+                         m_.pos[index(source(g, tmesh_))]);
+    };
+    const Vec3 n1 = normal(h), n2 = normal(o);
+    const double l = norm(n1) * norm(n2);
+    return l > 0 && dot(n1, n2) < cos_sharp * l;
+  }
+
+  /// A flip may put its new edge, and a move a triangle's centroid, this far
+  /// from the input, in bounding-box diagonals (or no farther than it was).
+  static constexpr double flip_surface_tolerance = 1e-3;
+
+  /// The input surface for the projections, and each mover's place on it.
+  void keep_input_surface() {
+    input_diagonal_ = bbox_diagonal(m_.pos);
+    model_.emplace(m_.pos, m_.tri, region_->feature_segments());
+    home_.assign(verts_.size(), Surface_model::none);
+    for (Index i : region_->movers())
+      home_[i] = region_->role(i) == Vertex_category::crease ? model_->segment_at(i) : model_->face_at(i);
+    mark_curved();
+  }
+
+  /// How far from the input a star's triangles may go around each mover
+  /// (flip_surface_tolerance diagonals), and the movers near which the input
+  /// bends enough for that to matter: the turn of a triangle's normal from its
+  /// vertices' normals times its longest side bounds four times the sagitta of
+  /// a chord, over the vertex's star and its neighbours' stars.
+  void mark_curved() {
+    const std::size_t nv = verts_.size();
+    std::vector<Vec3> vertex_normal(nv);
+    for (const auto& t : m_.tri) {
+      const Vec3 a = area_vector(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
+      for (Index v : t) vertex_normal[v] += a;
+    }
+    for (Vec3& n : vertex_normal) n = norm(n) > 0 ? (1.0 / norm(n)) * n : Vec3();
+    std::vector<double> bend(nv, 0.0);
+    for (const auto& t : m_.tri) {
+      const Vec3 a = area_vector(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
+      const double la = norm(a);
+      const double longest = measure_triangle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]).longest;
+      for (Index v : t) {
+        const double turn = la > 0 ? norm((1.0 / la) * a - vertex_normal[v]) : 2.0;
+        bend[v] = std::max(bend[v], turn * longest);
+      }
+    }
+    curved_.assign(nv, 0);
+    tolerance_.assign(nv, 0.0);
+    for (Index i : region_->movers()) {
+      tolerance_[i] = flip_surface_tolerance * input_diagonal_;
+      bool c = bend[i] > 4 * tolerance_[i];
+      for (Index k = m_.ring_begin[i]; k < m_.ring_begin[i + 1] && !c; ++k) c = bend[m_.ring[k]] > 4 * tolerance_[i];
+      curved_[i] = c ? 1 : 0;
+    }
   }
 
   const double* density() const { return density_.empty() ? nullptr : density_.data(); }
@@ -266,6 +385,12 @@ class Smoother {
     ctx.cat.epsilon = st_.feature_epsilon;
     ctx.cat.eta = st_.feature_eta;
     ctx.cat.detection = st_.feature_detection;
+    ctx.tensor = st_.feature_detection != Feature_detection::sharp_edges;
+    ctx.crease_ends = region_->crease_ends().data();
+    ctx.model = model_ ? &*model_ : nullptr;
+    ctx.home = home_.data();
+    ctx.surface_tolerance = tolerance_.data();
+    ctx.curved = curved_.data();
     ctx.cat.inv_area_max = fig_.twice_area_max > 0 ? 1.0 / fig_.twice_area_max : 0.0;
     ctx.cat.inv_mean_edge = fig_.mean_edge > 0 ? 1.0 / fig_.mean_edge : 0.0;
     ctx.max_step = st_.max_step;
@@ -285,7 +410,7 @@ class Smoother {
       if (k > 0) fig_ = compute_figures(m_, density());
       const Sweep_context ctx = context(phase);
       const Sweep_totals tot = sweep_once(ctx);
-      itf.corners = tot.corners;
+      itf.corners = tot.corners + region_->corners();
       itf.creases = tot.creases;
       itf.rejected_moves += tot.rejected;
       max_disp = std::max(max_disp, tot.max_displacement);
@@ -295,7 +420,11 @@ class Smoother {
 
   /// One sweep in storage order, or multicolour on several threads.
   Sweep_totals sweep_once(const Sweep_context& ctx) {
-    auto relocate = [&](Index i, Star_entry* buf) { return relocate_vertex(m_, i, ctx, buf); };
+    auto relocate = [&](Index i, Star_entry* buf) {
+      const Move_result r = relocate_vertex(m_, i, ctx, buf);
+      if (ctx.model && r.displacement > 0) home_[i] = r.home;  // each vertex writes only its own
+      return r;
+    };
     const std::vector<Index>& movers = region_->movers();
     if (threads_ == 1) return sweep_range(m_, movers.data(), movers.data() + movers.size(), relocate, category_, scratch_);
 #ifdef CGAL_LINKED_WITH_TBB
@@ -313,8 +442,16 @@ class Smoother {
     auto pos_of = [this](vertex_descriptor v) -> const Vec3& { return m_.pos[index(v)]; };
     auto movable = [this](vertex_descriptor v) { return category_[index(v)] == Vertex_category::smooth; };
     auto frozen = [this](edge_descriptor e) { return !region_->flippable(e); };
+    // the new edge's midpoint stays within flip_surface_tolerance of the input
+    auto near_input = [this](vertex_descriptor c, vertex_descriptor d) {
+      if (!model_) return true;
+      const Vec3 mid = 0.5 * (m_.pos[index(c)] + m_.pos[index(d)]);
+      Index face = model_->face_at(Index(index(c)));
+      if (face == Surface_model::none) return true;
+      return norm(model_->project_to_surface(mid, face) - mid) <= flip_surface_tolerance * input_diagonal_;
+    };
     const std::size_t flips = lawson_flips(tmesh_, pos_of, movable, frozen, queued_, fopt_,
-                                           st_.protect_smallest_angle ? &best_.flips_since : nullptr);
+                                           st_.protect_smallest_angle ? &best_.flips_since : nullptr, near_input);
     if (flips > 0) {
       rebuild_rings();
       colouring_stale_ = true;
@@ -345,8 +482,9 @@ class Smoother {
     report_.creases = itf.creases;
     report_.rejected_moves += itf.rejected_moves;
     report_.history.push_back(itf);
-    if (st_.protect_smallest_angle && fig_.max_cos_min_angle < best_.max_cos_min_angle) {
-      best_.max_cos_min_angle = fig_.max_cos_min_angle;
+    const double max_cos = st_.protect_smallest_angle ? changeable_max_cos() : 1.0;
+    if (st_.protect_smallest_angle && max_cos < best_.max_cos_min_angle) {
+      best_.max_cos_min_angle = max_cos;
       best_.pos = m_.pos;
       best_.category = category_;
       best_.corners = itf.corners;
@@ -393,6 +531,11 @@ class Smoother {
   std::vector<vertex_descriptor> verts_;  // by index
   Mesh_arrays m_;
   std::optional<Region<TriangleMesh>> region_;
+  std::optional<Surface_model> model_;  // the input surface, when projecting
+  std::vector<Index> home_;              // by vertex: its triangle or segment of model_
+  double input_diagonal_ = 0;
+  std::vector<std::uint8_t> curved_;     // by vertex: mark_curved()
+  std::vector<double> tolerance_;        // by vertex: mark_curved()
   std::vector<Vertex_category> category_;
   std::vector<double> density_;  // by index; empty for uniform density
   bool compute_density_ = false;

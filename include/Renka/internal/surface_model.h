@@ -1,0 +1,152 @@
+// The input surface, kept for the whole run: its triangles and its feature
+// segments. A moved vertex is projected back onto it near where it was (a
+// local walk from the triangle or segment it was last projected onto), never
+// onto the globally closest point, which can jump across a thin part.
+#ifndef RENKA_INTERNAL_SURFACE_MODEL_H
+#define RENKA_INTERNAL_SURFACE_MODEL_H
+
+#include <Renka/internal/vec3.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace Renka {
+namespace internal {
+
+/// Closest point to p on the segment ab.
+inline Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double l = norm2(ab);
+  if (!(l > 0)) return a;
+  return a + std::clamp(dot(p - a, ab) / l, 0.0, 1.0) * ab;
+}
+
+/// Closest point to p on the triangle abc, by the regions of its corners,
+/// edges and face (C. Ericson, Real-Time Collision Detection, 2005, 5.1.5);
+/// a degenerate triangle falls back to its sides. `interior` tells whether
+/// the point is inside the triangle, off its sides.
+inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                                      bool& interior) {
+  interior = false;
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) {  // a flat triangle: the nearest of its sides
+    const Vec3 q[3] = {closest_point_on_segment(p, a, b), closest_point_on_segment(p, b, c),
+                       closest_point_on_segment(p, c, a)};
+    return *std::min_element(q, q + 3, [&](const Vec3& x, const Vec3& y) { return norm2(x - p) < norm2(y - p); });
+  }
+  interior = true;
+  return a + (vb / sum) * ab + (vc / sum) * ac;
+}
+
+inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  bool interior;
+  return closest_point_on_triangle(p, a, b, c, interior);
+}
+
+class Surface_model {
+ public:
+  /// The input: positions by vertex index, the triangles smoothed and the
+  /// feature segments (vertex index pairs).
+  Surface_model(std::vector<Vec3> pos, std::vector<std::array<Index, 3>> tri,
+                std::vector<std::array<Index, 2>> segments)
+      : pos_(std::move(pos)), tri_(std::move(tri)), seg_(std::move(segments)) {
+    incidence(tri_, tri_begin_, tri_of_);
+    incidence(seg_, seg_begin_, seg_of_);
+  }
+
+  /// A triangle, and a feature segment, at vertex i of the input (none: Index(-1)).
+  Index face_at(Index i) const { return tri_begin_[i] < tri_begin_[i + 1] ? tri_of_[tri_begin_[i]] : none; }
+  Index segment_at(Index i) const { return seg_begin_[i] < seg_begin_[i + 1] ? seg_of_[seg_begin_[i]] : none; }
+
+  /// The point of the input surface nearest to p around triangle `face`,
+  /// which becomes the triangle of that point: the foot of p on `face` when it
+  /// falls inside it, else the nearest point of the triangles around.
+  Vec3 project_to_surface(const Vec3& p, Index& face) const {
+    bool interior;
+    const Vec3 q = closest_on(face, p, interior);
+    if (interior) return q;
+    return walk(p, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); });
+  }
+  /// An upper bound on the distance from p to the input: its distance to `face`.
+  double distance_bound(const Vec3& p, Index face) const {
+    bool interior;
+    return norm(closest_on(face, p, interior) - p);
+  }
+  /// The point of the input's feature polylines nearest to p around `segment`.
+  Vec3 project_to_feature(const Vec3& p, Index& segment) const {
+    return walk(p, segment, seg_, seg_begin_, seg_of_,
+                [&](Index s) { return closest_point_on_segment(p, pos_[seg_[s][0]], pos_[seg_[s][1]]); });
+  }
+
+  static constexpr Index none = Index(-1);
+
+ private:
+  Vec3 closest_on(Index t, const Vec3& p, bool& interior) const {
+    return closest_point_on_triangle(p, pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]], interior);
+  }
+
+  /// CSR lists of the elements (triangles or segments) at each vertex.
+  template <std::size_t N>
+  void incidence(const std::vector<std::array<Index, N>>& elems, std::vector<Index>& begin,
+                 std::vector<Index>& of) const {
+    begin.assign(pos_.size() + 1, 0);
+    for (const auto& e : elems)
+      for (Index v : e) ++begin[v + 1];
+    for (std::size_t i = 0; i < pos_.size(); ++i) begin[i + 1] += begin[i];
+    of.resize(begin.back());
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for (std::size_t k = 0; k < elems.size(); ++k)
+      for (Index v : elems[k]) of[fill[v]++] = Index(k);
+  }
+
+  /// From element `home`, moves to the nearest element among those sharing a
+  /// vertex with it while that gets closer (a few steps: moves are small).
+  template <std::size_t N, typename Closest>
+  static Vec3 walk(const Vec3& p, Index& home, const std::vector<std::array<Index, N>>& elems,
+                   const std::vector<Index>& begin, const std::vector<Index>& of, const Closest& closest) {
+    Vec3 best = closest(home);
+    double best_d = norm2(best - p);
+    for (int step = 0; step < 8; ++step) {
+      const Index from = home;
+      for (Index v : elems[from])
+        for (Index k = begin[v]; k < begin[v + 1]; ++k) {
+          const Vec3 q = closest(of[k]);
+          const double d = norm2(q - p);
+          if (d < best_d) {
+            best_d = d;
+            best = q;
+            home = of[k];
+          }
+        }
+      if (home == from) break;
+    }
+    return best;
+  }
+
+  std::vector<Vec3> pos_;
+  std::vector<std::array<Index, 3>> tri_;
+  std::vector<std::array<Index, 2>> seg_;
+  std::vector<Index> tri_begin_, tri_of_, seg_begin_, seg_of_;
+};
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif
