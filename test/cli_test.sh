@@ -56,6 +56,25 @@ assert 4 < r["iterations"] <= 7 and len(r["history"]) == r["iterations"], r["ite
 assert 0 <= r["returned_iteration"] <= r["iterations"], r
 PY
 
+# feature edges from a file: a pair per line; a bad file is bad input, nothing written
+face=$(awk 'NR > 2 && NF == 4 && $1 == 3 {print $2, $3; exit}' "$data/sphere162.off")
+printf '# an edge of the first face\n%s\n\n' "$face" > "$work/feat.txt"
+"$tool" "$data/sphere162.off" "$work/feat.off" --features "$work/feat.txt" --quiet
+check "--features FILE accepted" "[ $? -eq 0 ] && [ -s '$work/feat.off' ]"
+for bad in "0 99999" "0 0" "1 two" "1 2 3"; do
+  echo "$bad" > "$work/badfeat.txt"
+  "$tool" "$data/sphere162.off" "$work/badfeat.off" --features "$work/badfeat.txt" --quiet 2> "$work/badfeat.err"
+  check "--features '$bad' is bad input" "[ $? -eq 2 ] && [ ! -e '$work/badfeat.off' ] && grep -q 'line 1' '$work/badfeat.err'"
+done
+"$tool" "$data/sphere162.off" "$work/nf.off" --features "$work/missing.txt" --quiet 2> /dev/null
+check "missing features file is bad input" "[ $? -eq 2 ] && [ ! -e '$work/nf.off' ]"
+"$tool" "$data/sphere162.off" "$work/sa.off" --sharp-angle 200 --quiet 2> /dev/null
+check "--sharp-angle out of range is a usage error" "[ $? -eq 1 ]"
+for flags in "--sharp-angle 30" "--structure-tensor" "--no-project"; do
+  "$tool" "$data/sphere162.off" "$work/fl.off" $flags --quiet
+  check "$flags runs" "[ $? -eq 0 ] && [ -s '$work/fl.off' ]"
+done
+
 # every output format the tool claims
 for ext in obj ply stl; do
   "$tool" "$data/sphere162.off" "$work/out.$ext" --quiet --iterations 2

@@ -177,6 +177,64 @@ TEST(Properties, SmallestAngleRaisedOnBadMeshes) {
   }
 }
 
+// --- shape (defaults: features kept, vertices on the input surface) --------------
+
+TEST(Shape, CoarsePolyhedraAreLeftAlone) {
+  for (const char* name : {"tetrahedron.off", "octahedron.off", "cube.off", "icosahedron.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    if (in.is_empty()) continue;
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    EXPECT_LE(Renka::hausdorff_percent(in, out), 1e-4) << name;  // rounding only
+    EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9) << name;
+  }
+}
+
+TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
+  // h in percent of the diagonal: at most 0.5 on CAD parts, 1.5 on scans; the
+  // smallest angle never lower, and no more triangles under 30 degrees
+  const std::vector<std::pair<const char*, double>> meshes = {
+      {"fandisk.off", 0.5}, {"anchor.off", 0.5}, {"mech-holes-shark.off", 0.5}, {"joint.off", 0.5},
+      {"cow.off", 1.5}, {"bones.off", 1.5}, {"hand.off", 1.5}};
+  for (const auto& [name, bound] : meshes) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    const double h = Renka::hausdorff_percent(in, out);
+    EXPECT_LE(h, bound) << name;
+    EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << name;
+    EXPECT_LE(fraction_under_30(out), fraction_under_30(in)) << name;
+    std::printf("[ figures  ] %s: h %.2f%%, alpha %.1f -> %.1f, under 30 degrees %.2f -> %.2f\n", name, h,
+                Renka::mesh_quality(in).alpha_min, Renka::mesh_quality(out).alpha_min, fraction_under_30(in),
+                fraction_under_30(out));
+  }
+}
+
+TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {
+  // every sharp edge (60 degrees) of the input is a feature edge: it holds two
+  // crease or corner vertices after the run, and it is still an edge
+  for (const char* name : {"fandisk.off", "joint.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    auto cat = out.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+    Renka::smooth_mesh(out, Renka::parameters::vertex_category_map(cat));
+    std::size_t sharp = 0, held = 0;
+    for (auto e : in.edges()) {
+      if (in.is_border(e)) continue;
+      const auto h = in.halfedge(e);
+      const auto n1 = PMP::compute_face_normal(in.face(h), in), n2 = PMP::compute_face_normal(in.face(in.opposite(h)), in);
+      if (!(n1 * n2 < 0.5)) continue;  // normals within 60 degrees
+      ++sharp;
+      const V a = in.source(h), b = in.target(h);
+      const bool kept = CGAL::halfedge(a, b, out).second && cat[a] != Renka::Vertex_category::smooth &&
+                        cat[b] != Renka::Vertex_category::smooth;
+      held += kept;
+    }
+    EXPECT_GT(sharp, 0u) << name;
+    EXPECT_EQ(held, sharp) << name;
+  }
+}
+
 TEST(Properties, PreserveVolumeKeepsTheVolume) {
   std::vector<Named_mesh> closed;
   closed.push_back({"random sphere 422", Renka_test::random_sphere(422, 5)});

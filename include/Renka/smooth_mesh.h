@@ -93,8 +93,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 /// - `feature_eta`: the seed's eta: extra weight of the corner saliency.
 ///   type: `double`; default: `2`
 /// - `feature_detection`: how the vertices without a constrained edge are categorized.
-///   `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, next to
-///   a flat edge (within 5 degrees) on both faces and not a loose single edge, are taken as
+///   `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, whose
+///   two faces each have another edge flat (within 5 degrees) or only sharp ones (noise on a
+///   scan is a sharp edge among bent ones), and that are not a loose single edge, are taken as
 ///   constrained edges (see `edge_is_constrained_map`), found on the input and kept for the
 ///   run; every other vertex is smooth. `shape_weighted` (the structure tensor discounting badly
 ///   shaped triangles) and `structure_tensor` (the seed's) categorize every vertex at every

@@ -8,6 +8,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -46,8 +48,32 @@ inline Mesh random_sphere(std::size_t n, std::uint64_t seed, double radius = 1.0
     if (l < 1e-9) continue;
     pts.emplace_back(radius * x / l, radius * y / l, radius * z / l);
   }
-  Mesh m;
-  CGAL::convex_hull_3(pts.begin(), pts.end(), m);
+  Mesh hull;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
+  // the hull's vertex and face order follow heap addresses (the hull goes through
+  // hash maps keyed by handles): rebuild it in the order of the points, faces sorted
+  std::map<std::tuple<double, double, double>, std::size_t> index;
+  for (std::size_t i = 0; i < pts.size(); ++i) index.emplace(std::make_tuple(pts[i].x(), pts[i].y(), pts[i].z()), i);
+  std::vector<std::array<std::size_t, 3>> tris;
+  for (auto f : hull.faces()) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for (Vertex v : vertices_around_face(hull.halfedge(f), hull)) {
+      const Point& p = hull.point(v);
+      t[k++] = index.at(std::make_tuple(p.x(), p.y(), p.z()));
+    }
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    tris.push_back(t);
+  }
+  std::sort(tris.begin(), tris.end());
+  std::vector<std::uint8_t> used(pts.size(), 0);
+  for (const auto& t : tris)
+    for (std::size_t i : t) used[i] = 1;
+  Mesh m;  // the hull's vertices in point order
+  std::vector<Vertex> vertex(pts.size(), Mesh::null_vertex());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (used[i]) vertex[i] = m.add_vertex(pts[i]);
+  for (const auto& t : tris) m.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]);
   return m;
 }
 

@@ -263,10 +263,12 @@ class Smoother {
     } else if (st_.feature_detection == Feature_detection::sharp_edges) {
       const double cos_sharp = std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0);
       const double cos_flat = std::cos(flat_degrees * 3.14159265358979323846 / 180.0);
-      // a face next to a feature edge has a flat edge too (CAD faces are planar;
-      // a sharp edge among bent ones is a scan's noise)
+      // a face next to a feature edge has a flat edge too, or only sharp ones (CAD
+      // faces are planar, or a coarse polyhedron's; a sharp edge among bent ones is
+      // a scan's noise)
       auto has_flat_edge = [&](halfedge_descriptor g) {
-        return !is_sharp(edge(next(g, tmesh_), tmesh_), cos_flat) || !is_sharp(edge(prev(g, tmesh_), tmesh_), cos_flat);
+        const edge_descriptor e1 = edge(next(g, tmesh_), tmesh_), e2 = edge(prev(g, tmesh_), tmesh_);
+        return !is_sharp(e1, cos_flat) || !is_sharp(e2, cos_flat) || (is_sharp(e1, cos_sharp) && is_sharp(e2, cos_sharp));
       };
       std::vector<edge_descriptor> sharp;
       std::vector<std::array<Index, 2>> ends;
