@@ -2,7 +2,8 @@
 # Installs the Debian packages the project needs, only those missing.
 set -euo pipefail
 packages=(g++ clang libclang-rt-dev cmake make ccache python3 libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
-          libeigen3-dev libtbb-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev librsvg2-bin libceres-dev)
+          libeigen3-dev libtbb-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev librsvg2-bin libceres-dev
+          python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
