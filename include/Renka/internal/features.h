@@ -3,6 +3,7 @@
 #ifndef RENKA_INTERNAL_FEATURES_H
 #define RENKA_INTERNAL_FEATURES_H
 
+#include <Renka/internal/surface_model.h>
 #include <Renka/internal/vec3.h>
 
 #include <array>
@@ -12,6 +13,28 @@
 namespace Renka {
 namespace internal {
 
+/// The loose chain that starts at vertex v (on one live feature edge) and runs
+/// through vertices on two, up to `max_edges` edges.
+inline std::vector<Index> loose_chain(Index v, const std::vector<std::array<Index, 2>>& edges,
+                                      const std::vector<Index>& begin, const std::vector<Index>& at,
+                                      const std::vector<std::uint8_t>& keep, const std::vector<Index>& degree,
+                                      int max_edges) {
+  auto live_edge_at = [&](Index u, Index other_than) {
+    for (Index k = begin[u]; k < begin[u + 1]; ++k)
+      if (keep[at[k]] && at[k] != other_than) return at[k];
+    return Index(-1);
+  };
+  std::vector<Index> chain;
+  Index cur = v, e = live_edge_at(v, Index(-1));
+  while (e != Index(-1) && int(chain.size()) < max_edges) {
+    chain.push_back(e);
+    cur = edges[e][0] == cur ? edges[e][1] : edges[e][0];
+    if (degree[cur] != 2) break;
+    e = live_edge_at(cur, e);
+  }
+  return chain;
+}
+
 /// Which of the feature `edges` (vertex index pairs, vertices below `nv`) to
 /// keep: a chain of fewer than `min_edges` edges, through vertices on two
 /// feature edges, that ends at a vertex on no other feature edge is dropped,
@@ -20,34 +43,14 @@ namespace internal {
 inline std::vector<std::uint8_t> prune_loose_features(const std::vector<std::array<Index, 2>>& edges, std::size_t nv,
                                                       int min_edges) {
   std::vector<std::uint8_t> keep(edges.size(), 1);
-  std::vector<Index> begin(nv + 1, 0), degree(nv, 0);
-  for (const auto& e : edges)
-    for (Index v : e) ++begin[v + 1];
-  for (std::size_t i = 0; i < nv; ++i) begin[i + 1] += begin[i];
-  std::vector<Index> at(begin.back());
-  std::vector<Index> fill(begin.begin(), begin.end() - 1);
-  for (std::size_t k = 0; k < edges.size(); ++k)
-    for (Index v : edges[k]) {
-      at[fill[v]++] = Index(k);
-      ++degree[v];
-    }
-  auto live_edge_at = [&](Index v, Index other_than) {
-    for (Index k = begin[v]; k < begin[v + 1]; ++k)
-      if (keep[at[k]] && at[k] != other_than) return at[k];
-    return Index(-1);
-  };
+  std::vector<Index> begin, at, degree(nv, 0);
+  incident_elements(edges, nv, begin, at);
+  for (Index v = 0; v < nv; ++v) degree[v] = begin[v + 1] - begin[v];
   for (bool changed = true; changed;) {
     changed = false;
     for (Index v = 0; v < nv; ++v) {
       if (degree[v] != 1) continue;
-      std::vector<Index> chain;  // from the loose end v along vertices of degree 2
-      Index cur = v, e = live_edge_at(v, Index(-1));
-      while (e != Index(-1) && int(chain.size()) < min_edges) {
-        chain.push_back(e);
-        cur = edges[e][0] == cur ? edges[e][1] : edges[e][0];
-        if (degree[cur] != 2) break;
-        e = live_edge_at(cur, e);
-      }
+      const std::vector<Index> chain = loose_chain(v, edges, begin, at, keep, degree, min_edges);
       if (int(chain.size()) >= min_edges) continue;
       for (Index c : chain) {
         keep[c] = 0;

@@ -60,6 +60,21 @@ inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& 
   return closest_point_on_triangle(p, a, b, c, interior);
 }
 
+/// CSR lists of the elements (triangles, segments) at each of `nv` vertices:
+/// element indices of vertex v are of[begin[v] .. begin[v + 1]).
+template <std::size_t N>
+void incident_elements(const std::vector<std::array<Index, N>>& elems, std::size_t nv, std::vector<Index>& begin,
+                       std::vector<Index>& of) {
+  begin.assign(nv + 1, 0);
+  for (const auto& e : elems)
+    for (Index v : e) ++begin[v + 1];
+  for (std::size_t i = 0; i < nv; ++i) begin[i + 1] += begin[i];
+  of.resize(begin.back());
+  std::vector<Index> fill(begin.begin(), begin.end() - 1);
+  for (std::size_t k = 0; k < elems.size(); ++k)
+    for (Index v : elems[k]) of[fill[v]++] = Index(k);
+}
+
 class Surface_model {
  public:
   /// The input: positions by vertex index, the triangles smoothed and the
@@ -67,8 +82,8 @@ class Surface_model {
   Surface_model(std::vector<Vec3> pos, std::vector<std::array<Index, 3>> tri,
                 std::vector<std::array<Index, 2>> segments)
       : pos_(std::move(pos)), tri_(std::move(tri)), seg_(std::move(segments)) {
-    incidence(tri_, tri_begin_, tri_of_);
-    incidence(seg_, seg_begin_, seg_of_);
+    incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
+    incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
   }
 
   /// A triangle, and a feature segment, at vertex i of the input (none: Index(-1)).
@@ -100,20 +115,6 @@ class Surface_model {
  private:
   Vec3 closest_on(Index t, const Vec3& p, bool& interior) const {
     return closest_point_on_triangle(p, pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]], interior);
-  }
-
-  /// CSR lists of the elements (triangles or segments) at each vertex.
-  template <std::size_t N>
-  void incidence(const std::vector<std::array<Index, N>>& elems, std::vector<Index>& begin,
-                 std::vector<Index>& of) const {
-    begin.assign(pos_.size() + 1, 0);
-    for (const auto& e : elems)
-      for (Index v : e) ++begin[v + 1];
-    for (std::size_t i = 0; i < pos_.size(); ++i) begin[i + 1] += begin[i];
-    of.resize(begin.back());
-    std::vector<Index> fill(begin.begin(), begin.end() - 1);
-    for (std::size_t k = 0; k < elems.size(); ++k)
-      for (Index v : elems[k]) of[fill[v]++] = Index(k);
   }
 
   /// From element `home`, moves to the nearest element among those sharing a
