@@ -162,8 +162,9 @@ class Figure_sum {
     }
     // a triangle of zero area has the angles 0 and 180
     const bool flat = f.degenerate > 0;
-    f.min_angle_deg = flat || f.max_cos_min_angle >= 1 ? 0.0 : extreme_angle(smallest_, smallest_corner_);
-    f.max_angle_deg = flat || min_cos_max_angle_ <= -1 ? 180.0 : extreme_angle(largest_, largest_corner_);
+    // no extreme triangle: every cosine was NaN (sides overflowing), as bad as flat
+    f.min_angle_deg = flat || f.max_cos_min_angle >= 1 || !smallest_[0] ? 0.0 : extreme_angle(smallest_, smallest_corner_);
+    f.max_angle_deg = flat || min_cos_max_angle_ <= -1 || !largest_[0] ? 180.0 : extreme_angle(largest_, largest_corner_);
     return f;
   }
 
