@@ -145,7 +145,7 @@ def main():
           "of area times density (percent), h the Hausdorff distance to the input in percent of the bounding-box",
           "diagonal (CGAL's sampled approximation), dV the relative volume change. *seed settings*: the seed's",
           "exact rules (plain structure tensor, no guards, the seed's flip bypass, global step cap); *defaults*: the",
-          "project's (see README). Peers: CGAL 5.5's smoothers with sharp edges from `detect_sharp_edges` at 60",
+          "project's, which keep the input's shape: features held, vertices on the input surface (see README). Peers: CGAL 5.5's smoothers with sharp edges from `detect_sharp_edges` at 60",
           "degrees. *chosen*: the iteration count, up to the data set's bound, with the best alpha, as the seed",
           "chooses it (the defaults choose it themselves: they return the best iterate); *fixed*: 30 iterations.",
           "The meshes elephant-1336 and fandisk-3049 are CGAL's elephant.off and fandisk.off decimated to the seed's",
