@@ -157,9 +157,8 @@ class Smoother {
   void select(const FaceRange& faces, bool whole, const NamedParameters& np) {
     const Edge_flag_map features = find_features(np);
     auto is_feature = [&](edge_descriptor e) { return get(features, e) != 0; };
-    const double cos_sharp = std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0);
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
-                    cos_sharp, np);
+                    cos_sharp(), np);
     rebuild_rings();
     fig_ = compute_figures(m_, density());
     input_mean_diameter_ = fig_.mean_diameter;
@@ -261,19 +260,18 @@ class Smoother {
       auto ecm = get_parameter(np, CGAL::internal_np::edge_is_constrained);
       for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(get(ecm, e) ? 1 : 0));
     } else if (st_.feature_detection == Feature_detection::sharp_edges) {
-      const double cos_sharp = std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0);
       const double cos_flat = std::cos(flat_degrees * 3.14159265358979323846 / 180.0);
       // a face next to a feature edge has a flat edge too, or only sharp ones (CAD
       // faces are planar, or a coarse polyhedron's; a sharp edge among bent ones is
       // a scan's noise)
       auto has_flat_edge = [&](halfedge_descriptor g) {
         const edge_descriptor e1 = edge(next(g, tmesh_), tmesh_), e2 = edge(prev(g, tmesh_), tmesh_);
-        return !is_sharp(e1, cos_flat) || !is_sharp(e2, cos_flat) || (is_sharp(e1, cos_sharp) && is_sharp(e2, cos_sharp));
+        return !is_sharp(e1, cos_flat) || !is_sharp(e2, cos_flat) || (is_sharp(e1, cos_sharp()) && is_sharp(e2, cos_sharp()));
       };
       std::vector<edge_descriptor> sharp;
       std::vector<std::array<Index, 2>> ends;
       for (edge_descriptor e : edges(tmesh_))
-        if (is_sharp(e, cos_sharp) && has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))) {
+        if (is_sharp(e, cos_sharp()) && has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))) {
           sharp.push_back(e);
           ends.push_back({Index(index(source(e, tmesh_))), Index(index(target(e, tmesh_)))});
         }
@@ -283,6 +281,8 @@ class Smoother {
     return features;
   }
 
+  double cos_sharp() const { return std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0); }
+
   /// An edge whose faces' normals differ by less than this is flat (degrees).
   static constexpr double flat_degrees = 5.0;
 
@@ -290,7 +290,7 @@ class Smoother {
   static constexpr int min_feature_edges = 2;
 
   /// The edge's faces' normals differ by more than the sharp angle (cosine given).
-  bool is_sharp(edge_descriptor e, double cos_sharp) const {
+  bool is_sharp(edge_descriptor e, double cos_limit) const {
     const halfedge_descriptor h = halfedge(e, tmesh_), o = opposite(h, tmesh_);
     if (is_border(h, tmesh_) || is_border(o, tmesh_)) return false;
     auto normal = [this](halfedge_descriptor g) {
@@ -299,7 +299,7 @@ class Smoother {
     };
     const Vec3 n1 = normal(h), n2 = normal(o);
     const double l = norm(n1) * norm(n2);
-    return l > 0 && dot(n1, n2) < cos_sharp * l;
+    return l > 0 && dot(n1, n2) < cos_limit * l;
   }
 
   /// A flip may put its new edge, and a move a triangle's centroid, this far
