@@ -3,6 +3,8 @@
 #include "support/generators.h"
 
 #include <Renka/internal/delaunay_flips.h>
+#include <Renka/internal/features.h>
+#include <Renka/internal/surface_model.h>
 #include <Renka/internal/predicates.h>
 #include <Renka/internal/relocation.h>
 #include <Renka/internal/vertex_categorization.h>
@@ -259,6 +261,50 @@ TEST(Categorization, CubeCornerEdgeAndFace) {
     const std::vector<Vec3> face_ring = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
         EXPECT_EQ(categorize_ring(Vec3(0, 0, 0), face_ring, f).category, Renka::Vertex_category::smooth);
   }
+}
+
+// --- the input surface and its features -------------------------------------------
+
+TEST(SurfaceModel, ClosestPointOnTriangleBeatsEverySample) {
+  Rng rng(31);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec3 a(rng.normal(), rng.normal(), rng.normal()), b(rng.normal(), rng.normal(), rng.normal());
+    const Vec3 c = trial % 10 == 0 ? a + 0.5 * (b - a) : Vec3(rng.normal(), rng.normal(), rng.normal());  // some flat
+    const Vec3 p(2 * rng.normal(), 2 * rng.normal(), 2 * rng.normal());
+    bool interior;
+    const Vec3 q = closest_point_on_triangle(p, a, b, c, interior);
+    const double d = norm(q - p);
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; i + j <= 40; ++j) {
+        const Vec3 x = a + (i / 40.0) * (b - a) + (j / 40.0) * (c - a);
+        EXPECT_LE(d, norm(x - p) + 1e-12);
+      }
+  }
+}
+
+TEST(SurfaceModel, ProjectionWalksToTheNearbyTriangle) {
+  // a strip of two unit squares in the plane z = 0: from the first triangle the
+  // walk reaches a point above the far end
+  const std::vector<Vec3> pos = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}};
+  const std::vector<std::array<Index, 3>> tri = {{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}};
+  const Surface_model model(pos, tri, {{0, 1}, {1, 2}});
+  Index face = 1;
+  const Vec3 q = model.project_to_surface(Vec3(1.9, 0.2, 0.5), face);
+  EXPECT_NEAR(norm(q - Vec3(1.9, 0.2, 0)), 0.0, 1e-12);
+  EXPECT_EQ(face, 2u);
+  Index seg = 0;
+  const Vec3 s = model.project_to_feature(Vec3(1.5, 0.3, 0.2), seg);
+  EXPECT_NEAR(norm(s - Vec3(1.5, 0, 0)), 0.0, 1e-12);
+  EXPECT_EQ(seg, 1u);
+}
+
+TEST(Features, LooseShortChainsAreDropped) {
+  // a closed square 0-1-2-3 (kept), a spur 3-4 (one loose edge: dropped), an
+  // isolated edge 5-6 (dropped), a loose chain of three edges 0-7-8-9 (kept)
+  const std::vector<std::array<Index, 2>> edges = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {3, 4}, {5, 6}, {0, 7}, {7, 8}, {8, 9}};
+  const std::vector<std::uint8_t> keep = prune_loose_features(edges, 10, 2);
+  const std::vector<std::uint8_t> expected = {1, 1, 1, 1, 0, 0, 1, 1, 1};
+  EXPECT_EQ(keep, expected);
 }
 
 // --- exact predicate --------------------------------------------------------

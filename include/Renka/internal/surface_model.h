@@ -55,10 +55,6 @@ inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& 
   return a + (vb / sum) * ab + (vc / sum) * ac;
 }
 
-inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  bool interior;
-  return closest_point_on_triangle(p, a, b, c, interior);
-}
 
 /// CSR lists of the elements (triangles, segments) at each of `nv` vertices:
 /// element indices of vertex v are of[begin[v] .. begin[v + 1]).
