@@ -22,11 +22,11 @@ inline std::vector<Index> loose_chain(Index v, const std::vector<std::array<Inde
   auto live_edge_at = [&](Index u, Index other_than) {
     for (Index k = begin[u]; k < begin[u + 1]; ++k)
       if (keep[at[k]] && at[k] != other_than) return at[k];
-    return Index(-1);
+    return no_index;
   };
   std::vector<Index> chain;
-  Index cur = v, e = live_edge_at(v, Index(-1));
-  while (e != Index(-1) && int(chain.size()) < max_edges) {
+  Index cur = v, e = live_edge_at(v, no_index);
+  while (e != no_index && int(chain.size()) < max_edges) {
     chain.push_back(e);
     cur = edges[e][0] == cur ? edges[e][1] : edges[e][0];
     if (degree[cur] != 2) break;

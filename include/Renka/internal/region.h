@@ -50,7 +50,7 @@ class Region {
     for (std::size_t i = 0; i < verts.size(); ++i)
       if (role_[i] == Vertex_category::crease && turns_sharply(pos, i, cos_corner)) {
         role_[i] = Vertex_category::corner;
-        crease_ends_[i] = {none, none};
+        crease_ends_[i] = {no_index, no_index};
       }
     using CGAL::parameters::get_parameter;
     if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
@@ -82,15 +82,13 @@ class Region {
   }
   /// The movable vertices in storage order.
   const std::vector<Index>& movers() const { return movers_; }
-  /// For a crease vertex, the other ends of its two feature edges (else none, none).
+  /// For a crease vertex, the other ends of its two feature edges (else no_index twice).
   const std::vector<std::array<Index, 2>>& crease_ends() const { return crease_ends_; }
   /// The feature edges inside the region, as vertex index pairs.
   const std::vector<std::array<Index, 2>>& feature_segments() const { return segments_; }
   std::size_t corners() const { return corners_; }
   /// The mesh has a vertex without faces.
   bool has_isolated_vertex() const { return has_isolated_; }
-
-  static constexpr Index none = Index(-1);
 
  private:
   bool turns_sharply(const std::vector<Vec3>& pos, std::size_t i, double cos_corner) const {
@@ -124,7 +122,7 @@ class Region {
   void mark_roles(const VertexIndex& index, const std::vector<vertex_descriptor>& verts) {
     const std::size_t nv = verts.size();
     role_.assign(nv, Vertex_category::smooth);
-    crease_ends_.assign(nv, {none, none});
+    crease_ends_.assign(nv, {no_index, no_index});
     std::vector<std::uint32_t> in_degree(nv, 0);  // halfedges pointing at each vertex
     for (halfedge_descriptor h : halfedges(tmesh_)) ++in_degree[index(target(h, tmesh_))];
     for (std::size_t i = 0; i < nv; ++i) {
@@ -145,7 +143,7 @@ class Region {
       if (outer || degree != in_degree[i] || degree < 3) role_[i] = Vertex_category::fixed;
       else if (features == 2) role_[i] = Vertex_category::crease;
       else if (features > 0) role_[i] = Vertex_category::corner;
-      if (role_[i] != Vertex_category::crease) crease_ends_[i] = {none, none};
+      if (role_[i] != Vertex_category::crease) crease_ends_[i] = {no_index, no_index};
     }
   }
 

@@ -256,11 +256,16 @@ struct Move_result {
   Index home = 0;  // the model's triangle or segment of the new position
 };
 
+/// Vertex i is a crease along two feature edges.
+inline bool on_feature_line(const Sweep_context& ctx, Index i) {
+  return ctx.crease_ends && ctx.crease_ends[i][0] != no_index;
+}
+
 /// The category of a measured star: a crease along its two feature edges,
 /// else the structure tensor's verdict (seed 2.1), or smooth without it.
 RENKA_HOT_INLINE Star_category star_category(const Star& s, Index i, const Sweep_context& ctx) {
   Star_category sc;
-  if (ctx.crease_ends && ctx.crease_ends[i][0] != Surface_model::none) {
+  if (on_feature_line(ctx, i)) {
     const Vec3 d = s.ring.pos[ctx.crease_ends[i][1]] - s.ring.pos[ctx.crease_ends[i][0]];
     const double l = norm(d);
     sc.category = l > 0 ? Vertex_category::crease : Vertex_category::corner;
@@ -335,23 +340,21 @@ inline bool keeps_orientation(const Star& s, const Vec3& v) {
 /// feature polyline for a crease along feature edges, else on the surface.
 inline Vec3 project(const Sweep_context& ctx, Index i, const Vec3& v, Index& home) {
   home = ctx.home[i];
-  if (home == Surface_model::none) return v;
-  const bool on_feature = ctx.crease_ends && ctx.crease_ends[i][0] != Surface_model::none;
-  return on_feature ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
+  if (home == no_index) return v;
+  return on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
 }
 
 /// A triangle of the input near the vertex: its home, or for a crease (whose
 /// home is a feature segment) one at the vertex in the input.
 inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
-  const bool on_feature = ctx.crease_ends && ctx.crease_ends[i][0] != Surface_model::none;
-  return on_feature ? ctx.model->face_at(i) : home;
+  return on_feature_line(ctx, i) ? ctx.model->face_at(i) : home;
 }
 
 /// With the model: the star around v stays as close to the input as it was
 /// around p0, or within its tolerance: no triangle's centroid moves off
 /// the input surface (a vertex sliding off a tip would cut it).
 inline bool stays_on_input(const Star& s, Index i, Index face, const Vec3& v, const Sweep_context& ctx) {
-  if (face == Surface_model::none) return true;
+  if (face == no_index) return true;
   const double tol = ctx.surface_tolerance[i];
   for (int k = 0; k < s.ring.n; ++k) {
     const Vec3 a = s.ring(k) + s.ring(s.ring.next(k));

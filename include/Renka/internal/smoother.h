@@ -310,7 +310,7 @@ class Smoother {
   void keep_input_surface() {
     input_diagonal_ = bbox_diagonal(m_.pos);
     model_.emplace(m_.pos, m_.tri, region_->feature_segments());
-    home_.assign(verts_.size(), Surface_model::none);
+    home_.assign(verts_.size(), no_index);
     for (Index i : region_->movers())
       home_[i] = region_->role(i) == Vertex_category::crease ? model_->segment_at(i) : model_->face_at(i);
     mark_curved();
@@ -449,7 +449,7 @@ class Smoother {
       if (!model_) return true;
       const Vec3 mid = 0.5 * (m_.pos[index(c)] + m_.pos[index(d)]);
       Index face = model_->face_at(Index(index(c)));
-      if (face == Surface_model::none) return true;
+      if (face == no_index) return true;
       return norm(model_->project_to_surface(mid, face) - mid) <= flip_surface_tolerance * input_diagonal_;
     };
     const std::size_t flips = lawson_flips(tmesh_, pos_of, movable, frozen, queued_, fopt_,

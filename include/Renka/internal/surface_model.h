@@ -82,9 +82,9 @@ class Surface_model {
     incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
   }
 
-  /// A triangle, and a feature segment, at vertex i of the input (none: Index(-1)).
-  Index face_at(Index i) const { return tri_begin_[i] < tri_begin_[i + 1] ? tri_of_[tri_begin_[i]] : none; }
-  Index segment_at(Index i) const { return seg_begin_[i] < seg_begin_[i + 1] ? seg_of_[seg_begin_[i]] : none; }
+  /// A triangle, and a feature segment, at vertex i of the input (else no_index).
+  Index face_at(Index i) const { return tri_begin_[i] < tri_begin_[i + 1] ? tri_of_[tri_begin_[i]] : no_index; }
+  Index segment_at(Index i) const { return seg_begin_[i] < seg_begin_[i + 1] ? seg_of_[seg_begin_[i]] : no_index; }
 
   /// The point of the input surface nearest to p around triangle `face`,
   /// which becomes the triangle of that point: the foot of p on `face` when it
@@ -105,8 +105,6 @@ class Surface_model {
     return walk(p, segment, seg_, seg_begin_, seg_of_,
                 [&](Index s) { return closest_point_on_segment(p, pos_[seg_[s][0]], pos_[seg_[s][1]]); });
   }
-
-  static constexpr Index none = Index(-1);
 
  private:
   Vec3 closest_on(Index t, const Vec3& p, bool& interior) const {

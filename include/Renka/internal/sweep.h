@@ -60,15 +60,14 @@ struct Colouring {
 /// Greedy colouring of the movers in storage order (deterministic): each takes
 /// the smallest colour none of its already coloured neighbours has.
 inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& movers) {
-  const Index none = Index(-1);
-  std::vector<Index> colour(m.pos.size(), none);
+  std::vector<Index> colour(m.pos.size(), no_index);
   std::vector<std::uint8_t> taken(m.max_ring + 2, 0);
   Index ncolours = 0;
   for (Index i : movers) {
     const Index b = m.ring_begin[i], e = m.ring_begin[i + 1];
     for (Index k = b; k < e; ++k) {
       const Index c = colour[m.ring[k]];
-      if (c != none && c < taken.size()) taken[c] = 1;
+      if (c != no_index && c < taken.size()) taken[c] = 1;
     }
     Index c = 0;
     while (taken[c]) ++c;
@@ -76,7 +75,7 @@ inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& m
     ncolours = std::max(ncolours, c + 1);
     for (Index k = b; k < e; ++k) {
       const Index d = colour[m.ring[k]];
-      if (d != none && d < taken.size()) taken[d] = 0;
+      if (d != no_index && d < taken.size()) taken[d] = 0;
     }
   }
   Colouring out;

@@ -20,6 +20,8 @@ namespace internal {
 
 /// A vertex index into the flat arrays of a run.
 using Index = std::uint32_t;
+/// No vertex, triangle or segment.
+constexpr Index no_index = Index(-1);
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;
