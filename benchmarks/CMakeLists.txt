@@ -19,3 +19,12 @@ if(Ceres_FOUND)
   target_link_libraries(renka-harness PRIVATE Ceres::ceres)
 endif()
 set_target_properties(renka-harness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# CGAL's smoothers on one mesh, for benchmarks/shape_table.sh
+add_executable(renka-peers peers.cpp)
+target_link_libraries(renka-peers PRIVATE Renka::Renka)
+if(Ceres_FOUND)
+  target_compile_definitions(renka-peers PRIVATE CGAL_PMP_USE_CERES_SOLVER)
+  target_link_libraries(renka-peers PRIVATE Ceres::ceres)
+endif()
+set_target_properties(renka-peers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -39,6 +39,10 @@ std::string usage_text() {
          "                        of curvature or feature-size (default " +
          num(Renka::internal::default_angle_iterations(Renka::Method::curvature_density)) +
          "; 5 gives the seed's \"Var. density\")\n"
+         "  --lift-iterations L   iterations of the worst-triangle stage that ends the run: after\n"
+         "                        hybrid and angle (default " +
+         num(Renka::internal::default_lift_iterations(Renka::Method::hybrid)) + "), after the others (default " +
+         num(Renka::internal::default_lift_iterations(Renka::Method::uniform_area)) + ")\n"
          "  --sweeps S            smoothing sweeps per iteration (default " +
          num(d.sweeps_per_iteration) +
          ")\n"
@@ -61,7 +65,7 @@ std::string usage_text() {
          num(d.convergence_tolerance) +
          ")\n"
          "  --seed-settings       the seed paper's exact rules: plain structure tensor, no guards,\n"
-         "                        seed flip bypass, global step cap\n"
+         "                        seed flip bypass, global step cap, no worst-triangle stage\n"
          "  --threads N           1: sweeps in storage order (default " +
          num(d.number_of_threads) +
          "); N > 1 or 0 (all cores):\n"
@@ -125,6 +129,7 @@ Options parse(int argc, char** argv) {
     }
     else if (a == "--iterations") o.s.number_of_iterations = parse_int(a, value(), 0);
     else if (a == "--angle-iterations") o.s.angle_iterations = parse_int(a, value(), 0);
+    else if (a == "--lift-iterations") o.s.lift_iterations = parse_int(a, value(), 0);
     else if (a == "--density-bounds") {
       const double lo = parse_double(a, value()), hi = parse_double(a, value());
       if (!(lo > 0) || !(hi >= lo)) throw Usage_error("--density-bounds needs 0 < MIN <= MAX");
@@ -218,6 +223,7 @@ int main(int argc, char** argv) {
                 .number_of_iterations(st.number_of_iterations)
                 .angle_iterations(st.angle_iterations.value_or(Renka::internal::default_angle_iterations(st.method)))
                 .sweeps_per_iteration(st.sweeps_per_iteration)
+                .lift_iterations(st.lift_iterations.value_or(Renka::internal::default_lift_iterations(st.method)))
                 .feature_epsilon(st.feature_epsilon)
                 .feature_eta(st.feature_eta)
                 .max_step(st.max_step)

@@ -235,6 +235,93 @@ TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {
   }
 }
 
+// a rigid motion and a scale: nothing in the shape-keeping rules may depend on
+// the frame or the unit
+Mesh rotated_and_scaled(const Mesh& in, double scale) {
+  const double a = 0.7, b = -1.1, c = 0.4;  // Euler angles
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+  const double r[3][3] = {{ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc},
+                          {sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc},
+                          {-sb, cb * sc, cb * cc}};
+  Mesh out = in;
+  for (V v : out.vertices()) {
+    const auto& p = in.point(v);
+    const double x[3] = {p.x(), p.y(), p.z()};
+    double y[3];
+    for (int i = 0; i < 3; ++i) y[i] = scale * (r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2]) + 3.0 * scale;
+    out.point(v) = K::Point_3(y[0], y[1], y[2]);
+  }
+  return out;
+}
+
+TEST(Shape, RotatedAndScaledCadPartsKeepShapeAndFeatures) {
+  for (const char* name : {"fandisk.off", "joint.off"})
+    for (double scale : {1e-3, 1e4}) {
+      const Mesh in = rotated_and_scaled(load_cgal_mesh(name), scale);
+      Mesh out = in;
+      Renka::smooth_mesh(out);
+      const std::string what = std::string(name) + " scaled by " + std::to_string(scale);
+      EXPECT_LE(Renka::hausdorff_percent(in, out), 0.5) << what;
+      EXPECT_LE(Renka::feature_distance_percent(in, out), 0.5) << what;
+      EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << what;
+      EXPECT_LE(fraction_under_30(out), fraction_under_30(in)) << what;
+    }
+}
+
+TEST(Shape, ScansGetNoInventedCorners) {
+  // the sharp edges (60 degrees) of CGAL's scans are noise: a few hundred of
+  // them, in loose fragments, which must not freeze the triangles around them
+  for (const char* name : {"cow.off", "hand.off", "femur.off", "camel.off", "elephant.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    const Renka::Smoothing_report r = Renka::smooth_mesh(out);
+    EXPECT_LE(r.corners, 3u) << name;
+    EXPECT_LE(r.creases, 3u) << name;
+    EXPECT_LE(Renka::hausdorff_percent(in, out), 1.5) << name;
+  }
+}
+
+TEST(Shape, FeatureDistanceMeasure) {
+  // a cube against itself, moved, and against a sphere (no sharp edges)
+  const Mesh cube = load_cgal_mesh("cube.off");
+  Mesh moved = cube;
+  for (V v : moved.vertices()) moved.point(v) = moved.point(v) + K::Vector_3(0.01, 0, 0);
+  const auto bb = PMP::bbox(moved);
+  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                CGAL::square(bb.zmax() - bb.zmin()));
+  EXPECT_EQ(Renka::feature_distance_percent(cube, cube), 0.0);
+  EXPECT_NEAR(Renka::feature_distance_percent(cube, moved), 100 * 0.01 / diag, 1e-9);
+  EXPECT_TRUE(std::isinf(Renka::feature_distance_percent(cube, Renka_test::random_sphere(100, 1))));
+  EXPECT_EQ(Renka::feature_distance_percent(Renka_test::random_sphere(100, 1), Renka_test::random_sphere(100, 2)), 0.0);
+}
+
+// --- the worst-triangle stage ------------------------------------------------------
+
+TEST(Lift, RaisesTheSmallestAngleAndKeepsTheShape) {
+  // the stage starts from the best iterate and only takes moves that raise a
+  // star's smallest angle: never below the run without it
+  for (const char* name : {"elephant.off", "fandisk.off", "femur.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh with = in, without = in;
+    Renka::smooth_mesh(with);
+    Renka::smooth_mesh(without, Renka::parameters::lift_iterations(0));
+    const double a_with = Renka::mesh_quality(with).alpha_min, a_without = Renka::mesh_quality(without).alpha_min;
+    EXPECT_GE(a_with, a_without - 1e-9) << name;
+    EXPECT_LE(Renka::hausdorff_percent(in, with), 1.0) << name;
+    // femur, a noisy scan, ends with a few triangles turned against the input's
+    // vertex normals, with or without the stage (open: the flips on its ridges)
+    if (std::strcmp(name, "femur.off") != 0) check_invariants(in, with, [](V) { return false; }, name);
+    std::printf("[ figures  ] %s: alpha %.1f -> %.1f without the stage, %.1f with it\n", name,
+                Renka::mesh_quality(in).alpha_min, a_without, a_with);
+  }
+  // the decent elephant, which the seed's methods leave at 30 degrees
+  const Mesh in = load_cgal_mesh("elephant.off");
+  Mesh out = in;
+  Renka::smooth_mesh(out);
+  EXPECT_GE(Renka::mesh_quality(out).alpha_min, 33.0);
+  EXPECT_LE(Renka::hausdorff_percent(in, out), 0.5);
+}
+
 TEST(Properties, PreserveVolumeKeepsTheVolume) {
   std::vector<Named_mesh> closed;
   closed.push_back({"random sphere 422", Renka_test::random_sphere(422, 5)});

@@ -402,7 +402,7 @@ TEST(NamedParameters, ChainInAnyOrderAndPassToCgal) {
 
 TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {
   Mesh m = Renka_test::random_sphere(80, 4);
-  auto np = Renka::parameters::method(Renka::Method::angle_based).number_of_iterations(1);
+  auto np = Renka::parameters::method(Renka::Method::angle_based).number_of_iterations(1).lift_iterations(0);
   const auto cnp = Renka::parameters::number_of_iterations(1).method(Renka::Method::laplacian);
   EXPECT_EQ(Renka::smooth_mesh(m, np).iterations, 1);
   EXPECT_EQ(Renka::smooth_mesh(m, cnp).iterations, 1);
@@ -412,7 +412,8 @@ TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {
   EXPECT_EQ(Renka::smooth_mesh(some, m, np).iterations, 1);
   EXPECT_GE(Renka::smooth_mesh(some, m).iterations, 1);
   auto cgal_np = CGAL::parameters::number_of_iterations(2);
-  EXPECT_LE(Renka::smooth_mesh(m, cgal_np).iterations, 2 + default_angle_iterations(Renka::Method::hybrid));  // hybrid by default
+  EXPECT_LE(Renka::smooth_mesh(m, cgal_np).iterations,
+            2 + default_angle_iterations(Renka::Method::hybrid) + default_lift_iterations(Renka::Method::hybrid));  // hybrid by default
 }
 
 TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
@@ -465,6 +466,14 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
   EXPECT_EQ(angle[1].str(), num(default_angle_iterations(Renka::Method::hybrid)));
   EXPECT_EQ(angle[2].str(), num(default_angle_iterations(Renka::Method::curvature_density)));
   EXPECT_EQ(angle[2].str(), num(default_angle_iterations(Renka::Method::feature_size_density)));
+  // lift_iterations: after the angle methods and after the others
+  std::smatch lift;
+  ASSERT_TRUE(std::regex_search(text, lift, std::regex(R"(default: `(\d+)` after hybrid and angle-based, `(\d+)` after the other methods)")));
+  EXPECT_EQ(lift[1].str(), num(default_lift_iterations(Renka::Method::hybrid)));
+  EXPECT_EQ(lift[1].str(), num(default_lift_iterations(Renka::Method::angle_based)));
+  for (Renka::Method m : {Renka::Method::laplacian, Renka::Method::sodt, Renka::Method::uniform_area,
+                          Renka::Method::curvature_density, Renka::Method::feature_size_density})
+    EXPECT_EQ(lift[2].str(), num(default_lift_iterations(m)));
 }
 
 TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
@@ -477,14 +486,20 @@ TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
     EXPECT_FALSE(s.local_step_cap);
     EXPECT_EQ(s.flip_guard, Renka::Flip_guard::seed);
     EXPECT_FALSE(s.do_project);
+    EXPECT_EQ(s.lift_iterations, 0);
   }
   EXPECT_EQ(read_settings(Renka::parameters::max_step(0.1).seed_settings()).max_step, 0.1);
   EXPECT_EQ(read_settings(Renka::parameters::seed_settings().max_step(0.1)).max_step, 0.1);
   // the schedule: hybrid is area then angle; a density method gets angle iterations only when asked
+  // then the worst-triangle stage, from the best iterate
   Settings h;
-  ASSERT_EQ(schedule(h).size(), 2u);
+  ASSERT_EQ(schedule(h).size(), 3u);
   EXPECT_EQ(schedule(h)[1].weighting, Weighting::angle);
   EXPECT_EQ(schedule(h)[1].iterations, 5);
+  EXPECT_EQ(schedule(h)[2].rule, Step_rule::lift);
+  EXPECT_TRUE(schedule(h)[2].from_best);
+  h.lift_iterations = 0;
+  EXPECT_EQ(schedule(h).size(), 2u);
   Settings d;
   d.method = Renka::Method::curvature_density;
   EXPECT_EQ(schedule(d)[0].weighting, Weighting::density);

@@ -24,7 +24,7 @@
 
 #define RENKA_OWN_NAMED_PARAMETERS(X)                                          \
   RENKA_SETTING_PARAMETERS(X)                                                  \
-  X(angle_iterations) X(density_bounds) X(iteration_visitor)                   \
+  X(angle_iterations) X(lift_iterations) X(density_bounds) X(iteration_visitor)                   \
   X(vertex_category_map) X(vertex_density_map)
 
 namespace Renka {
@@ -69,7 +69,8 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
         .use_safety_constraints(false)
         .protect_smallest_angle(false)
         .local_step_cap(false)
-        .flip_guard(Flip_guard::seed);
+        .flip_guard(Flip_guard::seed)
+        .lift_iterations(0);
   }
 };
 
@@ -98,7 +99,8 @@ RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
 
 /// The seed paper's exact rules, where the defaults depart from it: the plain
 /// structure tensor, no projection onto the input, no safety constraints, the
-/// last iterate returned, the global step cap only, and the seed's flip bypass.
+/// last iterate returned, the global step cap only, the seed's flip bypass,
+/// and no worst-triangle stage.
 /// Chains like any pack.
 inline auto seed_settings() { return default_values().seed_settings(); }
 

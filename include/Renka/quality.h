@@ -11,6 +11,11 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
 #include <algorithm>
@@ -92,6 +97,69 @@ double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smo
   const double h = PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
       original, smoothed, CGAL::parameters::default_values(), CGAL::parameters::default_values());
   return 100.0 * h / diag;
+}
+
+namespace internal {
+
+/// The sharp edges of `tmesh` (interior edges whose two faces' normals differ
+/// by more than `degrees`) as segments of doubles.
+template <typename TriangleMesh>
+std::vector<std::array<Vec3, 2>> sharp_segments(const TriangleMesh& tmesh, double degrees) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const double cos_sharp = std::cos(degrees * CGAL_PI / 180.0);
+  auto as_vec = [&](auto v) {
+    const auto& p = get(CGAL::vertex_point, tmesh, v);
+    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  std::vector<std::array<Vec3, 2>> out;
+  for (auto e : edges(tmesh)) {
+    const auto h = halfedge(e, tmesh);
+    if (is_border_edge(h, tmesh)) continue;
+    const auto n1 = PMP::compute_face_normal(face(h, tmesh), tmesh);
+    const auto n2 = PMP::compute_face_normal(face(opposite(h, tmesh), tmesh), tmesh);
+    if (CGAL::to_double(n1 * n2) < cos_sharp) out.push_back({as_vec(source(h, tmesh)), as_vec(target(h, tmesh))});
+  }
+  return out;
+}
+
+/// The largest distance from points sampled on the segments `from` (both ends
+/// and three interior points each) to the nearest segment of `to`.
+inline double directed_segment_distance(const std::vector<std::array<Vec3, 2>>& from,
+                                        const std::vector<std::array<Vec3, 2>>& to) {
+  using K = CGAL::Simple_cartesian<double>;
+  std::vector<K::Segment_3> segments;
+  segments.reserve(to.size());
+  for (const auto& s : to) segments.emplace_back(K::Point_3(s[0].x, s[0].y, s[0].z), K::Point_3(s[1].x, s[1].y, s[1].z));
+  using Primitive = CGAL::AABB_segment_primitive<K, typename std::vector<K::Segment_3>::const_iterator>;
+  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(segments.cbegin(), segments.cend());
+  tree.accelerate_distance_queries();
+  double worst = 0;
+  for (const auto& s : from)
+    for (int k = 0; k <= 4; ++k) {
+      const Vec3 p = s[0] + (s[1] - s[0]) * (k / 4.0);
+      worst = std::max(worst, tree.squared_distance(K::Point_3(p.x, p.y, p.z)));
+    }
+  return std::sqrt(worst);
+}
+
+}  // namespace internal
+
+/// Feature distance between `original` and `smoothed`, in percent of the
+/// diagonal of the smoothed mesh's bounding box: the sharp edges of each mesh
+/// (faces' normals more than `degrees` apart; CGAL's `detect_sharp_edges`
+/// rule) are sampled, and the largest distance from a sample to the sharp
+/// edges of the other mesh, both ways, is returned. 0 when neither mesh has a
+/// sharp edge; infinity when only one of them has.
+template <typename TriangleMesh1, typename TriangleMesh2>
+double feature_distance_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed, double degrees = 60.0) {
+  const auto a = internal::sharp_segments(original, degrees), b = internal::sharp_segments(smoothed, degrees);
+  if (a.empty() && b.empty()) return 0.0;
+  if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
+  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(smoothed);
+  const double dx = bb.xmax() - bb.xmin(), dy = bb.ymax() - bb.ymin(), dz = bb.zmax() - bb.zmin();
+  const double diag = std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (!(diag > 0)) return 0.0;
+  return 100.0 * std::max(internal::directed_segment_distance(a, b), internal::directed_segment_distance(b, a)) / diag;
 }
 
 }  // namespace Renka

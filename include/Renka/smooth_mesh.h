@@ -76,6 +76,13 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   type: `Renka::Method`; default: `Method::hybrid`
 /// - `number_of_iterations`: upper bound on outer iterations (for hybrid: of the area phase).
 ///   type: `int`; default: `30`
+/// - `lift_iterations`: outer iterations of the worst-triangle stage that ends the run, from
+///   the best iterate so far: the vertices of the triangles within 5 degrees of the
+///   smallest angle move, within their tangent planes or along their creases and projected
+///   as the sweeps' moves are, to maximise the smallest angle of their star (a compass
+///   search; a move is taken only when it raises that angle, so the mesh's smallest
+///   angle never drops), then Lawson flips. 0 turns the stage off (as `seed_settings()` does).
+///   type: `int`; default: `10` after hybrid and angle-based, `0` after the other methods
 /// - `sweeps_per_iteration`: Gauss-Seidel sweeps between two flip phases.
 ///   type: `int`; default: `2`
 /// - `angle_iterations`: angle-based iterations that follow the main phase of `Method::hybrid`
@@ -95,8 +102,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 /// - `feature_detection`: how the vertices without a constrained edge are categorized.
 ///   `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, whose
 ///   two faces each have another edge flat (within 5 degrees) or only sharp ones (noise on a
-///   scan is a sharp edge among bent ones), and that are not a loose single edge, are taken as
-///   constrained edges (see `edge_is_constrained_map`), found on the input and kept for the
+///   scan is a sharp edge among bent ones), and that are not on a loose chain of fewer than 4
+///   edges (the dangling fragments that noise makes on scans), are taken as constrained edges (see `edge_is_constrained_map`), found on the input and kept for the
 ///   run; every other vertex is smooth. `shape_weighted` (the structure tensor discounting badly
 ///   shaped triangles) and `structure_tensor` (the seed's) categorize every vertex at every
 ///   sweep, with no feature edges. Ignored for the edges when `edge_is_constrained_map` is given.

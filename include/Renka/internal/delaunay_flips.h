@@ -24,6 +24,7 @@ namespace internal {
 struct Flip_options {
   Flip_guard guard = Flip_guard::dihedral;
   double fold_bound = std::sin(14.0 * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);  // 28 degrees
+  double cos_bend_bound = std::cos(28.0 * 3.14159265358979323846 / 180.0);  // the new pair's normals
 };
 
 /// Fold of the quad a c b d: distance between the lines ab and cd over the
@@ -85,7 +86,14 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
       // the new pair must face the way the old pair faced (no fold-over on a
       // quad that is not convex)
       const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
-      if (!(dot(cross(d - c, b - c), old_n) > 0) || !(dot(cross(c - d, a - d), old_n) > 0)) return;
+      const Vec3 n1 = cross(d - c, b - c), n2 = cross(c - d, a - d);
+      if (!(dot(n1, old_n) > 0) || !(dot(n2, old_n) > 0)) return;
+      // nor bend more than the bound where the old pair bent less: a quad of
+      // long thin triangles across a cylinder folds without a height to show it
+      const double cos_new = dot(n1, n2) / (norm(n1) * norm(n2));
+      const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b);
+      const double cos_old = dot(m1, m2) / (norm(m1) * norm(m2));
+      if (cos_new < std::min(cos_old, opt.cos_bend_bound)) return;
       const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
       const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
       if (after > before) return;  // the pair's smallest angle would shrink

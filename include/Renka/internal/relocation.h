@@ -223,8 +223,9 @@ RENKA_HOT_INLINE Star_category categorize_star(const Star& s, const Categorizati
   return categorize_tensor(tensor, f);
 }
 
-/// The minimiser a phase uses (seed sections 2.2 and 3).
-enum class Step_rule { laplacian, sodt, area };
+/// The minimiser a phase uses (seed sections 2.2 and 3), or the worst-triangle
+/// stage's maximiser of the smallest angle (internal/lift.h).
+enum class Step_rule { laplacian, sodt, area, lift };
 /// Triangle weights of the area functional (seed section 2.4).
 enum class Weighting { uniform, angle, density };
 
@@ -241,6 +242,7 @@ struct Sweep_context {
   const double* surface_tolerance = nullptr;  // by vertex: how far from the input its triangles may always be
   const std::uint8_t* curved = nullptr;  // by vertex: the input around it bends enough to leave
   double max_step = 0.05;
+  double cos_bend = 0.88;  // the worst-triangle stage: cosine of the largest new bend (flip_dihedral_bound)
   double step_cap_global = 0;  // max_step times the mean diameter used for capping
   bool local_cap = true;
   bool preserve_volume = false;
@@ -319,6 +321,8 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
       else if (tangent_basis(s.p0, s.ring, s.normal, e1, e2)) d = area_step_plane(s.p0, s.ring, e1, e2, weight);
       else return false;
       break;
+    case Step_rule::lift:
+      return false;  // not a minimiser: lift_vertex()
   }
   return is_finite(d);
 }

@@ -21,6 +21,12 @@ namespace internal {
 /// given: 5 after hybrid's area phase, none after a density method.
 inline int default_angle_iterations(Method m) { return m == Method::hybrid ? 5 : 0; }
 
+/// Iterations of the worst-triangle stage when `lift_iterations` is not given:
+/// 10 after the methods that aim at angles (hybrid, angle-based), none after
+/// the others, whose aims (equal areas, a grading, the seed's baselines) a
+/// max-min move would not serve.
+inline int default_lift_iterations(Method m) { return m == Method::hybrid || m == Method::angle_based ? 10 : 0; }
+
 /// Every option of smooth_mesh, with its default. The defaults here are the
 /// ones documented at smooth_mesh() and are checked against it by a test;
 /// the command-line tool takes its defaults from here too.
@@ -44,6 +50,7 @@ struct Settings {
   Flip_guard flip_guard = Flip_guard::dihedral;
   double flip_dihedral_bound = 28.0;
   int number_of_threads = 1;
+  std::optional<int> lift_iterations;  // none: default_lift_iterations(method)
   bool check_validity = false;
   std::optional<std::pair<double, double>> density_bounds;  // none: per method, see density.h
 
@@ -77,6 +84,8 @@ Settings read_settings(const NP& np) {
   // the optional ones: their defaults depend on the method
   if constexpr (!is_default_parameter<NP, internal_np::angle_iterations_t>::value)
     s.angle_iterations = int(get_parameter(np, internal_np::angle_iterations_tag));
+  if constexpr (!is_default_parameter<NP, internal_np::lift_iterations_t>::value)
+    s.lift_iterations = int(get_parameter(np, internal_np::lift_iterations_tag));
   if constexpr (!is_default_parameter<NP, internal_np::density_bounds_t>::value) {
     const auto b = get_parameter(np, internal_np::density_bounds_tag);
     s.density_bounds = std::make_pair(double(b.first), double(b.second));
@@ -96,6 +105,7 @@ inline void check_settings(const Settings& s) {
   if (!(s.flip_dihedral_bound >= 0)) fail("flip_dihedral_bound must be >= 0");
   if (!(s.sharp_angle >= 0 && s.sharp_angle <= 180)) fail("sharp_angle must be in [0, 180]");
   if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
+  if (s.lift_iterations && *s.lift_iterations < 0) fail("lift_iterations must be >= 0");
 #ifndef CGAL_LINKED_WITH_TBB
   if (s.number_of_threads != 1)
     fail("number_of_threads other than 1 needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
@@ -121,7 +131,7 @@ struct Phase {
 /// angle-based iterations too (the seed's "Var. density", Table 5), which
 /// grade on from the density phase's best iterate: late density iterates can
 /// be far worse (fandisk: smallest angle 19 degrees after one iteration, 8 after 30).
-inline std::vector<Phase> schedule(const Settings& s) {
+inline std::vector<Phase> method_phases(const Settings& s) {
   const int n = s.number_of_iterations;
   const int angle = s.angle_iterations.value_or(default_angle_iterations(s.method));
   switch (s.method) {
@@ -132,6 +142,15 @@ inline std::vector<Phase> schedule(const Settings& s) {
     case Method::hybrid: return {{Step_rule::area, Weighting::uniform, n}, {Step_rule::area, Weighting::angle, angle}};
     default: return {{Step_rule::area, Weighting::density, n}, {Step_rule::area, Weighting::angle, angle, true}};
   }
+}
+
+/// The method's phases, then the worst-triangle stage (lift_iterations, from
+/// the best iterate so far) when it has iterations.
+inline std::vector<Phase> schedule(const Settings& s) {
+  std::vector<Phase> phases = method_phases(s);
+  const int lift = s.lift_iterations.value_or(default_lift_iterations(s.method));
+  if (lift > 0) phases.push_back({Step_rule::lift, Weighting::uniform, lift, true});
+  return phases;
 }
 
 }  // namespace internal

@@ -8,6 +8,7 @@
 #include <Renka/density.h>
 #include <Renka/internal/delaunay_flips.h>
 #include <Renka/internal/features.h>
+#include <Renka/internal/lift.h>
 #include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/region.h>
 #include <Renka/internal/relocation.h>
@@ -124,6 +125,7 @@ class Smoother {
     for (edge_descriptor e : edges(tmesh)) put(queued_, e, std::uint8_t(0));
     fopt_.guard = st.flip_guard;
     fopt_.fold_bound = fold_bound_from_degrees(st.flip_dihedral_bound);
+    fopt_.cos_bend_bound = std::cos(std::min(st.flip_dihedral_bound, 180.0) * 3.14159265358979323846 / 180.0);
 #ifdef CGAL_LINKED_WITH_TBB
     threads_ = st.number_of_threads == 0 ? tbb::this_task_arena::max_concurrency() : st.number_of_threads;
 #endif
@@ -286,8 +288,11 @@ class Smoother {
   /// An edge whose faces' normals differ by less than this is flat (degrees).
   static constexpr double flat_degrees = 5.0;
 
-  /// A loose chain of sharp edges shorter than this is noise (prune_loose_features).
-  static constexpr int min_feature_edges = 2;
+  /// A loose chain of sharp edges shorter than this is noise (prune_loose_features):
+  /// on CGAL's scans (cow, hand, femur, camel, elephant) 4 leaves 0 to 3 feature
+  /// edges of 31 to 147, where 2 left about half; on its CAD parts (fandisk, anchor,
+  /// joint, couplingdown, cube-meshed) it keeps every sharp edge, on rotor and part 98%.
+  static constexpr int min_feature_edges = 4;
 
   /// The edge's faces' normals differ by more than the sharp angle (cosine given).
   bool is_sharp(edge_descriptor e, double cos_limit) const {
@@ -396,6 +401,7 @@ class Smoother {
     ctx.cat.inv_area_max = fig_.twice_area_max > 0 ? 1.0 / fig_.twice_area_max : 0.0;
     ctx.cat.inv_mean_edge = fig_.mean_edge > 0 ? 1.0 / fig_.mean_edge : 0.0;
     ctx.max_step = st_.max_step;
+    ctx.cos_bend = fopt_.cos_bend_bound;
     ctx.step_cap_global = st_.max_step * (st_.local_step_cap ? input_mean_diameter_ : fig_.mean_diameter);
     ctx.local_cap = st_.local_step_cap;
     ctx.preserve_volume = st_.preserve_volume;
@@ -411,9 +417,9 @@ class Smoother {
     for (int k = 0; k < st_.sweeps_per_iteration; ++k) {
       if (k > 0) fig_ = compute_figures(m_, density());
       const Sweep_context ctx = context(phase);
-      const Sweep_totals tot = sweep_once(ctx);
-      itf.corners = tot.corners + region_->corners();
-      itf.creases = tot.creases;
+      const Sweep_totals tot = phase.rule == Step_rule::lift ? lift_once(ctx) : sweep_once(ctx);
+      itf.corners = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::corner));
+      itf.creases = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::crease));
       itf.rejected_moves += tot.rejected;
       max_disp = std::max(max_disp, tot.max_displacement);
     }
@@ -436,6 +442,44 @@ class Smoother {
 #else
     return {};  // check_settings refuses threads other than 1 without TBB
 #endif
+  }
+
+  /// The worst-triangle stage lifts the vertices of the triangles whose
+  /// smallest angle is within this many degrees of the smallest one a run can change.
+  static constexpr double lift_band_degrees = 5.0;
+
+  /// One sweep of the worst-triangle stage: the movers of the triangles within
+  /// lift_band_degrees of the worst, worst first, in the order of their worst
+  /// triangle (ties by index: deterministic).
+  Sweep_totals lift_once(const Sweep_context& ctx) {
+    std::vector<double> sine(m_.tri.size());
+    double worst = 1;
+    for (std::size_t t = 0; t < m_.tri.size(); ++t) {
+      const auto& v = m_.tri[t];
+      sine[t] = sin_smallest_angle(m_.pos[v[0]], m_.pos[v[1]], m_.pos[v[2]]);
+      if (region_->movable(v[0]) || region_->movable(v[1]) || region_->movable(v[2])) worst = std::min(worst, sine[t]);
+    }
+    const double limit = std::sin(std::min(std::asin(std::min(worst, 1.0)) + lift_band_degrees * 3.14159265358979323846 / 180.0,
+                                           3.14159265358979323846 / 3));
+    std::vector<std::pair<double, Index>> order;
+    for (std::size_t t = 0; t < m_.tri.size(); ++t)
+      if (sine[t] < limit)
+        for (Index v : m_.tri[t])
+          if (region_->movable(v)) order.emplace_back(sine[t], v);
+    std::sort(order.begin(), order.end());
+    std::vector<Index> movers;
+    std::vector<std::uint8_t> taken(verts_.size(), 0);
+    for (const auto& [s, v] : order)
+      if (!taken[v]) {
+        taken[v] = 1;
+        movers.push_back(v);
+      }
+    auto lift = [&](Index i, Star_entry* buf) {
+      const Move_result r = lift_vertex(m_, i, ctx, buf);
+      if (ctx.model && r.displacement > 0) home_[i] = r.home;
+      return r;
+    };
+    return sweep_range(m_, movers.data(), movers.data() + movers.size(), lift, category_, scratch_);
   }
 
   /// Lawson's flips (seed 2.5) inside the region, then the rings anew.

@@ -1,0 +1,143 @@
+// The worst-triangle stage (beyond the seed, whose future work names a
+// combined angle objective): a vertex of a bad triangle moves, within its
+// tangent plane or along its crease and projected onto the input as the
+// sweeps' moves are, to the place that maximises the smallest angle of its
+// star. The problem is max-min, not smooth; a compass search solves it: try
+// a step in each of a few directions, take the best that raises the star's
+// smallest angle, halve the step when none does. A move is taken only when
+// it raises the star's smallest angle, and every triangle whose angles it
+// changes is in the star, so the mesh's smallest angle never goes down.
+#ifndef RENKA_INTERNAL_LIFT_H
+#define RENKA_INTERNAL_LIFT_H
+
+#include <Renka/internal/relocation.h>
+#include <Renka/internal/vec3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace Renka {
+namespace internal {
+
+/// Sine of the smallest angle of triangle (a, b, c): twice its area over the
+/// two longer sides, accurate for needles (where a cosine rounds to 1).
+inline double sin_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
+  const double shortest = std::min({l0, l1, l2});
+  const double product = std::sqrt(std::max(l0 * l1, std::max(l1 * l2, l2 * l0)));  // the two longer sides
+  if (!(product > 0) || !(shortest > 0)) return 0.0;
+  return norm(cross(b - a, c - a)) / product;
+}
+
+/// A lifted triangle's normal turns by at most this many degrees in one move
+/// (the dihedral angles with the triangles outside the star change by no more).
+constexpr double lift_max_turn_degrees = 30.0;
+
+/// The star with its centre at v bends no more than it did at p0, or than
+/// `cos_bend` (cosine of the angle between consecutive triangles' normals),
+/// and no triangle's normal turns by more than `cos_turn`. Sliding a vertex
+/// along a feature line of a CAD part rotates the long triangles that span a
+/// cylinder; without this they fold against their neighbours.
+inline bool keeps_bends(const Star& s, const Vec3& v, double cos_turn, double cos_bend) {
+  Vec3 prev_new, prev_old;
+  for (int k = 0; k <= s.ring.n; ++k) {
+    const int j = k == s.ring.n ? 0 : k;
+    const Vec3 a = cross(s.ring(j) - v, s.ring(s.ring.next(j)) - v);
+    const double la = norm(a);
+    if (!(la > 0)) return false;
+    const Vec3 n = (1.0 / la) * a;
+    if (s.tri[j].twice_area > 0 && dot(n, s.tri[j].unit_normal) < cos_turn) return false;
+    if (k > 0 && dot(n, prev_new) < std::min(cos_bend, dot(s.tri[j].unit_normal, prev_old))) return false;
+    prev_new = n;
+    prev_old = s.tri[j].unit_normal;
+  }
+  return true;
+}
+
+/// The smallest angle's sine over the star with its centre at v; -1 when a
+/// triangle would fold (keeps_orientation) or bend (keeps_bends), or the
+/// star would leave the input.
+inline double star_quality(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
+  static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
+  if (!keeps_orientation(s, v) || !keeps_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0))
+    return -1.0;
+  if (ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx)) return -1.0;
+  double q = 1.0;
+  for (int k = 0; k < s.ring.n; ++k) q = std::min(q, sin_smallest_angle(v, s.ring(k), s.ring(s.ring.next(k))));
+  return q;
+}
+
+/// Moves vertex i of the flat arrays to a maximiser of its star's smallest
+/// angle (compass search, at most `max_rounds` rounds of 8 trial steps in the
+/// tangent plane, or 2 along a crease); corners and stars without a normal stay.
+template <typename Arrays>
+Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch) {
+  constexpr int max_rounds = 40;
+  Move_result out;
+  out.position = m.pos[i];
+  out.home = ctx.home ? ctx.home[i] : 0;
+  Star s;
+  const Index b = m.ring_begin[i];
+  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
+  const Star_category sc = star_category(s, i, ctx);
+  out.category = sc.category;
+  if (sc.category == Vertex_category::corner) return out;
+  Vec3 dirs[8];
+  int ndirs = 0;
+  if (sc.category == Vertex_category::crease) {
+    dirs[ndirs++] = sc.crease_direction;
+    dirs[ndirs++] = -sc.crease_direction;
+  } else {
+    Vec3 e1, e2;
+    if (!tangent_basis(s.p0, s.ring, s.normal, e1, e2)) return out;
+    const double r = std::sqrt(0.5);
+    for (const auto& [c1, c2] : {std::pair{1.0, 0.0}, {r, r}, {0.0, 1.0}, {-r, r}, {-1.0, 0.0}, {-r, -r}, {0.0, -1.0}, {r, -r}})
+      dirs[ndirs++] = c1 * e1 + c2 * e2;
+  }
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < s.ring.n; ++k) shortest = std::min(shortest, norm(s.ring(k) - s.p0));
+  double step = 0.25 * shortest;
+  const double smallest_step = 1e-4 * step;
+  Vec3 best = s.p0;
+  bool moved = false;
+  Index best_home = out.home;
+  double best_q = star_quality(s, i, s.p0, best_home, ctx);
+  if (best_q < 0) best_q = 0;  // a folded star may still unfold
+  for (int round = 0; round < max_rounds && step > smallest_step; ++round) {
+    Vec3 trial_best = best;
+    Index trial_home = best_home;
+    double trial_q = best_q;
+    for (int d = 0; d < ndirs; ++d) {
+      Index home = best_home;
+      Vec3 v = best + step * dirs[d];
+      if (ctx.model)
+        v = on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
+      const double q = star_quality(s, i, v, home, ctx);
+      if (q > trial_q) {
+        trial_q = q;
+        trial_best = v;
+        trial_home = home;
+      }
+    }
+    if (trial_q > best_q * (1 + 1e-12)) {
+      best_q = trial_q;
+      best = trial_best;
+      best_home = trial_home;
+      moved = true;
+    } else {
+      step *= 0.5;
+    }
+  }
+  if (!moved) return out;
+  out.position = best;
+  out.home = best_home;
+  out.displacement = norm(best - s.p0);
+  return out;
+}
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif
