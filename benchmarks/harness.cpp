@@ -49,7 +49,23 @@ struct Input {
   bool closed = true;
   bool render = false;
   int bound = 30;  // upper bound on the iteration count when choosing it as the seed does
+  bool all_methods = true;  // else the shape table's runs only: hybrid with and without the lift, the peers
+  bool shape_render = false;  // write hybrid's and CGAL's angle smoothing's results for the CAD render page
 };
+
+double fraction_under_30(const Mesh& m) {
+  std::size_t n = 0, under = 0;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const Renka_test::K::Point_3 p[3] = {m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))};
+    double smallest = 180;
+    for (int k = 0; k < 3; ++k)
+      smallest = std::min(smallest, CGAL::to_double(CGAL::approximate_angle(p[(k + 1) % 3], p[k], p[(k + 2) % 3])));
+    ++n;
+    under += smallest < 30;
+  }
+  return n ? double(under) / double(n) : 0.0;
+}
 
 Mesh decimate(Mesh m, std::size_t target_edges) {
   SMS::Count_stop_predicate<Mesh> stop(target_edges);
@@ -70,7 +86,8 @@ json measures(const Input& in, const Mesh& out, bool density_method, Method meth
     q = Renka::mesh_quality(out);
   }
   json j = {{"q", q.q_min}, {"alpha", q.alpha_min}, {"gamma", q.gamma_max}, {"sigma", q.sigma},
-            {"h", Renka::hausdorff_percent(in.mesh, out)}};
+            {"h", Renka::hausdorff_percent(in.mesh, out)}, {"feature", Renka::feature_distance_percent(in.mesh, out)},
+            {"f30", fraction_under_30(out)}, {"triangles", q.triangles}};
   if (in.closed) {
     const double v0 = PMP::volume(in.mesh), v1 = PMP::volume(out);
     j["volume_change"] = v0 != 0 ? (v1 - v0) / v0 : 0.0;
@@ -82,13 +99,15 @@ struct Ours {
   std::string label;
   Method method;
   bool var_density = false;  // then 5 angle-based iterations (seed Table 5)
+  bool no_lift = false;      // without the worst-triangle stage (defaults only: the seed's has none)
 };
 
 template <typename NP>
 Renka::Smoothing_report run_ours(Mesh& m, const Ours& o, const NP& np, int iterations, int angle_iterations) {
   // hybrid: its angle phase; Var. density: a density method, then 5 angle-based iterations
   const int angle = o.method == Method::hybrid ? angle_iterations : (o.var_density ? 5 : 0);
-  return Renka::smooth_mesh(m, np.method(o.method).number_of_iterations(iterations).angle_iterations(angle));
+  const auto base = np.method(o.method).number_of_iterations(iterations).angle_iterations(angle);
+  return o.no_lift ? Renka::smooth_mesh(m, base.lift_iterations(0)) : Renka::smooth_mesh(m, base);
 }
 
 json history_json(const Renka::Smoothing_report& r) {
@@ -137,6 +156,15 @@ int main(int argc, char** argv) {
     const bool closed = CGAL::is_closed(m);
     inputs.push_back({std::string(extra).substr(0, std::string(extra).size() - 4), m, closed, false, 30});
   }
+  // the shape table: more CAD parts and scans, hybrid and the peers only
+  for (const char* extra : {"joint.off", "rotor.off", "part.off", "couplingdown.off", "femur.off", "hand.off", "camel.off"}) {
+    Mesh m = load(extra);
+    const bool closed = CGAL::is_closed(m);
+    inputs.push_back({std::string(extra).substr(0, std::string(extra).size() - 4), m, closed, false, 30, false});
+  }
+  for (Input& in : inputs)
+    in.shape_render = in.name == "fandisk" || in.name == "anchor" || in.name == "joint" || in.name == "rotor" ||
+                      in.name == "part" || in.name == "mech-holes-shark";
   for (auto& in : inputs) {
     CGAL::IO::write_polygon_mesh(out_dir + "/meshes/" + slug(in.name) + "__input.off", in.mesh,
                                  CGAL::parameters::stream_precision(17));
@@ -152,6 +180,7 @@ int main(int argc, char** argv) {
                                   {"Angle-based", Method::angle_based},
                                   {"Uniform area", Method::uniform_area},
                                   {"Hybrid", Method::hybrid},
+                                  {"Hybrid without lift", Method::hybrid, false, true},
                                   {"Curvature density", Method::curvature_density},
                                   {"Feature-size density", Method::feature_size_density},
                                   {"Var. density", Method::curvature_density, true}};
@@ -166,7 +195,9 @@ int main(int argc, char** argv) {
     for (const Ours& o : ours) {
       if (in.name == "square" && (o.method == Method::curvature_density || o.method == Method::feature_size_density))
         continue;  // seed Table 1: constant curvature, no density method
+      if (!in.all_methods && o.method != Method::hybrid) continue;
       for (int settings = 0; settings < 2; ++settings) {
+        if ((o.no_lift || !in.all_methods) && settings == 0) continue;
         const std::string set = settings == 0 ? "seed" : "defaults";
         auto body = [&](const auto& np) {
           // fixed count: 30 iterations (hybrid: 30 + 5)
@@ -211,7 +242,7 @@ int main(int argc, char** argv) {
                     {"nit", nit},       {"seconds", seconds_since(t0)}};
           c.update(measures(in, chosen, o.method == Method::curvature_density || o.method == Method::feature_size_density, o.method));
           runs << c.dump() << "\n";
-          if (in.render)
+          if (in.render || (in.shape_render && settings == 1 && o.method == Method::hybrid && !o.no_lift))
             CGAL::IO::write_polygon_mesh(out_dir + "/meshes/" + slug(in.name) + "__" + slug(o.label) + "__" + set + ".off",
                                          chosen, CGAL::parameters::stream_precision(17));
           progress(in.name + " / " + o.label + " / " + set + ": alpha " + std::to_string(c["alpha"].get<double>()));
@@ -278,7 +309,7 @@ int main(int argc, char** argv) {
                 {"nit", best_nit},  {"seconds", t_fixed * best_nit / 30.0}};
       c.update(measures(in, best, false, Method::uniform_area));
       runs << c.dump() << "\n";
-      if (in.render)
+      if (in.render || (in.shape_render && p.label == "CGAL angle smoothing"))
         CGAL::IO::write_polygon_mesh(out_dir + "/meshes/" + slug(in.name) + "__" + slug(p.label) + "__CGAL.off", best,
                                      CGAL::parameters::stream_precision(17));
       progress(in.name + " / " + p.label + ": alpha " + std::to_string(best_alpha));

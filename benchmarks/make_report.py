@@ -132,6 +132,55 @@ def contact_sheets(render_dir, figs):
     return made
 
 
+SHAPE_MESHES = [("fandisk", "CAD"), ("anchor", "CAD"), ("mech-holes-shark", "CAD"), ("joint", "CAD"), ("rotor", "CAD"),
+                ("part", "CAD"), ("couplingdown", "CAD"), ("elephant", "scan"), ("cow", "scan"), ("bones", "scan"),
+                ("femur", "scan"), ("hand", "scan"), ("camel", "scan")]
+CAD_RENDERS = ["fandisk", "anchor", "joint", "rotor", "part", "mech-holes-shark"]
+
+
+def shape_table(runs):
+    """Issue table of the shape: alpha, triangles under 30 degrees, h and the feature distance, ours and CGAL's."""
+    md = ["## Shape and angles: CAD parts and scans of libcgal-demo", "",
+          "alpha smallest angle; f30 the fraction of triangles with a smallest angle under 30 degrees; h and",
+          "feat in percent of the diagonal: the Hausdorff distance and the feature distance (the sharp edges at",
+          "60 degrees of each mesh sampled, the largest distance to the other's, both ways; on scans those",
+          "edges are noise, and the figure says little). Ours: hybrid with the defaults (the iterate it returns),",
+          "and without the worst-triangle stage. CGAL: the best of its four smoothers by alpha (sharp edges",
+          "constrained, up to 30 iterations each), and the one with the smallest h.", "",
+          "| mesh | kind | input alpha / f30 | ours alpha / f30 / h / feat | ours without lift: alpha | "
+          "CGAL's best alpha: alpha / f30 / h / feat (smoother) | CGAL's smallest h: alpha / h (smoother) |",
+          "|---|---|---|---|---|---|---|"]
+    cad_in = cad_out = cad_cgal = 0.0
+    for name, kind in SHAPE_MESHES:
+        inp = one(runs, input=name, method="None", settings="input", count="chosen")
+        ours = one(runs, input=name, method="Hybrid", settings="defaults", count="chosen")
+        nolift = one(runs, input=name, method="Hybrid without lift", settings="defaults", count="chosen")
+        peers = [r for r in runs if r["input"] == name and r["settings"] == "CGAL" and r["count"] == "chosen"]
+        if not (inp and ours and peers):
+            continue
+        best = max(peers, key=lambda r: r["alpha"])
+        closest = min(peers, key=lambda r: r["h"])
+        short = lambda r: r["method"].replace("CGAL ", "")
+        md.append(f"| {name} | {kind} | {inp['alpha']:.1f} / {inp['f30']:.2f} | {ours['alpha']:.1f} / {ours['f30']:.2f} / "
+                  f"{ours['h']:.2f} / {ours['feature']:.2f} | {nolift['alpha']:.1f} | {best['alpha']:.1f} / "
+                  f"{best['f30']:.2f} / {best['h']:.2f} / {best['feature']:.2f} ({short(best)}) | "
+                  f"{closest['alpha']:.1f} / {closest['h']:.2f} ({short(closest)}) |")
+        if kind == "CAD":
+            n = inp["triangles"]
+            cad_in += inp["f30"] * n
+            cad_out += ours["f30"] * n
+            cad_cgal += best["f30"] * n
+    md += ["", f"Across these CAD parts the triangles under 30 degrees number {cad_in:.0f} in the input, {cad_out:.0f} "
+           f"after ours and {cad_cgal:.0f} after CGAL's best by alpha.", ""]
+    md += ["### CAD parts before and after", "",
+           "Input, ours with the defaults, CGAL's angle smoothing with sharp edges constrained.", ""]
+    for name in CAD_RENDERS:
+        md.append(" ".join(f"![{name} {k}](figures/cad-{name}-{i}-{k}.png)"
+                           for i, k in ((0, "input"), (1, "hybrid"), (2, "cgal-angle"))))
+        md.append("")
+    return md
+
+
 def main():
     results, doc = sys.argv[1], sys.argv[2]
     figs = os.path.join(doc, "figures")
@@ -176,7 +225,9 @@ def main():
             md.append(f"| {method} | " + " | ".join(f(x, 2) if isinstance(x, float) else f(x) for x in v) + " |")
         md.append("")
 
-    others = sorted({r["input"] for r in runs if r["count"] != "timing"} - set(SEED_TABLE))
+    md += shape_table(runs)
+    others = sorted({r["input"] for r in runs if r["count"] != "timing" and
+                     one(runs, input=r["input"], method="Laplacian", settings="defaults", count="chosen")} - set(SEED_TABLE))
     md += ["## More meshes: smallest angle / h, chosen iteration count", "",
            "| method | settings | " + " | ".join(others) + " |", "|---|---|" + "---|" * len(others)]
     for method in OURS + PEERS:

@@ -301,6 +301,7 @@ int main(int argc, char** argv) {
     j["iterations"] = rep.iterations;
     j["converged"] = rep.converged;
     j["flips"] = rep.flips;
+    j["kept_flips"] = rep.kept_flips;
     j["corners"] = rep.corners;
     j["creases"] = rep.creases;
     j["rejected_moves"] = rep.rejected_moves;
@@ -325,8 +326,13 @@ int main(int argc, char** argv) {
   if (!o.quiet) {
     print_quality("input", before);
     print_quality("output", after);
-    std::fprintf(stderr, "%d iterations%s, %zu flips, %zu corners, %zu creases, h %.3f%%, %.3f s\n", rep.iterations,
-                 rep.converged ? " (converged)" : "", rep.flips, rep.corners, rep.creases, h, rep.seconds_total);
+    std::fprintf(stderr, "%d iterations%s, %zu flips kept of %zu, %zu corners, %zu creases, h %.3f%%, %.3f s\n",
+                 rep.iterations, rep.converged ? " (converged)" : "", rep.kept_flips, rep.flips, rep.corners,
+                 rep.creases, h, rep.seconds_total);
+    if (rep.returned_iteration == 0 && rep.iterations > 0)
+      std::fprintf(stderr, "returned the input: no iterate raised the smallest angle of the triangles that can change\n");
+    else if (rep.returned_iteration < rep.iterations)
+      std::fprintf(stderr, "returned iteration %d, the one with the largest smallest angle\n", rep.returned_iteration);
   }
   return 0;
 }

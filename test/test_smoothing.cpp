@@ -567,6 +567,35 @@ TEST(Driver, BadDensityBoundsAreRefusedWhateverTheMethod) {
   }
 }
 
+TEST(Driver, FrozenWorstTriangleDoesNotHoldTheRunBack) {
+  // the pipeline case: the worst triangle has three frozen vertices; "never
+  // worse" compares only what can change, and counts only the flips it keeps
+  const Mesh in = load_cgal_mesh("fandisk.off");
+  Mesh out = in;
+  Mesh::Face_index worst;
+  double smallest = 180;
+  for (auto f : in.faces()) {
+    const auto h = in.halfedge(f);
+    const K::Point_3 p[3] = {in.point(in.source(h)), in.point(in.target(h)), in.point(in.target(in.next(h)))};
+    for (int k = 0; k < 3; ++k) {
+      const double a = CGAL::to_double(CGAL::approximate_angle(p[(k + 1) % 3], p[k], p[(k + 2) % 3]));
+      if (a < smallest) { smallest = a; worst = f; }
+    }
+  }
+  auto frozen = out.add_property_map<V, bool>("v:frozen", false).first;
+  for (V v : out.vertices_around_face(out.halfedge(worst))) frozen[v] = true;
+  const Renka::Smoothing_report r = Renka::smooth_mesh(out, Renka::parameters::vertex_is_constrained_map(frozen));
+  EXPECT_GT(r.returned_iteration, 0);
+  EXPECT_LE(r.kept_flips, r.flips);
+  EXPECT_GT(fraction_under_30(in), fraction_under_30(out));
+  check_invariants(in, out, [&](V v) { return frozen[v]; }, "fandisk, worst triangle frozen");
+  // when the input comes back, no flip is kept
+  Mesh same = load_cgal_mesh("cube.off");
+  const Renka::Smoothing_report c = Renka::smooth_mesh(same);
+  EXPECT_EQ(c.returned_iteration, 0);
+  EXPECT_EQ(c.kept_flips, 0u);
+}
+
 TEST(Driver, CategoriesDescribeTheReturnedIterate) {
   // with protect_smallest_angle an earlier iterate may be returned: its categories,
   // not the last sweep's, reach the map and the report

@@ -81,6 +81,7 @@ struct Smoothing_report {
   int iterations = 0;             ///< outer iterations run
   bool converged = false;         ///< the last iteration met the convergence test
   std::size_t flips = 0;          ///< edge flips in all
+  std::size_t kept_flips = 0;     ///< of those, the ones in the returned iterate (the others were undone)
   std::size_t corners = 0;        ///< corners of the returned iterate
   std::size_t creases = 0;        ///< crease vertices of the returned iterate
   std::size_t rejected_moves = 0; ///< moves refused by the guards in all

@@ -103,6 +103,7 @@ class Smoother {
     std::vector<Vec3> pos;
     std::vector<Vertex_category> category;
     std::size_t corners = 0, creases = 0;
+    std::size_t path_flips = 0;  // flips that led to it
     std::vector<halfedge_descriptor> flips_since;
   };
 
@@ -185,6 +186,7 @@ class Smoother {
     }
     if (!st_.protect_smallest_angle) report_.returned_iteration = report_.iterations;
     else if (report_.returned_iteration != report_.iterations) restore_best();
+    report_.kept_flips = path_flips_;
     if (report_.returned_iteration == 0) categorize();  // the input's own categories
   }
 
@@ -524,6 +526,7 @@ class Smoother {
     itf.max_displacement = fig_.mean_diameter > 0 ? max_disp / fig_.mean_diameter : 0.0;
     report_.iterations += 1;
     report_.flips += itf.flips;
+    path_flips_ += itf.flips;
     report_.corners = itf.corners;
     report_.creases = itf.creases;
     report_.rejected_moves += itf.rejected_moves;
@@ -536,6 +539,7 @@ class Smoother {
       best_.corners = itf.corners;
       best_.creases = itf.creases;
       best_.flips_since.clear();
+      best_.path_flips = path_flips_;
       report_.returned_iteration = report_.iterations;
     }
     report_.converged = itf.flips == 0 && itf.max_displacement <= st_.convergence_tolerance;
@@ -548,6 +552,7 @@ class Smoother {
     for (auto it = best_.flips_since.rbegin(); it != best_.flips_since.rend(); ++it)
       CGAL::Euler::flip_edge(*it, tmesh_);
     best_.flips_since.clear();
+    path_flips_ = best_.path_flips;
     m_.pos = best_.pos;
     category_ = best_.category;
     report_.corners = best_.corners;
@@ -592,6 +597,7 @@ class Smoother {
   bool colouring_stale_ = true;
   std::vector<Star_entry> scratch_;
   Smoothing_report report_;
+  std::size_t path_flips_ = 0;  // flips that led to the current iterate
   bool stop_ = false;
 };
 
