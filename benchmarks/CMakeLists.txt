@@ -22,6 +22,7 @@ set_target_properties(renka-harness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 
 # CGAL's smoothers on one mesh, for benchmarks/shape_table.sh
 add_executable(renka-peers peers.cpp)
+target_include_directories(renka-peers PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_link_libraries(renka-peers PRIVATE Renka::Renka)
 if(Ceres_FOUND)
   target_compile_definitions(renka-peers PRIVATE CGAL_PMP_USE_CERES_SOLVER)

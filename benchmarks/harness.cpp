@@ -4,6 +4,7 @@
 // lines for benchmarks/make_report.py and meshes for the renders.
 //
 //   renka-harness DATA_DIR OUT_DIR
+#include "support/figures.h"
 #include "support/generators.h"
 
 #include <Renka/density.h>
@@ -53,19 +54,7 @@ struct Input {
   bool shape_render = false;  // write hybrid's and CGAL's angle smoothing's results for the CAD render page
 };
 
-double fraction_under_30(const Mesh& m) {
-  std::size_t n = 0, under = 0;
-  for (auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const Renka_test::K::Point_3 p[3] = {m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))};
-    double smallest = 180;
-    for (int k = 0; k < 3; ++k)
-      smallest = std::min(smallest, CGAL::to_double(CGAL::approximate_angle(p[(k + 1) % 3], p[k], p[(k + 2) % 3])));
-    ++n;
-    under += smallest < 30;
-  }
-  return n ? double(under) / double(n) : 0.0;
-}
+using Renka_test::fraction_under_30;
 
 Mesh decimate(Mesh m, std::size_t target_edges) {
   SMS::Count_stop_predicate<Mesh> stop(target_edges);

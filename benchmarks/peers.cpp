@@ -5,6 +5,8 @@
 // feature distance (percent of the diagonal), and writes the kept meshes.
 //
 //   renka-peers INPUT.off [OUT_DIR]
+#include "support/figures.h"
+
 #include <Renka/quality.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -26,22 +28,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using E = Mesh::Edge_index;
 
-namespace {
-
-double fraction_under_30(const Mesh& m) {
-  std::size_t n = 0, under = 0;
-  for (auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const Kernel::Point_3 p[3] = {m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))};
-    double smallest = 180;
-    for (int k = 0; k < 3; ++k) smallest = std::min(smallest, CGAL::to_double(CGAL::approximate_angle(p[(k + 1) % 3], p[k], p[(k + 2) % 3])));
-    ++n;
-    under += smallest < 30;
-  }
-  return n ? double(under) / double(n) : 0.0;
-}
-
-}  // namespace
+using Renka_test::fraction_under_30;
 
 int main(int argc, char** argv) {
   if (argc < 2 || argc > 3) {

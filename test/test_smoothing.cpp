@@ -1,5 +1,6 @@
 // Property and quality tests of Renka::smooth_mesh over generated meshes and
 // CGAL's own test meshes (libcgal-demo, unpacked by scripts/fetch-data.sh).
+#include "support/figures.h"
 #include "support/generators.h"
 
 #include <Renka/categorize_vertices.h>
@@ -143,17 +144,7 @@ TEST(Properties, InvariantsOverMeshesAndMethods) {
   }
 }
 
-double fraction_under_30(const Mesh& m) {
-  std::size_t n = 0, under = 0;
-  for (auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const auto &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
-    under += std::min({CGAL::approximate_angle(b, a, c), CGAL::approximate_angle(a, b, c),
-                       CGAL::approximate_angle(a, c, b)}) < 30.0;
-    ++n;
-  }
-  return n ? double(under) / double(n) : 0.0;
-}
+using Renka_test::fraction_under_30;
 
 TEST(Properties, SmallestAngleRaisedOnBadMeshes) {
   for (const auto& nm : property_meshes()) {

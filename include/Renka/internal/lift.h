@@ -10,6 +10,7 @@
 #ifndef RENKA_INTERNAL_LIFT_H
 #define RENKA_INTERNAL_LIFT_H
 
+#include <Renka/internal/measures.h>
 #include <Renka/internal/relocation.h>
 #include <Renka/internal/vec3.h>
 
@@ -20,16 +21,6 @@
 
 namespace Renka {
 namespace internal {
-
-/// Sine of the smallest angle of triangle (a, b, c): twice its area over the
-/// two longer sides, accurate for needles (where a cosine rounds to 1).
-inline double sin_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
-  const double shortest = std::min({l0, l1, l2});
-  const double product = std::sqrt(std::max(l0 * l1, std::max(l1 * l2, l2 * l0)));  // the two longer sides
-  if (!(product > 0) || !(shortest > 0)) return 0.0;
-  return norm(cross(b - a, c - a)) / product;
-}
 
 /// A lifted triangle's normal turns by at most this many degrees in one move
 /// (the dihedral angles with the triangles outside the star change by no more).

@@ -81,6 +81,16 @@ inline double cos_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return corner_cosine(ab, bc, ca, dab, dbc, dca, k);
 }
 
+/// Sine of the smallest angle of triangle (a, b, c): twice its area over the
+/// two longer sides, accurate for needles (where a cosine rounds to 1).
+inline double sin_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
+  const double shortest = std::min({l0, l1, l2});
+  const double product = std::sqrt(std::max(l0 * l1, std::max(l1 * l2, l2 * l0)));  // the two longer sides
+  if (!(product > 0) || !(shortest > 0)) return 0.0;
+  return norm(cross(b - a, c - a)) / product;
+}
+
 /// The angle of triangle (a, b, c) at corner k (0: a, 1: b, 2: c) in degrees,
 /// by atan2, which stays accurate for the needles where a cosine is 1.
 inline double corner_angle_degrees(const Vec3& a, const Vec3& b, const Vec3& c, int k) {
