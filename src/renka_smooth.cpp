@@ -30,9 +30,9 @@ std::string usage_text() {
   return "usage: renka-smooth INPUT OUTPUT [options]\n"
          "  --method M            laplacian | sodt | angle | area | hybrid | curvature | feature-size\n"
          "                        (default hybrid)\n"
-         "  --iterations N        outer iterations of the main phase (default " +
+         "  --iterations N        upper bound on outer iterations of the main phase (default " +
          num(d.number_of_iterations) +
-         ")\n"
+         "; 0: none at all)\n"
          "  --angle-iterations M  angle-based iterations after the main phase: of hybrid (default " +
          num(Renka::internal::default_angle_iterations(Renka::Method::hybrid)) +
          "),\n"
@@ -43,6 +43,8 @@ std::string usage_text() {
          "                        hybrid and angle (default " +
          num(Renka::internal::default_lift_iterations(Renka::Method::hybrid)) + "), after the others (default " +
          num(Renka::internal::default_lift_iterations(Renka::Method::uniform_area)) + ")\n"
+         "  --stall K             a phase ends after K iterations without progress (default " +
+         num(d.stall_iterations) + "; 0: never)\n"
          "  --sweeps S            smoothing sweeps per iteration (default " +
          num(d.sweeps_per_iteration) +
          ")\n"
@@ -65,7 +67,7 @@ std::string usage_text() {
          num(d.convergence_tolerance) +
          ")\n"
          "  --seed-settings       the seed paper's exact rules: plain structure tensor, no guards,\n"
-         "                        seed flip bypass, global step cap, no worst-triangle stage\n"
+         "                        seed flip bypass, global step cap, no worst-triangle stage, no stall\n"
          "  --threads N           1: sweeps in storage order (default " +
          num(d.number_of_threads) +
          "); N > 1 or 0 (all cores):\n"
@@ -129,6 +131,7 @@ Options parse(int argc, char** argv) {
     }
     else if (a == "--iterations") o.s.number_of_iterations = parse_int(a, value(), 0);
     else if (a == "--angle-iterations") o.s.angle_iterations = parse_int(a, value(), 0);
+    else if (a == "--stall") o.s.stall_iterations = parse_int(a, value(), 0);
     else if (a == "--lift-iterations") o.s.lift_iterations = parse_int(a, value(), 0);
     else if (a == "--density-bounds") {
       const double lo = parse_double(a, value()), hi = parse_double(a, value());
@@ -223,6 +226,7 @@ int main(int argc, char** argv) {
                 .number_of_iterations(st.number_of_iterations)
                 .angle_iterations(st.angle_iterations.value_or(Renka::internal::default_angle_iterations(st.method)))
                 .sweeps_per_iteration(st.sweeps_per_iteration)
+                .stall_iterations(st.stall_iterations)
                 .lift_iterations(st.lift_iterations.value_or(Renka::internal::default_lift_iterations(st.method)))
                 .feature_epsilon(st.feature_epsilon)
                 .feature_eta(st.feature_eta)
@@ -300,6 +304,7 @@ int main(int argc, char** argv) {
     j["output"]["hausdorff_percent"] = h;
     j["iterations"] = rep.iterations;
     j["converged"] = rep.converged;
+    j["stop_reason"] = rep.stop_reason;
     j["flips"] = rep.flips;
     j["kept_flips"] = rep.kept_flips;
     j["corners"] = rep.corners;
@@ -329,6 +334,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%d iterations%s, %zu flips kept of %zu, %zu corners, %zu creases, h %.3f%%, %.3f s\n",
                  rep.iterations, rep.converged ? " (converged)" : "", rep.kept_flips, rep.flips, rep.corners,
                  rep.creases, h, rep.seconds_total);
+    if (rep.iterations == 0)
+      std::fprintf(stderr, "no iterations asked for: the input is written unchanged\n");
+    else
+      std::fprintf(stderr, "phases: %s\n", rep.stop_reason.c_str());
     if (rep.returned_iteration == 0 && rep.iterations > 0)
       std::fprintf(stderr, "returned the input: no iterate raised the smallest angle of the triangles that can change\n");
     else if (rep.returned_iteration < rep.iterations)

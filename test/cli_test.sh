@@ -38,7 +38,8 @@ doc = dict(re.findall(r"/// - `(\w+)`:[\s\S]*?default: `([^`]*)`", header))
 angle = re.search(r"default: `(\d+)` after hybrid, `(\d+)` after a density method", header)
 want = {"--iterations": doc["number_of_iterations"], "--sweeps": doc["sweeps_per_iteration"],
         "--max-step": doc["max_step"], "--tolerance": doc["convergence_tolerance"],
-        "--threads": doc["number_of_threads"], "--epsilon": doc["feature_epsilon"] + ", " + doc["feature_eta"]}
+        "--threads": doc["number_of_threads"], "--epsilon": doc["feature_epsilon"] + ", " + doc["feature_eta"],
+        "--stall": doc["stall_iterations"]}
 for flag, value in want.items():
     line = next(l for l in help_text.splitlines() if l.strip().startswith(flag))
     assert "(default " + value in line, (flag, value, line)
@@ -54,6 +55,27 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert 4 < r["iterations"] <= 7 and len(r["history"]) == r["iterations"], r["iterations"]
 assert 0 <= r["returned_iteration"] <= r["iterations"], r
+PY
+
+# --iterations 0 runs nothing, whatever the later phases' counts, and says so
+"$tool" "$data/sphere162.off" "$work/zero.off" --iterations 0 --report "$work/zero.json" 2> "$work/zero.txt"
+check "--iterations 0 exits 0" "[ $? -eq 0 ]"
+check "--iterations 0 says so" "grep -q 'no iterations asked for' '$work/zero.txt'"
+python3 - "$work/zero.json" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: --iterations 0 report"; }
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["iterations"] == 0 and r["flips"] == 0 and r["returned_iteration"] == 0, r
+assert r["output"]["alpha_min"] == r["input"]["alpha_min"], r
+PY
+# the report says why each phase ended
+"$tool" "$data/sphere162.off" "$work/st.off" --report "$work/st.json" --quiet
+python3 - "$work/st.json" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: stop reason"; }
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+parts = r["stop_reason"].split("; ")
+assert parts[0].startswith("uniform area ") and len(parts) == 3, r["stop_reason"]
+assert sum(int(re.search(r" (\d+) of ", p).group(1)) for p in parts) == r["iterations"], r
+assert all(re.search(r"\((bound|converged|stalled)\)$", p) for p in parts), r["stop_reason"]
 PY
 
 # feature edges from a file: a pair per line; a bad file is bad input, nothing written
@@ -126,7 +148,7 @@ check "--in-place" "[ $? -eq 0 ] && ! cmp -s '$work/inplace.off' '$data/sphere16
 
 # an interrupted run leaves the input intact and no output
 cp "$data/sphere162.off" "$work/long.off"
-"$tool" "$work/long.off" "$work/long-out.off" --iterations 100000000 --tolerance 0 --quiet &
+"$tool" "$work/long.off" "$work/long-out.off" --iterations 100000000 --tolerance 0 --stall 0 --quiet &
 pid=$!
 sleep 0.5
 kill -INT $pid

@@ -587,6 +587,34 @@ TEST(Driver, FrozenWorstTriangleDoesNotHoldTheRunBack) {
   EXPECT_EQ(c.kept_flips, 0u);
 }
 
+TEST(Driver, IterationCountsMeanWhatTheySay) {
+  const Mesh in = Renka_test::random_sphere(300, 7);
+  // 0 runs nothing, whatever the later phases' counts
+  for (Method m : {Method::hybrid, Method::curvature_density}) {
+    Mesh out = in;
+    const auto r = Renka::smooth_mesh(out, Renka::parameters::method(m).number_of_iterations(0).angle_iterations(5));
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_TRUE(r.stop_reason.empty());
+    for (V v : out.vertices()) EXPECT_TRUE(same_bits(out.point(v), in.point(v)));
+  }
+  // otherwise the phases' counts add up, each bounded by its own count, and the
+  // report says why each ended; without stalls each runs its whole count
+  Mesh out = in;
+  const auto r = Renka::smooth_mesh(out, Renka::parameters::number_of_iterations(12)
+                                             .angle_iterations(3)
+                                             .lift_iterations(4)
+                                             .stall_iterations(0)
+                                             .convergence_tolerance(0));
+  EXPECT_EQ(r.iterations, 12 + 3 + 4);
+  EXPECT_EQ(r.stop_reason, "uniform area 12 of 12 (bound); angle-based 3 of 3 (bound); worst-triangle stage 4 of 4 (bound)");
+  EXPECT_EQ(r.history.size(), std::size_t(r.iterations));
+  // with the default stall rule a long bound ends early on a converged mesh
+  Mesh again = in;
+  const auto s = Renka::smooth_mesh(again, Renka::parameters::number_of_iterations(200).convergence_tolerance(0));
+  EXPECT_LT(s.iterations, 200);
+  EXPECT_NE(s.stop_reason.find("(stalled)"), std::string::npos) << s.stop_reason;
+}
+
 TEST(Driver, CategoriesDescribeTheReturnedIterate) {
   // with protect_smallest_angle an earlier iterate may be returned: its categories,
   // not the last sweep's, reach the map and the report
@@ -843,7 +871,11 @@ TEST(Density, EllipsoidIsGraded) {
   auto correlation = [&](Method meth) {
     Mesh m = in;
     // the last iterate (not the best-angle one), long enough for areas to migrate
-    Renka::smooth_mesh(m, Renka::parameters::method(meth).number_of_iterations(200).protect_smallest_angle(false).do_project(false));
+    Renka::smooth_mesh(m, Renka::parameters::method(meth)
+                              .number_of_iterations(200)
+                              .stall_iterations(0)
+                              .protect_smallest_angle(false)
+                              .do_project(false));
     std::vector<double> area, kappa;
     for (auto f : m.faces()) {
       const auto h = m.halfedge(f);

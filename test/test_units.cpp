@@ -450,6 +450,7 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
       {"flip_dihedral_bound", num(d.flip_dihedral_bound)},
       {"number_of_threads", num(d.number_of_threads)},
       {"check_validity", boolean(d.check_validity)},
+      {"stall_iterations", num(d.stall_iterations)},
       {"method", d.method == Renka::Method::hybrid ? "Method::hybrid" : "?"},
       {"feature_detection",
        d.feature_detection == Renka::Feature_detection::sharp_edges ? "Feature_detection::sharp_edges" : "?"},
@@ -487,6 +488,7 @@ TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
     EXPECT_EQ(s.flip_guard, Renka::Flip_guard::seed);
     EXPECT_FALSE(s.do_project);
     EXPECT_EQ(s.lift_iterations, 0);
+    EXPECT_EQ(s.stall_iterations, 0);
   }
   EXPECT_EQ(read_settings(Renka::parameters::max_step(0.1).seed_settings()).max_step, 0.1);
   EXPECT_EQ(read_settings(Renka::parameters::seed_settings().max_step(0.1)).max_step, 0.1);

@@ -20,7 +20,8 @@
   X(method) X(sweeps_per_iteration) X(max_step) X(convergence_tolerance)       \
   X(feature_epsilon) X(feature_eta) X(feature_detection) X(sharp_angle)        \
   X(preserve_volume) X(protect_smallest_angle) X(local_step_cap)               \
-  X(flip_guard) X(flip_dihedral_bound) X(number_of_threads) X(check_validity)
+  X(flip_guard) X(flip_dihedral_bound) X(number_of_threads) X(check_validity)  \
+  X(stall_iterations)
 
 #define RENKA_OWN_NAMED_PARAMETERS(X)                                          \
   RENKA_SETTING_PARAMETERS(X)                                                  \
@@ -70,7 +71,8 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
         .protect_smallest_angle(false)
         .local_step_cap(false)
         .flip_guard(Flip_guard::seed)
-        .lift_iterations(0);
+        .lift_iterations(0)
+        .stall_iterations(0);
   }
 };
 
@@ -100,7 +102,7 @@ RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
 /// The seed paper's exact rules, where the defaults depart from it: the plain
 /// structure tensor, no projection onto the input, no safety constraints, the
 /// last iterate returned, the global step cap only, the seed's flip bypass,
-/// and no worst-triangle stage.
+/// no worst-triangle stage, and no stopping on a stall.
 /// Chains like any pack.
 inline auto seed_settings() { return default_values().seed_settings(); }
 

@@ -74,7 +74,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 /// Named parameters (name: description; type; default):
 /// - `method`: the smoothing method.
 ///   type: `Renka::Method`; default: `Method::hybrid`
-/// - `number_of_iterations`: upper bound on outer iterations (for hybrid: of the area phase).
+/// - `number_of_iterations`: upper bound on outer iterations of the main phase (for hybrid:
+///   the area phase; `angle_iterations` and `lift_iterations` count the later phases). 0 runs
+///   nothing at all: the later phases start from the main phase's result.
 ///   type: `int`; default: `30`
 /// - `lift_iterations`: outer iterations of the worst-triangle stage that ends the run, from
 ///   the best iterate so far: the vertices of the triangles within 5 degrees of the
@@ -83,6 +85,13 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   search; a move is taken only when it raises that angle, so the mesh's smallest
 ///   angle never drops), then Lawson flips. 0 turns the stage off (as `seed_settings()` does).
 ///   type: `int`; default: `10` after hybrid and angle-based, `0` after the other methods
+/// - `stall_iterations`: a phase ends early after this many outer iterations in a row without
+///   progress: neither the smallest angle of the triangles that can change rose by more than
+///   0.01 degree over the phase's best, nor sigma (the area spread) fell by more than 0.1
+///   percentage point below it. These are what the returned iterate is chosen by and what
+///   the area methods aim at. 0: every phase runs its whole count (as `seed_settings()` does).
+///   `Smoothing_report::stop_reason` says why each phase ended.
+///   type: `int`; default: `8`
 /// - `sweeps_per_iteration`: Gauss-Seidel sweeps between two flip phases.
 ///   type: `int`; default: `2`
 /// - `angle_iterations`: angle-based iterations that follow the main phase of `Method::hybrid`

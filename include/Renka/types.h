@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace Renka {
@@ -80,6 +81,9 @@ struct Iteration_figures {
 struct Smoothing_report {
   int iterations = 0;             ///< outer iterations run
   bool converged = false;         ///< the last iteration met the convergence test
+  /// Why each phase ended, e.g. "uniform area 14 of 30 (stalled); angle-based 5 of 5 (bound)":
+  /// bound, converged, stalled (see stall_iterations) or stopped by the visitor.
+  std::string stop_reason;
   std::size_t flips = 0;          ///< edge flips in all
   std::size_t kept_flips = 0;     ///< of those, the ones in the returned iterate (the others were undone)
   std::size_t corners = 0;        ///< corners of the returned iterate

@@ -51,6 +51,7 @@ struct Settings {
   double flip_dihedral_bound = 28.0;
   int number_of_threads = 1;
   std::optional<int> lift_iterations;  // none: default_lift_iterations(method)
+  int stall_iterations = 8;  // a phase ends after this many iterations without progress (0: never)
   bool check_validity = false;
   std::optional<std::pair<double, double>> density_bounds;  // none: per method, see density.h
 
@@ -106,6 +107,7 @@ inline void check_settings(const Settings& s) {
   if (!(s.sharp_angle >= 0 && s.sharp_angle <= 180)) fail("sharp_angle must be in [0, 180]");
   if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
   if (s.lift_iterations && *s.lift_iterations < 0) fail("lift_iterations must be >= 0");
+  if (s.stall_iterations < 0) fail("stall_iterations must be >= 0");
 #ifndef CGAL_LINKED_WITH_TBB
   if (s.number_of_threads != 1)
     fail("number_of_threads other than 1 needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
@@ -113,6 +115,16 @@ inline void check_settings(const Settings& s) {
   if (s.density_bounds) {
     const auto [lo, hi] = *s.density_bounds;
     if (!(lo > 0) || !(hi >= lo) || std::isnan(hi)) fail("density_bounds must satisfy 0 < min <= max");
+  }
+}
+
+/// The name of a phase in Smoothing_report::stop_reason.
+inline const char* phase_name(Step_rule r, Weighting w) {
+  switch (r) {
+    case Step_rule::laplacian: return "Laplacian";
+    case Step_rule::sodt: return "S-ODT";
+    case Step_rule::lift: return "worst-triangle stage";
+    default: return w == Weighting::uniform ? "uniform area" : (w == Weighting::angle ? "angle-based" : "density");
   }
 }
 
@@ -145,8 +157,10 @@ inline std::vector<Phase> method_phases(const Settings& s) {
 }
 
 /// The method's phases, then the worst-triangle stage (lift_iterations, from
-/// the best iterate so far) when it has iterations.
+/// the best iterate so far) when it has iterations; none at all when
+/// number_of_iterations is 0.
 inline std::vector<Phase> schedule(const Settings& s) {
+  if (s.number_of_iterations == 0) return {};  // the later phases start from the main one's result
   std::vector<Phase> phases = method_phases(s);
   const int lift = s.lift_iterations.value_or(default_lift_iterations(s.method));
   if (lift > 0) phases.push_back({Step_rule::lift, Weighting::uniform, lift, true});

@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -95,6 +96,23 @@ class Smoother {
   using Point = typename boost::property_traits<VertexPointMap>::value_type;
   using Vertex_index_map = decltype(CGAL::get_initialized_vertex_index_map(std::declval<TriangleMesh&>()));
   using Edge_flag_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::uint8_t>>::type;
+
+  /// Progress within a phase, for stall_iterations: an iteration makes progress
+  /// when it raises the phase's best smallest angle of the triangles that can
+  /// change by more than `angle_step` degrees, or lowers its best sigma (area
+  /// spread) by more than `sigma_step` percentage points.
+  struct Progress {
+    static constexpr double angle_step = 0.01, sigma_step = 0.1;
+    double best_angle = -1, best_sigma = std::numeric_limits<double>::infinity();
+    int idle = 0;  // iterations since the last progress
+    bool made(double angle, double sigma) {
+      const bool better = angle > best_angle + angle_step || sigma < best_sigma - sigma_step;
+      best_angle = std::max(best_angle, angle);
+      best_sigma = std::min(best_sigma, sigma);
+      idle = better ? 0 : idle + 1;
+      return better;
+    }
+  };
 
   /// The iterate a run returns with protect_smallest_angle: the one with the
   /// largest smallest angle so far, and the flips made since, to undo.
@@ -178,11 +196,25 @@ class Smoother {
   template <typename Visitor>
   void run(const std::vector<Phase>& phases, Visitor& visitor) {
     for (const Phase& phase : phases) {
-      if (phase.from_best && phase.iterations > 0 && !stop_) continue_from_best();
-      for (int it = 0; it < phase.iterations && !stop_; ++it) {
+      if (phase.iterations == 0 || stop_) continue;
+      if (phase.from_best) continue_from_best();
+      Progress progress;
+      const char* why = "bound";
+      int it = 0;
+      while (it < phase.iterations) {
         iterate(phase, visitor);
-        if (report_.converged) break;
+        ++it;
+        if (stop_) { why = "stopped by the visitor"; break; }
+        if (report_.converged) { why = "converged"; break; }
+        if (!progress.made(changeable_angle_deg_, fig_.sigma) && progress.idle >= st_.stall_iterations &&
+            st_.stall_iterations > 0) {
+          why = "stalled";
+          break;
+        }
       }
+      if (!report_.stop_reason.empty()) report_.stop_reason += "; ";
+      report_.stop_reason += std::string(phase_name(phase.rule, phase.weighting)) + " " + std::to_string(it) +
+                             " of " + std::to_string(phase.iterations) + " (" + why + ")";
     }
     if (!st_.protect_smallest_angle) report_.returned_iteration = report_.iterations;
     else if (report_.returned_iteration != report_.iterations) restore_best();
@@ -531,7 +563,8 @@ class Smoother {
     report_.creases = itf.creases;
     report_.rejected_moves += itf.rejected_moves;
     report_.history.push_back(itf);
-    const double max_cos = st_.protect_smallest_angle ? changeable_max_cos() : 1.0;
+    const double max_cos = st_.protect_smallest_angle || st_.stall_iterations > 0 ? changeable_max_cos() : 1.0;
+    changeable_angle_deg_ = std::acos(std::clamp(max_cos, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
     if (st_.protect_smallest_angle && max_cos < best_.max_cos_min_angle) {
       best_.max_cos_min_angle = max_cos;
       best_.pos = m_.pos;
@@ -598,6 +631,7 @@ class Smoother {
   std::vector<Star_entry> scratch_;
   Smoothing_report report_;
   std::size_t path_flips_ = 0;  // flips that led to the current iterate
+  double changeable_angle_deg_ = 0;  // record(): smallest angle of the triangles that can change
   bool stop_ = false;
 };
 
