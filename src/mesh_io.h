@@ -2,12 +2,16 @@
 #ifndef RENKA_SRC_MESH_IO_H
 #define RENKA_SRC_MESH_IO_H
 
+#include "mesh_readers.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh/IO/PLY.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/GOCAD.h>
+#include <CGAL/boost/graph/IO/OBJ.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/IO/STL.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,10 +22,17 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
+#include <climits>
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
+#include <streambuf>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace renka_cli {
@@ -30,8 +41,11 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 
-/// A fault of the input file; the message names it (the caller adds the file name).
-struct Bad_input : std::runtime_error {
+using renka_io::Bad_input;
+
+/// An output (the mesh or the report) that cannot be written; the message
+/// gives the system's reason.
+struct Write_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
@@ -75,199 +89,77 @@ inline std::string lower_extension(const std::string& path) {
   return e;
 }
 
-/// The formats read and written (the same list both ways).
-inline bool supported_extension(const std::string& e) {
-  return e == "off" || e == "obj" || e == "ply" || e == "stl" || e == "ts";
-}
+using renka_io::supported_extension;
 
-/// Checks that a polygon soup is an oriented 2-manifold triangle mesh, with
-/// a message naming the first fault found.
-inline void check_soup(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& polys) {
-  if (polys.empty()) throw Bad_input("the mesh has no faces");
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Point& p = points[i];
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Bad_input("vertex " + std::to_string(i) + " has a non-finite coordinate");
-    if (std::max({std::abs(p.x()), std::abs(p.y()), std::abs(p.z())}) > 1e100)
-      throw Bad_input("vertex " + std::to_string(i) + " has a coordinate beyond 1e100 (squared areas would overflow; rescale)");
-  }
-  const std::size_t np = points.size();
-  for (std::size_t f = 0; f < polys.size(); ++f) {
-    const auto& p = polys[f];
-    if (p.size() != 3)
-      throw Bad_input("face " + std::to_string(f) + " has " + std::to_string(p.size()) +
-                      " vertices (only triangle meshes are accepted)");
-    for (std::size_t v : p)
-      if (v >= np)
-        throw Bad_input("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
-                        std::to_string(np));
-    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
-      throw Bad_input("face " + std::to_string(f) + " repeats a vertex");
-  }
-  // directed edges: each at most once; an undirected edge at most twice
-  std::unordered_map<unsigned long long, std::size_t> directed;
-  directed.reserve(polys.size() * 3);
+using renka_io::check_soup;
+
+/// Builds `mesh` from a triangle soup that check_soup accepted (oriented,
+/// manifold), in time linear in its size: CGAL's add_face searches the
+/// halfedges around a vertex, which costs O(valence) per face (a cone's apex
+/// of 40 000 triangles: seconds). The vertices keep the soup's order; the
+/// halfedge of a border vertex is its incoming border halfedge, as add_face
+/// leaves it.
+inline void build_mesh(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& tris, Mesh& mesh) {
+  using V = Mesh::Vertex_index;
+  using H = Mesh::Halfedge_index;
+  mesh.clear();
+  mesh.reserve(Mesh::size_type(points.size()), Mesh::size_type(3 * tris.size() / 2 + 3),
+               Mesh::size_type(tris.size()));
+  for (const Point& p : points) mesh.add_vertex(p);
+  std::unordered_map<unsigned long long, H> edge;  // directed edge a -> b: its halfedge
+  edge.reserve(3 * tris.size());
   auto key = [](std::size_t a, std::size_t b) { return (static_cast<unsigned long long>(a) << 32) | b; };
-  for (std::size_t f = 0; f < polys.size(); ++f)
+  for (const auto& t : tris) {
+    const auto f = mesh.add_face();
+    H hs[3];
     for (int k = 0; k < 3; ++k) {
-      const std::size_t a = polys[f][k], b = polys[f][(k + 1) % 3];
-      auto ins = directed.emplace(key(a, b), f);
-      if (!ins.second) {
-        throw Bad_input("faces " + std::to_string(ins.first->second) + " and " + std::to_string(f) +
-                        " both run along edge " + std::to_string(a) + "-" + std::to_string(b) +
-                        " in the same direction (inconsistent orientation, a duplicate face, or a "
-                        "non-manifold edge)");
+      const std::size_t a = t[k], b = t[(k + 1) % 3];
+      const auto twin = edge.find(key(b, a));
+      H h;
+      if (twin != edge.end()) {
+        h = mesh.opposite(twin->second);
+      } else {
+        h = mesh.add_edge(V(Mesh::size_type(a)), V(Mesh::size_type(b)));  // h: a -> b, opposite(h): b -> a
+        mesh.set_face(mesh.opposite(h), Mesh::null_face());
       }
+      edge.emplace(key(a, b), h);
+      mesh.set_face(h, f);
+      hs[k] = h;
     }
-  // each vertex: its link (b -> c for every face (v, b, c)) must be one path or one cycle
-  std::vector<std::size_t> begin(np + 1, 0);
-  for (const auto& p : polys)
-    for (std::size_t v : p) ++begin[v + 1];
-  for (std::size_t i = 0; i < np; ++i) begin[i + 1] += begin[i];
-  std::vector<std::pair<std::size_t, std::size_t>> link(begin[np]);
-  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
-  for (const auto& p : polys)
-    for (int k = 0; k < 3; ++k) link[fill[p[k]]++] = {p[(k + 1) % 3], p[(k + 2) % 3]};
-  std::unordered_map<std::size_t, std::size_t> next;
-  std::unordered_map<std::size_t, int> indeg;
-  for (std::size_t v = 0; v < np; ++v) {
-    const std::size_t n = begin[v + 1] - begin[v];
-    if (n == 0) continue;  // isolated vertex: kept, never moved
-    next.clear();
-    indeg.clear();
-    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j) {
-      next[link[j].first] = link[j].second;
-      ++indeg[link[j].second];
+    for (int k = 0; k < 3; ++k) {
+      mesh.set_next(hs[k], hs[(k + 1) % 3]);
+      mesh.set_halfedge(mesh.target(hs[k]), hs[k]);
     }
-    // start at the link vertex without predecessor (open fan), else anywhere
-    std::size_t start = link[begin[v]].first;
-    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j)
-      if (!indeg.count(link[j].first)) { start = link[j].first; break; }
-    std::size_t walked = 0, cur = start;
-    while (walked <= n) {
-      auto it = next.find(cur);
-      if (it == next.end()) break;
-      cur = it->second;
-      ++walked;
-      if (cur == start) break;
-    }
-    if (walked != n)
-      throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
-                      "more than one fan)");
+    mesh.set_halfedge(f, hs[0]);
   }
+  // border halfedges: each border vertex has one incoming and one outgoing
+  std::vector<H> out_border(points.size(), Mesh::null_halfedge());
+  for (auto h : mesh.halfedges())
+    if (mesh.is_border(h)) out_border[std::size_t(mesh.source(h))] = h;
+  for (auto h : mesh.halfedges())
+    if (mesh.is_border(h)) {
+      mesh.set_next(h, out_border[std::size_t(mesh.target(h))]);
+      mesh.set_halfedge(mesh.target(h), h);
+    }
 }
 
-/// Reads an ASCII OFF file (OFF, COFF, NOFF, CNOFF: extra values on a line
-/// are ignored) into a polygon soup, line by line. Our own reader rather than
-/// CGAL 5.5.1's, whose scanner reads out of bounds on malformed COFF and casts
-/// negative indices (both found by fuzzing), and which sizes its arrays from
-/// counts in the file: here every count must fit in the file (an entry takes at
-/// least two bytes), so no claim of billions is allocated for.
-inline void read_off_soup(std::istream& in, std::size_t bytes, std::vector<Point>& points,
-                          std::vector<std::vector<std::size_t>>& polys) {
-  std::string line;
-  std::size_t line_no = 0;
-  std::vector<std::string> tok;
-  auto next_line = [&]() {  // the next line with tokens, comments stripped
-    while (std::getline(in, line)) {
-      ++line_no;
-      const auto hash = line.find('#');
-      if (hash != std::string::npos) line.resize(hash);
-      tok.clear();
-      std::istringstream ls(line);
-      std::string t;
-      while (ls >> t) tok.push_back(t);
-      if (!tok.empty()) return true;
-    }
-    return false;
-  };
-  auto where = [&]() { return " (line " + std::to_string(line_no) + ")"; };
-  auto count = [&](const std::string& t, const char* what) {
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
-    if (t.empty() || *end != '\0' || t[0] == '-' || errno != 0)
-      throw Bad_input(std::string("the ") + what + " '" + t.substr(0, 20) + "' is not a count" + where());
-    if (v > bytes / 2)
-      throw Bad_input(std::string("the ") + what + " (" + t.substr(0, 20) + ") cannot fit in a file of " +
-                      std::to_string(bytes) + " bytes");
-    return std::size_t(v);
-  };
-  auto number = [&](const std::string& t) {
-    char* end = nullptr;
-    const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0') throw Bad_input("'" + t.substr(0, 20) + "' is not a number" + where());
-    return v;
-  };
-  if (!next_line()) throw Bad_input("the file holds no OFF header");
-  const std::string head = tok[0];
-  if (head != "OFF" && head != "COFF" && head != "NOFF" && head != "CNOFF")
-  {
-    std::string shown = head.substr(0, 16);
-    for (char& c : shown)
-      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
-    throw Bad_input("the header is '" + shown + "', not OFF (binary and other variants are not read)");
-  }
-  if (tok.size() > 1 && tok[1] == "BINARY") throw Bad_input("binary OFF is not read");
-  std::vector<std::string> counts(tok.begin() + 1, tok.end());
-  if (counts.size() < 2) {
-    if (!next_line()) throw Bad_input("the OFF header has no counts");
-    counts = tok;
-  }
-  if (counts.size() < 2) throw Bad_input("the OFF header needs vertex and face counts" + where());
-  const std::size_t nv = count(counts[0], "vertex count"), nf = count(counts[1], "face count");
-  points.clear();
-  polys.clear();
-  points.reserve(nv);
-  polys.reserve(nf);
-  for (std::size_t i = 0; i < nv; ++i) {
-    if (!next_line()) throw Bad_input("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
-    if (tok.size() < 3) throw Bad_input("vertex " + std::to_string(i) + " has fewer than 3 coordinates" + where());
-    points.emplace_back(number(tok[0]), number(tok[1]), number(tok[2]));
-  }
-  for (std::size_t f = 0; f < nf; ++f) {
-    if (!next_line()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
-    const std::size_t k = count(tok[0], "vertex count of a face");
-    if (tok.size() < k + 1) throw Bad_input("face " + std::to_string(f) + " lists fewer than " + tok[0] + " vertices" + where());
-    std::vector<std::size_t> poly(k);
-    for (std::size_t j = 0; j < k; ++j) {
-      poly[j] = count(tok[j + 1], "vertex index");
-      if (poly[j] >= nv)
-        throw Bad_input("face " + std::to_string(f) + " refers to vertex " + tok[j + 1] + " of " + std::to_string(nv));
-    }
-    polys.push_back(std::move(poly));
-  }
-}
-
-/// Reads `path` into `mesh`; throws Bad_input naming the fault.
+/// Reads `path` into `mesh` with the tool's own readers (src/mesh_readers.h);
+/// throws Bad_input naming the fault.
 inline void read_mesh(const std::string& path, Mesh& mesh) {
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw Bad_input("cannot open the file for reading");
-    if (probe.peek() == std::ifstream::traits_type::eof()) throw Bad_input("the file is empty");
-  }
   const std::string ext = lower_extension(path);
   if (!supported_extension(ext))
     throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
+  renka_io::Soup soup;
+  {
+    const std::string bytes = renka_io::read_bytes(path);
+    soup = renka_io::parse(ext, bytes);
+  }
+  renka_io::check_soup(soup);
   std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polys;
-  bool ok = false;
-  if (ext == "off") {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    const std::size_t bytes = std::size_t(in.tellg());
-    in.seekg(0);
-    read_off_soup(in, bytes, points, polys);
-    ok = true;
-  }
-  try {
-    if (!ok) ok = CGAL::IO::read_polygon_soup(path, points, polys);
-  } catch (const std::exception& e) {
-    throw Bad_input(std::string("the file cannot be parsed (") + e.what() + ")");
-  }
-  if (!ok) throw Bad_input("the file cannot be parsed as ." + ext);
-  check_soup(points, polys);
-  mesh.clear();
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polys, mesh);
+  points.reserve(soup.points.size());
+  for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+  soup.points = {};
+  build_mesh(points, soup.triangles, mesh);
   // CGAL's validity test also rejects isolated vertices, which are kept (and never moved)
   bool isolated = false;
   for (auto v : mesh.vertices()) isolated = isolated || mesh.is_isolated(v);
@@ -275,43 +167,167 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
     throw Bad_input("the faces do not form a valid halfedge mesh");
 }
 
-/// The temporary file being written, for the signal handler to remove (a
-/// fixed buffer: the handler may only make async-signal-safe calls).
-inline char* pending_temporary() {
-  static char path[4096] = {0};
-  return path;
+/// The temporaries being written, for the signal handler to remove (fixed
+/// buffers: a handler may only make async-signal-safe calls).
+inline char (&pending_temporaries())[2][PATH_MAX + 1] {
+  static char paths[2][PATH_MAX + 1] = {{0}};
+  return paths;
 }
 
-/// Writes `mesh` to `path` through a temporary file in the same folder,
-/// renamed over `path` only when the write succeeded. With `with_properties`
-/// (PLY only) the mesh's simple vertex properties are written too.
-inline void write_mesh_atomically(const std::string& path, const Mesh& mesh, bool with_properties = false) {
-  const std::string ext = lower_extension(path);
+/// Removes the pending temporaries; async-signal-safe.
+inline void remove_pending_temporaries() {
+  for (auto& p : pending_temporaries())
+    if (p[0]) ::unlink(p);
+}
+
+/// The file a path names once its symbolic links are followed, or, for a file
+/// that does not exist yet, the canonical folder and its name. Two paths
+/// with the same target name the same file.
+inline std::string target_of(const std::string& path) {
+  char buf[PATH_MAX + 1];
+  if (::realpath(path.c_str(), buf)) return buf;
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+    throw Write_error(path + " is a symbolic link to a missing file or folder");
   const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::string tmp = dir + "." + base + ".tmp" + std::to_string(::getpid()) + "." + ext;
+  if (base.empty() || base == "." || base == "..") throw Write_error(path + " names a folder, not a file");
+  if (!::realpath(dir.c_str(), buf)) throw Write_error("cannot write " + path + ": " + std::strerror(errno));
+  const std::string d = buf;
+  return (d == "/" ? d : d + "/") + base;
+}
+
+/// A stream buffer writing to a file descriptor, keeping the first error.
+class Fd_buffer : public std::streambuf {
+ public:
+  explicit Fd_buffer(int fd) : fd_(fd) { setp(buf_, buf_ + sizeof buf_); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    for (char* p = pbase(); p < pptr();) {
+      const ssize_t n = ::write(fd_, p, std::size_t(pptr() - p));
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        if (!error_) error_ = errno;
+        return false;
+      }
+      p += n;
+    }
+    setp(buf_, buf_ + sizeof buf_);
+    return true;
+  }
+  int fd_;
+  int error_ = 0;
+  char buf_[1 << 16];
+};
+
+/// A file written beside its target through an exclusively created temporary
+/// (mkstemp: a fresh name, never a planted file or link), renamed over the
+/// target by commit() and removed otherwise. The target's symbolic links are
+/// followed: the file they point to is replaced, the links stay.
+class Atomic_file {
+ public:
+  /// `slot` (0 or 1) is the signal handler's entry for this temporary.
+  Atomic_file(const std::string& path, int slot) : path_(path), target_(target_of(path)), slot_(slot) {
+    struct stat st {};
+    if (::stat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      throw Write_error("cannot write " + path + ": it exists and is not a regular file");
+    mode_ = ::stat(target_.c_str(), &st) == 0 ? (st.st_mode & 07777) : default_mode();
+    const std::string dir = target_.substr(0, target_.find_last_of('/') + 1);
+    const std::string ext = lower_extension(target_);
+    std::string name = dir + ".renka-XXXXXX" + (ext.empty() ? "" : "." + ext);
+    if (name.size() > PATH_MAX) throw Write_error("cannot write " + path + ": the folder's path is too long");
+    std::vector<char> buf(name.begin(), name.end());
+    buf.push_back(0);
+    fd_ = ::mkstemps(buf.data(), ext.empty() ? 0 : int(ext.size() + 1));
+    if (fd_ < 0) throw Write_error("cannot write " + path + ": " + std::strerror(errno));
+    temp_ = buf.data();
+    std::snprintf(pending_temporaries()[slot_], PATH_MAX + 1, "%s", temp_.c_str());
+    buffer_ = std::make_unique<Fd_buffer>(fd_);
+    stream_ = std::make_unique<std::ostream>(buffer_.get());
+  }
+  Atomic_file(const Atomic_file&) = delete;
+  Atomic_file& operator=(const Atomic_file&) = delete;
+  ~Atomic_file() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+    pending_temporaries()[slot_][0] = 0;
+  }
+  std::ostream& stream() { return *stream_; }
+  /// Flushes and closes the temporary; throws Write_error with the reason.
+  void finish(bool written) {
+    stream_->flush();
+    int err = buffer_->error();
+    if (!err && !written) err = EIO;
+    if (::fchmod(fd_, mode_) != 0 && !err) err = errno;
+    if (::close(fd_) != 0 && !err) err = errno;
+    fd_ = -1;
+    if (err) throw Write_error("cannot write " + path_ + ": " + std::strerror(err));
+  }
+  /// Renames the finished temporary over the target.
+  void commit() {
+    if (std::rename(temp_.c_str(), target_.c_str()) != 0)
+      throw Write_error("cannot write " + path_ + ": " + std::strerror(errno));
+    committed_ = true;
+  }
+
+ private:
+  static mode_t default_mode() {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return 0666 & ~mask;
+  }
+  std::string path_, target_, temp_;
+  int slot_, fd_ = -1;
+  mode_t mode_ = 0644;
+  bool committed_ = false;
+  std::unique_ptr<Fd_buffer> buffer_;
+  std::unique_ptr<std::ostream> stream_;
+};
+
+/// Writes `mesh` to `file` in the format of its extension (ASCII with 17
+/// digits; PLY and STL binary, as CGAL writes them by default). With
+/// `with_properties` (PLY only) the mesh's simple vertex properties are
+/// written too, in ASCII. Throws Write_error.
+inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& mesh, bool with_properties = false) {
+  std::ostream& os = file.stream();
+  os.precision(17);
+  const auto np = CGAL::parameters::stream_precision(17);
   bool ok = false;
-  std::snprintf(pending_temporary(), 4096, "%s", tmp.c_str());
   try {
-    if (with_properties) {
-      std::ofstream os(tmp);
-      os.precision(17);
-      ok = os && CGAL::IO::write_PLY(os, mesh);
-      os.close();
-      ok = ok && !os.fail();
-    } else {
-      ok = CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17));
+    if (ext == "ply" && with_properties) {
+      CGAL::IO::set_mode(os, CGAL::IO::ASCII);
+      ok = CGAL::IO::write_PLY(os, mesh);
+    } else if (ext == "ply") {
+      CGAL::IO::set_mode(os, CGAL::IO::BINARY);
+      ok = CGAL::IO::write_PLY(os, mesh, np);
+    } else if (ext == "stl") {
+      CGAL::IO::set_mode(os, CGAL::IO::BINARY);
+      ok = CGAL::IO::write_STL(os, mesh, np);
+    } else if (ext == "off") {
+      ok = CGAL::IO::write_OFF(os, mesh, np);
+    } else if (ext == "obj") {
+      ok = CGAL::IO::write_OBJ(os, mesh, np);
+    } else if (ext == "ts") {
+      ok = CGAL::IO::write_GOCAD(os, mesh, np);
     }
   } catch (const std::exception&) {
     ok = false;
   }
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    pending_temporary()[0] = 0;
-    throw std::runtime_error("cannot write " + path);
-  }
-  pending_temporary()[0] = 0;
+  file.finish(ok && os.good());
 }
 
 }  // namespace renka_cli

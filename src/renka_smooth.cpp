@@ -4,10 +4,11 @@
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <nlohmann/json.hpp>
 
+#include <climits>
 #include <csignal>
+#include <memory>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -78,7 +79,8 @@ std::string usage_text() {
          "  --report FILE.json    write the quality and timing report\n"
          "  --in-place            allow OUTPUT to be INPUT (still written atomically)\n"
          "  --quiet               print nothing on success\n"
-         "exit status: 0 success, 1 usage error, 2 bad input (nothing is written)\n";
+         "exit status: 0 success, 1 usage error, 2 bad input, 3 an output cannot be written\n"
+         "(with 1, 2 or 3 nothing is written: OUTPUT and the report go through temporaries)\n";
 }
 
 struct Usage_error : std::runtime_error {
@@ -172,10 +174,6 @@ Options parse(int argc, char** argv) {
     throw Usage_error("--write-density needs a .ply OUTPUT");
   if (!renka_cli::supported_extension(renka_cli::lower_extension(o.output)))
     throw Usage_error("cannot write '" + o.output + "': the extension must be .off .obj .ply .stl or .ts");
-  struct stat si, so;
-  if (!o.in_place && ::stat(o.input.c_str(), &si) == 0 && ::stat(o.output.c_str(), &so) == 0 &&
-      si.st_dev == so.st_dev && si.st_ino == so.st_ino)
-    throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
   return o;
 }
 
@@ -192,27 +190,92 @@ void print_quality(const char* label, const Renka::Mesh_quality& q) {
 }  // namespace
 
 extern "C" void on_signal(int sig) {
-  // leave no partial output: the input is never written, the temporary goes
-  const char* tmp = renka_cli::pending_temporary();
-  if (tmp[0]) ::unlink(tmp);
-  ::_exit(128 + sig);
+  // leave no partial output: the input is never written, the temporaries go
+  renka_cli::remove_pending_temporaries();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
 }
 
+namespace {
+
+void install_cleanup() {
+  // every signal whose default ends the process; SIGPIPE too (stderr may be a closed pipe)
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU, SIGXFSZ, SIGVTALRM,
+                  SIGPROF, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS})
+    std::signal(sig, on_signal);
+}
+
+/// Refuses a report that names the INPUT or the OUTPUT, and an OUTPUT that is
+/// the INPUT (unless --in-place): by the files they name once links are followed.
+void check_paths(const Options& o) {
+  char buf[PATH_MAX + 1];
+  const std::string input = ::realpath(o.input.c_str(), buf) ? std::string(buf) : o.input;
+  const std::string output = renka_cli::target_of(o.output);
+  if (!o.in_place && output == input)
+    throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
+  if (o.report.empty()) return;
+  const std::string report = renka_cli::target_of(o.report);
+  if (report == input) throw Usage_error("--report names the INPUT file; refusing to overwrite it");
+  if (report == output) throw Usage_error("--report names the OUTPUT file");
+}
+
+nlohmann::json report_json(const Options& o, const Renka::Smoothing_report& rep, const Renka::Mesh_quality& before,
+                           const Renka::Mesh_quality& after, double h) {
+  const Renka::internal::Settings& st = o.s;
+  nlohmann::json j;
+  j["input_file"] = o.input;
+  j["output_file"] = o.output;
+  j["method"] = o.method_name;
+  j["seed_settings"] = o.seed_settings;
+  j["threads"] = st.number_of_threads;
+  j["input"] = quality_json(before);
+  j["output"] = quality_json(after);
+  j["output"]["hausdorff_percent"] = h;
+  j["iterations"] = rep.iterations;
+  j["converged"] = rep.converged;
+  j["stop_reason"] = rep.stop_reason;
+  j["flips"] = rep.flips;
+  j["kept_flips"] = rep.kept_flips;
+  j["corners"] = rep.corners;
+  j["creases"] = rep.creases;
+  j["rejected_moves"] = rep.rejected_moves;
+  j["returned_iteration"] = rep.returned_iteration;
+  j["seconds"] = {{"total", rep.seconds_total},
+                  {"smoothing", rep.seconds_smoothing},
+                  {"flips", rep.seconds_flips},
+                  {"density", rep.seconds_density}};
+  nlohmann::json hist = nlohmann::json::array();
+  for (const auto& f : rep.history)
+    hist.push_back({{"iteration", f.iteration}, {"alpha_min", f.alpha_min}, {"gamma_max", f.gamma_max},
+                    {"sigma", f.sigma}, {"corners", f.corners}, {"creases", f.creases}, {"flips", f.flips},
+                    {"max_displacement", f.max_displacement}, {"rejected_moves", f.rejected_moves}});
+  j["history"] = hist;
+  return j;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_cleanup();
   Options o;
   try {
     o = parse(argc, argv);
+    check_paths(o);
   } catch (const Usage_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n" << usage_text();
     return 1;
+  } catch (const renka_cli::Write_error& e) {
+    std::cerr << "renka-smooth: " << e.what() << "\n";
+    return 3;
   }
   renka_cli::Mesh mesh;
   try {
     renka_cli::read_mesh(o.input, mesh);
   } catch (const renka_cli::Bad_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "renka-smooth: " << o.input << ": the mesh does not fit in memory\n";
     return 2;
   }
   const renka_cli::Mesh original = mesh;
@@ -264,6 +327,9 @@ int main(int argc, char** argv) {
   } catch (const renka_cli::Bad_input& e) {  // the features file
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "renka-smooth: " << o.input << ": the run does not fit in memory\n";
+    return 2;
   }
   if (progress) std::fprintf(stderr, "\n");
   // the densities of the result (for sigma and --write-density): computed on it
@@ -277,7 +343,9 @@ int main(int argc, char** argv) {
   }
   const Renka::Mesh_quality after =
       density_method ? Renka::mesh_quality(mesh, Renka::parameters::vertex_density_map(density)) : Renka::mesh_quality(mesh);
-  const double h = Renka::hausdorff_percent(original, mesh);
+  // the Hausdorff figure can cost more than the smoothing (a vertex of high valence): only with --report
+  const bool with_h = !o.report.empty();
+  const double h = with_h ? Renka::hausdorff_percent(original, mesh) : 0.0;
 
   auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
   for (auto v : mesh.vertices()) cat_out[v] = std::uint8_t(category[v]);
@@ -287,53 +355,33 @@ int main(int argc, char** argv) {
     mesh.remove_property_map(cat_out);
   }
   try {
-    renka_cli::write_mesh_atomically(o.output, mesh, o.write_density);
-  } catch (const std::exception& e) {
-    std::cerr << "renka-smooth: " << e.what() << "\n";
-    return 2;
-  }
-  if (!o.report.empty()) {
-    nlohmann::json j;
-    j["input_file"] = o.input;
-    j["output_file"] = o.output;
-    j["method"] = o.method_name;
-    j["seed_settings"] = o.seed_settings;
-    j["threads"] = st.number_of_threads;
-    j["input"] = quality_json(before);
-    j["output"] = quality_json(after);
-    j["output"]["hausdorff_percent"] = h;
-    j["iterations"] = rep.iterations;
-    j["converged"] = rep.converged;
-    j["stop_reason"] = rep.stop_reason;
-    j["flips"] = rep.flips;
-    j["kept_flips"] = rep.kept_flips;
-    j["corners"] = rep.corners;
-    j["creases"] = rep.creases;
-    j["rejected_moves"] = rep.rejected_moves;
-    j["returned_iteration"] = rep.returned_iteration;
-    j["seconds"] = {{"total", rep.seconds_total},
-                    {"smoothing", rep.seconds_smoothing},
-                    {"flips", rep.seconds_flips},
-                    {"density", rep.seconds_density}};
-    nlohmann::json hist = nlohmann::json::array();
-    for (const auto& f : rep.history)
-      hist.push_back({{"iteration", f.iteration}, {"alpha_min", f.alpha_min}, {"gamma_max", f.gamma_max},
-                      {"sigma", f.sigma}, {"corners", f.corners}, {"creases", f.creases}, {"flips", f.flips},
-                      {"max_displacement", f.max_displacement}, {"rejected_moves", f.rejected_moves}});
-    j["history"] = hist;
-    std::ofstream out(o.report);
-    out << j.dump(2) << "\n";
-    if (!out) {
-      std::cerr << "renka-smooth: cannot write report " << o.report << "\n";
-      return 2;
+    // both files through temporaries; renamed only when both are written
+    renka_cli::Atomic_file out(o.output, 0);
+    renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density);
+    std::unique_ptr<renka_cli::Atomic_file> report;
+    if (!o.report.empty()) {
+      report = std::make_unique<renka_cli::Atomic_file>(o.report, 1);
+      report->stream() << report_json(o, rep, before, after, h).dump(2) << "\n";
+      report->finish(true);
     }
+    out.commit();
+    if (report) report->commit();
+  } catch (const renka_cli::Write_error& e) {
+    std::cerr << "renka-smooth: " << e.what() << "\n";
+    return 3;
   }
   if (!o.quiet) {
     print_quality("input", before);
     print_quality("output", after);
-    std::fprintf(stderr, "%d iterations%s, %zu flips kept of %zu, %zu corners, %zu creases, h %.3f%%, %.3f s\n",
+    std::string hs;
+    if (with_h) {
+      char b[64];
+      std::snprintf(b, sizeof b, ", h %.3f%%", h);
+      hs = b;
+    }
+    std::fprintf(stderr, "%d iterations%s, %zu flips kept of %zu, %zu corners, %zu creases%s, %.3f s\n",
                  rep.iterations, rep.converged ? " (converged)" : "", rep.kept_flips, rep.flips, rep.corners,
-                 rep.creases, h, rep.seconds_total);
+                 rep.creases, hs.c_str(), rep.seconds_total);
     if (rep.iterations == 0)
       std::fprintf(stderr, "no iterations asked for: the input is written unchanged\n");
     else

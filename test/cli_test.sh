@@ -21,7 +21,7 @@ for field in q_min alpha_min gamma_max sigma hausdorff_percent iterations conver
              total smoothing density history max_displacement; do
   check "report has $field" "grep -q '\"$field\"' '$work/r.json'"
 done
-check "no temporary file left" "[ -z \"\$(ls -A '$work' | grep tmp)\" ]"
+check "no temporary file left" "[ -z \"\$(ls -A '$work' | grep '^\.renka-')\" ]"
 python3 - "$work/r.json" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: report figures"; }
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -137,14 +137,18 @@ check "missing file exits 2" "[ $? -eq 2 ] && [ ! -e '$work/bad.off' ]"
 
 # inputs that are odd but smoothable: exit 0, no NaN written
 for f in "$data"/accepted/*; do
-  "$tool" "$f" "$work/acc.off" --quiet
-  check "$(basename "$f") accepted" "[ $? -eq 0 ] && ! grep -qi nan '$work/acc.off'"
+  rm -f "$work/acc.off"
+  timeout 5 "$tool" "$f" "$work/acc.off" --quiet --report "$work/acc.json"
+  check "$(basename "$f") accepted within 5 s" "[ $? -eq 0 ] && ! grep -qi nan '$work/acc.off' && ! grep -qi nan '$work/acc.json'"
+  case "$f" in *.off)
+    check "$(basename "$f") keeps its vertex count" "[ \"\$(awk 'NF && \$1 !~ /^#/ {n++; if (n == 2) {print \$1; exit}}' '$f')\" = \"\$(sed -n 2p '$work/acc.off' | cut -d' ' -f1)\" ]";;
+  esac
 done
 
 # --in-place rewrites the input atomically
 cp "$data/sphere162.off" "$work/inplace.off"
 "$tool" "$work/inplace.off" "$work/inplace.off" --in-place --quiet --iterations 2
-check "--in-place" "[ $? -eq 0 ] && ! cmp -s '$work/inplace.off' '$data/sphere162.off' && [ -z \"\$(ls -A '$work' | grep tmp)\" ]"
+check "--in-place" "[ $? -eq 0 ] && ! cmp -s '$work/inplace.off' '$data/sphere162.off' && [ -z \"\$(ls -A '$work' | grep '^\.renka-')\" ]"
 
 # an interrupted run leaves the input intact and no output
 cp "$data/sphere162.off" "$work/long.off"
@@ -155,7 +159,60 @@ kill -INT $pid
 wait $pid
 rc=$?
 check "SIGINT exits 130" "[ $rc -eq 130 ]"
-check "SIGINT leaves no output" "[ ! -e '$work/long-out.off' ] && [ -z \"\$(ls -A '$work' | grep tmp)\" ] && cmp -s '$work/long.off' '$data/sphere162.off'"
+check "SIGINT leaves no output" "[ ! -e '$work/long-out.off' ] && [ -z \"\$(ls -A '$work' | grep '^\.renka-')\" ] && cmp -s '$work/long.off' '$data/sphere162.off'"
+for sig in HUP TERM QUIT PIPE; do
+  "$tool" "$work/long.off" "$work/long-out.off" --iterations 100000000 --tolerance 0 --stall 0 --quiet --report "$work/long.json" &
+  pid=$!
+  sleep 0.3
+  kill -$sig $pid
+  wait $pid
+  rc=$?
+  check "SIG$sig ends the run by the signal and leaves nothing" "[ $rc -gt 128 ] && [ ! -e '$work/long-out.off' ] && [ ! -e '$work/long.json' ] && [ -z \"\$(ls -A '$work' | grep '^\.renka-')\" ]"
+done
+
+# files: the report never names the INPUT or the OUTPUT; a report that cannot
+# be written leaves no OUTPUT (exit 3); links are written through
+cp "$data/sphere162.off" "$work/in.off"
+"$tool" "$work/in.off" "$work/o1.off" --report "$work/in.off" 2>/dev/null
+check "--report = INPUT refused, input kept" "[ $? -eq 1 ] && cmp -s '$work/in.off' '$data/sphere162.off' && [ ! -e '$work/o1.off' ]"
+"$tool" "$work/in.off" "$work/o1.off" --report "$work/./o1.off" 2>/dev/null
+check "--report = OUTPUT refused" "[ $? -eq 1 ] && [ ! -e '$work/o1.off' ]"
+"$tool" "$work/in.off" "$work/o1.off" --report "$work/missing/r.json" 2> "$work/err"
+check "unwritable report: exit 3, no OUTPUT, one line with the reason" "[ $? -eq 3 ] && [ ! -e '$work/o1.off' ] && [ \$(wc -l < '$work/err') -eq 1 ] && grep -q 'No such file' '$work/err'"
+"$tool" "$work/in.off" "$work/missing/o.off" --quiet 2> "$work/err"
+check "unwritable OUTPUT: exit 3 with the reason" "[ $? -eq 3 ] && [ \$(wc -l < '$work/err') -eq 1 ] && grep -q 'No such file' '$work/err'"
+mkdir "$work/adir.off"
+"$tool" "$work/in.off" "$work/adir.off" --quiet 2> /dev/null
+check "OUTPUT a folder: exit 3" "[ $? -eq 3 ] && [ -d '$work/adir.off' ]"
+"$tool" "$work/adir.off" "$work/o2.off" 2> "$work/err"
+check "INPUT a folder: exit 2" "[ $? -eq 2 ] && grep -q 'directory' '$work/err' && [ ! -e '$work/o2.off' ]"
+ln -s /dev/zero "$work/dev-zero.off"
+timeout 5 "$tool" "$work/dev-zero.off" "$work/o2.off" 2> /dev/null
+check "INPUT a device: exit 2" "[ $? -eq 2 ] && [ ! -e '$work/o2.off' ]"
+ln -s in.off "$work/link.off"
+"$tool" "$work/in.off" "$work/link.off" --quiet 2> /dev/null
+check "OUTPUT a link to the INPUT refused" "[ $? -eq 1 ] && [ -L '$work/link.off' ] && cmp -s '$work/in.off' '$data/sphere162.off'"
+"$tool" "$work/in.off" "$work/link.off" --quiet --in-place --iterations 2
+check "--in-place through a link: the link stays, the input is replaced" "[ $? -eq 0 ] && [ -L '$work/link.off' ] && ! cmp -s '$work/in.off' '$data/sphere162.off'"
+long=$(printf 'x%.0s' $(seq 1 250)).off
+"$tool" "$data/sphere162.off" "$work/$long" --quiet --iterations 1
+check "an OUTPUT name of 253 characters" "[ $? -eq 0 ] && [ -s '$work/$long' ]"
+mkfifo "$work/fifo.off"
+cat "$data/sphere162.off" > "$work/fifo.off" &
+timeout 10 "$tool" "$work/fifo.off" "$work/fifo-out.off" --quiet --iterations 1
+check "INPUT a FIFO with a writer" "[ $? -eq 0 ] && [ -s '$work/fifo-out.off' ]"
+chmod 640 "$work/in.off"
+cp "$work/in.off" "$work/mode.off" && chmod 640 "$work/mode.off"
+"$tool" "$work/in.off" "$work/mode.off" --quiet --iterations 1
+check "a replaced OUTPUT keeps its mode" "[ \"\$(stat -c %a '$work/mode.off')\" = 640 ]"
+# every reader: a mesh written in each format reads back with its vertex count
+"$tool" "$data/sphere162.off" "$work/f.off" --quiet --iterations 1
+src="$work/f.off"
+for ext in ply stl obj ts off; do
+  "$tool" "$src" "$work/g.$ext" --quiet --iterations 0 && "$tool" "$work/g.$ext" "$work/h-$ext.off" --quiet --iterations 0
+  check "reads back its own .$ext" "[ $? -eq 0 ] && [ \"\$(sed -n 2p '$work/h-$ext.off' | cut -d' ' -f1)\" = 162 ]"
+  src="$work/g.$ext"
+done
 
 # usage errors: exit 1
 cp "$data/sphere162.off" "$work/same.off"

@@ -7,6 +7,7 @@
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
@@ -359,6 +360,92 @@ TEST(Quality, RandomSquareReachesTheBounds) {
   check_invariants(in, hybrid, [&](V v) { return in.is_border(v); }, "square hybrid");
 }
 
+TEST(Scale, SameResultAtAnyScale) {
+  // the run computes in the unit frame. Scaled and shifted by powers of two, which
+  // is exact, the run is the same to the bit; by powers of ten the input itself is
+  // rounded, and the run's discrete decisions (flips, stalls) may take that
+  // rounding elsewhere, so the figures agree to within a hundredth of a degree
+  const Mesh in = Renka_test::jittered_box(5, 0.5, 3);
+  Mesh ref = in;
+  Renka::smooth_mesh(ref);
+  const auto qref = Renka::mesh_quality(ref);
+  const auto bb = CGAL::Polygon_mesh_processing::bbox(ref);
+  const double diag = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
+                                CGAL::square(bb.zmax() - bb.zmin()));
+  auto scaled = [](const Mesh& m, double scale) {
+    Mesh out = m;
+    for (V v : out.vertices()) {
+      const auto& p = out.point(v);
+      out.point(v) = K::Point_3(scale * p.x() + 3 * scale, scale * p.y(), scale * p.z() - scale);
+    }
+    return out;
+  };
+  const Mesh shifted = scaled(in, 1.0);
+  Mesh shifted_ref = shifted;
+  const auto rshift = Renka::smooth_mesh(shifted_ref);
+  for (double scale : {std::ldexp(1.0, -900), std::ldexp(1.0, -200), std::ldexp(1.0, 300), std::ldexp(1.0, 990)}) {
+    auto times = [scale](const Mesh& from) {
+      Mesh out = from;
+      for (V v : out.vertices()) out.point(v) = K::Point_3(scale * out.point(v).x(), scale * out.point(v).y(), scale * out.point(v).z());
+      return out;
+    };
+    Mesh m = times(shifted);
+    const auto r = Renka::smooth_mesh(m);
+    EXPECT_EQ(r.iterations, rshift.iterations) << scale;
+    const Mesh expected = times(shifted_ref);
+    for (V v : m.vertices()) ASSERT_EQ(m.point(v), expected.point(v)) << scale;
+  }
+  for (double scale : {1e-150, 1e-60, 1e-3, 7.0, 1e60, 1e150, 1e300}) {
+    Mesh m = scaled(in, scale);
+    Renka::smooth_mesh(m);
+    const auto q = Renka::mesh_quality(m);
+    EXPECT_NEAR(q.alpha_min, qref.alpha_min, 0.01) << scale;
+    EXPECT_NEAR(q.q_min, qref.q_min, 1e-3) << scale;
+    double worst = 0;
+    for (V v : m.vertices()) {
+      const auto &p = m.point(v), &o = ref.point(v);
+      worst = std::max({worst, std::abs((p.x() - 3 * scale) / scale - o.x()), std::abs(p.y() / scale - o.y()),
+                        std::abs((p.z() + scale) / scale - o.z())});
+    }
+    EXPECT_LE(worst, 0.01 * diag) << scale;
+    // the figures at that scale: a shift by 1% of the diagonal is h 1% and a feature distance of 1%
+    Mesh moved = m;
+    for (V v : moved.vertices()) moved.point(v) = moved.point(v) + K::Vector_3(0.01 * diag * scale, 0, 0);
+    EXPECT_NEAR(Renka::hausdorff_percent(m, moved), 1.0, 0.01) << scale;
+    EXPECT_NEAR(Renka::feature_distance_percent(m, moved), 1.0, 0.01) << scale;
+  }
+}
+
+TEST(Quality, FiguresOfDegenerateMeshesAreFiniteAndQuick) {
+  // zero area with a non-zero box, and a vertex of high valence: the figures end, finite
+  Mesh line;
+  const V a = line.add_vertex(K::Point_3(0, 0, 0)), b = line.add_vertex(K::Point_3(1, 0, 0)),
+          c = line.add_vertex(K::Point_3(2, 0, 0));
+  line.add_face(a, b, c);
+  EXPECT_EQ(Renka::hausdorff_percent(line, line), 0.0);
+  Mesh shifted = line;
+  for (V v : shifted.vertices()) shifted.point(v) = shifted.point(v) + K::Vector_3(0, 0.02, 0);
+  EXPECT_NEAR(Renka::hausdorff_percent(line, shifted), 1.0, 0.01);
+  const auto q = Renka::mesh_quality(line);
+  EXPECT_TRUE(std::isfinite(q.sigma) && std::isfinite(q.q_min));
+  Mesh cone;  // 4000 triangles at each of two apexes
+  const int n = 4000;
+  const V top = cone.add_vertex(K::Point_3(0, 0, 1)), bottom = cone.add_vertex(K::Point_3(0, 0, -1));
+  std::vector<V> rim;
+  for (int i = 0; i < n; ++i)
+    rim.push_back(cone.add_vertex(K::Point_3(std::cos(2 * CGAL_PI * i / n), std::sin(2 * CGAL_PI * i / n), 0)));
+  for (int i = 0; i < n; ++i) {
+    cone.add_face(top, rim[i], rim[(i + 1) % n]);
+    cone.add_face(bottom, rim[(i + 1) % n], rim[i]);
+  }
+  Mesh out = cone;
+  Renka::smooth_mesh(out);
+  EXPECT_EQ(out.point(top), cone.point(top));  // beyond max_moving_valence: stays
+  const double h = Renka::hausdorff_percent(cone, out);
+  EXPECT_TRUE(std::isfinite(h));
+  EXPECT_LE(h, 0.5);
+}
+
 TEST(Constraints, ConstrainedEdgesHoldTheirPolylines) {
   // CGAL's relax_constraints meaning: a constrained edge never flips; a vertex on
   // two of them slides along their polyline (a crease), on one or three or more
@@ -646,7 +733,8 @@ TEST(Driver, CategoriesDescribeTheReturnedIterate) {
 
 TEST(Driver, HistoryAndQualityAgree) {
   // one measure: the last history entry is the quality of the result (last iterate returned),
-  // also on needles, where acos of a cosine and atan2 differ
+  // also on needles, where acos of a cosine and atan2 differ; to rounding, as the run's unit
+  // frame is the input's bounding box and mesh_quality's the result's
   std::vector<Named_mesh> meshes = property_meshes();
   Mesh needles = Renka_test::random_sphere(300, 9);
   for (V v : needles.vertices()) {
@@ -662,9 +750,9 @@ TEST(Driver, HistoryAndQualityAgree) {
     const auto rep = Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(3).protect_smallest_angle(false));
     ASSERT_FALSE(rep.history.empty());
     const auto q = Renka::mesh_quality(m);
-    EXPECT_EQ(rep.history.back().alpha_min, q.alpha_min) << nm.name;
-    EXPECT_EQ(rep.history.back().gamma_max, q.gamma_max) << nm.name;
-    EXPECT_EQ(rep.history.back().sigma, q.sigma) << nm.name;
+    EXPECT_NEAR(rep.history.back().alpha_min, q.alpha_min, 1e-9 * q.alpha_min) << nm.name;
+    EXPECT_NEAR(rep.history.back().gamma_max, q.gamma_max, 1e-9 * q.gamma_max) << nm.name;
+    EXPECT_NEAR(rep.history.back().sigma, q.sigma, 1e-9 * q.sigma) << nm.name;
   }
 }
 
@@ -959,13 +1047,18 @@ TEST(Stress, RandomMeshesOfGrowingSizeAndUgliness) {
           }
         } else {
           // the stress meshes surround the origin: a triangle is inverted when its
-          // normal points inwards; dragging made some, smoothing must not add any
+          // normal points inwards, more than 11.5 degrees (sine 0.2) past the plane
+          // through the origin (a triangle of the noisy sphere standing almost on
+          // edge to it may tip past that plane in a move of a few degrees, which the
+          // guards allow); dragging made some, smoothing must not add any
           auto inward = [](const Mesh& m) {
             std::size_t t = 0;
             for (auto f : m.faces()) {
               const auto h = m.halfedge(f);
               const auto &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
-              if (!(CGAL::cross_product(b - a, c - a) * (CGAL::centroid(a, b, c) - CGAL::ORIGIN) > 0)) ++t;
+              const auto n = CGAL::cross_product(b - a, c - a);
+              const auto r = CGAL::centroid(a, b, c) - CGAL::ORIGIN;
+              if (!(n * r > -0.2 * std::sqrt(n.squared_length() * r.squared_length()))) ++t;
             }
             return t;
           };

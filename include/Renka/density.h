@@ -207,18 +207,12 @@ inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
   return lfs;
 }
 
-inline double bbox_diagonal(const std::vector<Vec3>& pos) {
-  if (pos.empty()) return 0;
-  Vec3 lo = pos[0], hi = pos[0];
-  for (const Vec3& p : pos) {
-    lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
-    hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
-  }
-  return norm(hi - lo);
+/// The documented default bounds of each density. Curvature: the seed's lower
+/// bound 1e-5 for a mesh of unit diagonal, relative to the diagonal so that it
+/// means the same at any scale.
+inline std::pair<double, double> default_curvature_bounds(double diagonal) {
+  return {diagonal > 0 ? 1e-5 / diagonal : 1e-5, std::numeric_limits<double>::infinity()};
 }
-
-/// The documented default bounds of each density.
-inline std::pair<double, double> default_curvature_bounds() { return {1e-5, std::numeric_limits<double>::infinity()}; }
 inline std::pair<double, double> default_feature_size_bounds(double diagonal) {
   // an LFS beyond the bounding-box diagonal (or infinite) counts as the diagonal
   const double lo = diagonal > 0 ? 1.0 / (diagonal * diagonal) : 1.0;
@@ -230,26 +224,32 @@ inline void check_bounds(const std::pair<double, double>& b) {
     throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
 }
 
+/// Curvature densities of positions in `frame` (Unit_frame), in user units
+/// (1 / length), clamped to `bounds` (user units too).
 inline std::vector<double> curvature_densities(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
-                                               std::pair<double, double> bounds) {
+                                               std::pair<double, double> bounds, const Unit_frame& frame) {
   check_bounds(bounds);
   std::vector<double> d = largest_normal_curvature(pos, tri);
-  for (double& x : d) x = std::clamp(std::isfinite(x) ? x : bounds.second, bounds.first, bounds.second);
+  for (double& x : d) x = std::clamp(std::isfinite(x) ? x * frame.scale : bounds.second, bounds.first, bounds.second);
   return d;
 }
 
-inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, std::pair<double, double> bounds) {
+/// 1 / LFS^2 of positions in `frame`, in user units (1 / length^2), clamped to `bounds`.
+inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, std::pair<double, double> bounds,
+                                                  const Unit_frame& frame) {
   check_bounds(bounds);
   std::vector<double> d = local_feature_size(pos);
   for (double& x : d) {
-    const double rho = x > 0 ? 1.0 / (x * x) : std::numeric_limits<double>::infinity();
+    const double lfs = frame.user_length(x);
+    const double rho = lfs > 0 ? 1.0 / lfs / lfs : std::numeric_limits<double>::infinity();
     x = std::clamp(std::isnan(rho) ? bounds.first : rho, bounds.first, bounds.second);
   }
   return d;
 }
 
-/// Copies positions and triangles of `tmesh` into arrays, lets `compute(pos,
-/// tri)` return one density per vertex, and writes them into `density`.
+/// Copies positions (in their Unit_frame) and triangles of `tmesh` into
+/// arrays, lets `compute(pos, tri, frame)` return one density per vertex, and
+/// writes them into `density`.
 template <typename TriangleMesh, typename VertexDensityMap, typename NP, typename Compute>
 void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const NP& np, const Compute& compute) {
   using CGAL::parameters::choose_parameter;
@@ -271,7 +271,9 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
     tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
                    Index(get(vindex, target(next(h, tmesh), tmesh)))});
   }
-  const std::vector<double> d = compute(pos, tri);
+  const Unit_frame frame = Unit_frame::of(pos);
+  for (Vec3& p : pos) p = frame.to_unit(p);
+  const std::vector<double> d = compute(pos, tri, frame);
   for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
 }
 
@@ -280,16 +282,18 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
 /// Writes into `density` (a writable map vertex -> double) the largest normal
 /// curvature at each vertex (seed 2.4), clamped to `density_bounds`.
 /// Named parameters: `vertex_point_map`; `density_bounds`: a
-/// `std::pair<double, double>` (min, max), default (1e-5, +infinity), the seed's
-/// lower bound on curvature.
+/// `std::pair<double, double>` (min, max), default (1e-5 / D, +infinity) with D
+/// the bounding-box diagonal: the seed's lower bound on curvature for a mesh of
+/// unit diagonal, the same at any scale.
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
                        const NamedParameters& np = parameters::default_values()) {
-  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri) {
+  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri, const auto& frame) {
     const auto bounds = CGAL::parameters::choose_parameter(
-        CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag), internal::default_curvature_bounds());
-    return internal::curvature_densities(pos, tri, bounds);
+        CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),
+        internal::default_curvature_bounds(frame.user_length(internal::bbox_diagonal(pos))));
+    return internal::curvature_densities(pos, tri, bounds, frame);
   });
 }
 
@@ -305,11 +309,11 @@ template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,
                           const NamedParameters& np = parameters::default_values()) {
-  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto&) {
+  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto&, const auto& frame) {
     const auto bounds = CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),
-        internal::default_feature_size_bounds(internal::bbox_diagonal(pos)));
-    return internal::feature_size_densities(pos, bounds);
+        internal::default_feature_size_bounds(frame.user_length(internal::bbox_diagonal(pos))));
+    return internal::feature_size_densities(pos, bounds, frame);
   });
 }
 

@@ -10,13 +10,11 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
 
 #include <algorithm>
 #include <array>
@@ -69,6 +67,9 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
     const auto h = halfedge(f, tmesh);
     tri.push_back({get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh)), get(vindex, source(h, tmesh))});
   }
+  // in the unit frame: no squared area overflows or underflows at any scale
+  const internal::Unit_frame frame = internal::Unit_frame::of(pos);
+  for (internal::Vec3& p : pos) p = frame.to_unit(p);
   const internal::Mesh_figures fig = internal::measure_triangles(pos, tri, has_density ? density.data() : nullptr, true);
   Mesh_quality out;
   if (fig.triangles == 0) return out;
@@ -77,47 +78,139 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   out.alpha_min = fig.min_angle_deg;
   out.gamma_max = fig.max_angle_deg;
   out.sigma = fig.sigma;
-  out.area = fig.area;
+  out.area = frame.user_length(frame.user_length(fig.area));
   out.triangles = fig.triangles;
   out.degenerate = fig.degenerate;
   return out;
 }
 
+namespace internal {
+
+/// Positions (user units) and triangles of a face graph, in vertex order.
+template <typename TriangleMesh>
+void mesh_arrays_of(const TriangleMesh& tmesh, std::vector<Vec3>& pos, std::vector<std::array<Index, 3>>& tri) {
+  auto vindex = get(CGAL::dynamic_vertex_property_t<Index>(), tmesh);
+  pos.clear();
+  tri.clear();
+  for (auto v : vertices(tmesh)) {
+    put(vindex, v, Index(pos.size()));
+    const auto& p = get(CGAL::vertex_point, tmesh, v);
+    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  for (auto f : faces(tmesh)) {
+    const auto h = halfedge(f, tmesh);
+    tri.push_back({get(vindex, source(h, tmesh)), get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh))});
+  }
+}
+
+/// The largest distance from points sampled on the triangles of `a` to the
+/// surface of `b` (both in one unit frame). Deterministic: each triangle is
+/// sampled on a barycentric grid of spacing about `spacing` (at most `cap`
+/// subdivisions), vertices and edges included. A sample is measured exactly
+/// (an AABB tree of b) only when it could raise the maximum: its distance to
+/// a triangle of b at the same vertex (when the meshes have the same vertices,
+/// as a smoothed mesh and its input) or to the last nearest triangle is an
+/// upper bound, and when that bound is below the maximum so far the sample
+/// is passed over.
+inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<std::array<Index, 3>>& ta,
+                                const std::vector<Vec3>& pb, const std::vector<std::array<Index, 3>>& tb,
+                                double spacing, int cap) {
+  using K = CGAL::Simple_cartesian<double>;
+  using Triangles = std::vector<K::Triangle_3>;
+  auto point = [](const Vec3& p) { return K::Point_3(p.x, p.y, p.z); };
+  Triangles triangles;
+  triangles.reserve(tb.size());
+  for (const auto& t : tb) triangles.emplace_back(point(pb[t[0]]), point(pb[t[1]]), point(pb[t[2]]));
+  using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
+  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(triangles.cbegin(), triangles.cend());
+  tree.accelerate_distance_queries();
+  // triangles of b around each vertex, when a and b share their vertices
+  const bool shared = pa.size() == pb.size();
+  std::vector<std::size_t> first(shared ? pb.size() + 1 : 1, 0), around;
+  if (shared) {
+    for (const auto& t : tb)
+      for (Index v : t) ++first[v + 1];
+    for (std::size_t i = 0; i < pb.size(); ++i) first[i + 1] += first[i];
+    around.resize(first.back());
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t f = 0; f < tb.size(); ++f)
+      for (Index v : tb[f]) around[fill[v]++] = f;
+  }
+  double worst2 = 0;
+  std::size_t last = 0;  // the triangle of b nearest to the last sample measured exactly
+  for (const auto& t : ta) {
+    const Vec3 &p0 = pa[t[0]], &p1 = pa[t[1]], &p2 = pa[t[2]];
+    const double longest = std::sqrt(std::max({norm2(p1 - p0), norm2(p2 - p1), norm2(p0 - p2)}));
+    const int n = std::max(1, std::min(cap, int(std::ceil(longest / spacing))));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const double u = double(i) / n, v = double(j) / n;
+        const K::Point_3 q = point(p0 + u * (p1 - p0) + v * (p2 - p0));
+        double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
+        if (shared)
+          for (std::size_t k = first[t[0]]; k < first[t[0] + 1] && bound > worst2; ++k)
+            bound = std::min(bound, CGAL::squared_distance(q, triangles[around[k]]));
+        if (bound <= worst2) continue;
+        const auto hit = tree.closest_point_and_primitive(q);
+        last = std::size_t(hit.second - triangles.cbegin());
+        worst2 = std::max(worst2, CGAL::squared_distance(q, hit.first));
+      }
+  }
+  return std::sqrt(worst2);
+}
+
+}  // namespace internal
+
 /// Symmetric Hausdorff distance between `original` and `smoothed`, in percent
-/// of the diagonal of the smoothed mesh's bounding box (seed section 3, h),
-/// approximated by CGAL::Polygon_mesh_processing on sampled points.
+/// of the diagonal of the smoothed mesh's bounding box (seed section 3, h).
+/// Each mesh is sampled on a grid of about 1/1000 of the diagonal, or coarser
+/// so that at most about two million points are sampled (every vertex and
+/// every edge is sampled), and the largest distance of a sample to the other
+/// surface is exact (CGAL's AABB tree), so the figure is the Hausdorff distance
+/// to within about the spacing. Deterministic, in the unit frame (any scale),
+/// and finite on any finite input (zero or degenerate areas included).
 template <typename TriangleMesh1, typename TriangleMesh2>
 double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed) {
-  namespace PMP = CGAL::Polygon_mesh_processing;
   if (num_faces(original) == 0 || num_faces(smoothed) == 0) return 0.0;
-  const CGAL::Bbox_3 bb = PMP::bbox(smoothed);
-  const double dx = bb.xmax() - bb.xmin(), dy = bb.ymax() - bb.ymin(), dz = bb.zmax() - bb.zmin();
-  const double diag = std::sqrt(dx * dx + dy * dy + dz * dz);
+  std::vector<internal::Vec3> pa, pb;
+  std::vector<std::array<internal::Index, 3>> ta, tb;
+  internal::mesh_arrays_of(original, pa, ta);
+  internal::mesh_arrays_of(smoothed, pb, tb);
+  const internal::Unit_frame frame = internal::Unit_frame::of(pb);
+  for (auto& p : pa) p = frame.to_unit(p);
+  for (auto& p : pb) p = frame.to_unit(p);
+  const double diag = internal::bbox_diagonal(pb);
   if (!(diag > 0)) return 0.0;
-  const double h = PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
-      original, smoothed, CGAL::parameters::default_values(), CGAL::parameters::default_values());
+  const std::size_t faces = std::max(ta.size(), tb.size());
+  const int cap = std::max(1, int(std::sqrt(2e6 / double(faces))));
+  const double spacing = 1e-3 * diag;
+  const double h = std::max(internal::directed_distance(pa, ta, pb, tb, spacing, cap),
+                            internal::directed_distance(pb, tb, pa, ta, spacing, cap));
   return 100.0 * h / diag;
 }
 
 namespace internal {
 
 /// The sharp edges of `tmesh` (interior edges whose two faces' normals differ
-/// by more than `degrees`) as segments of doubles.
+/// by more than `degrees`) as segments of doubles in `frame`.
 template <typename TriangleMesh>
-std::vector<std::array<Vec3, 2>> sharp_segments(const TriangleMesh& tmesh, double degrees) {
-  namespace PMP = CGAL::Polygon_mesh_processing;
+std::vector<std::array<Vec3, 2>> sharp_segments(const TriangleMesh& tmesh, double degrees, const Unit_frame& frame) {
   const double cos_sharp = std::cos(degrees * CGAL_PI / 180.0);
   auto as_vec = [&](auto v) {
     const auto& p = get(CGAL::vertex_point, tmesh, v);
-    return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    return frame.to_unit(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+  };
+  auto normal = [&](auto h) {
+    const Vec3 a = as_vec(source(h, tmesh)), b = as_vec(target(h, tmesh)), c = as_vec(target(next(h, tmesh), tmesh));
+    return area_vector(a, b, c);
   };
   std::vector<std::array<Vec3, 2>> out;
   for (auto e : edges(tmesh)) {
     const auto h = halfedge(e, tmesh);
     if (is_border_edge(h, tmesh)) continue;
-    const auto n1 = PMP::compute_face_normal(face(h, tmesh), tmesh);
-    const auto n2 = PMP::compute_face_normal(face(opposite(h, tmesh), tmesh), tmesh);
-    if (CGAL::to_double(n1 * n2) < cos_sharp) out.push_back({as_vec(source(h, tmesh)), as_vec(target(h, tmesh))});
+    const Vec3 n1 = normal(h), n2 = normal(opposite(h, tmesh));
+    const double l = norm(n1) * norm(n2);
+    if (l > 0 && dot(n1, n2) < cos_sharp * l) out.push_back({as_vec(source(h, tmesh)), as_vec(target(h, tmesh))});
   }
   return out;
 }
@@ -152,12 +245,15 @@ inline double directed_segment_distance(const std::vector<std::array<Vec3, 2>>& 
 /// sharp edge; infinity when only one of them has.
 template <typename TriangleMesh1, typename TriangleMesh2>
 double feature_distance_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed, double degrees = 60.0) {
-  const auto a = internal::sharp_segments(original, degrees), b = internal::sharp_segments(smoothed, degrees);
+  std::vector<internal::Vec3> pb;
+  std::vector<std::array<internal::Index, 3>> tb;
+  internal::mesh_arrays_of(smoothed, pb, tb);
+  const internal::Unit_frame frame = internal::Unit_frame::of(pb);
+  const auto a = internal::sharp_segments(original, degrees, frame), b = internal::sharp_segments(smoothed, degrees, frame);
   if (a.empty() && b.empty()) return 0.0;
   if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
-  const CGAL::Bbox_3 bb = CGAL::Polygon_mesh_processing::bbox(smoothed);
-  const double dx = bb.xmax() - bb.xmin(), dy = bb.ymax() - bb.ymin(), dz = bb.zmax() - bb.zmin();
-  const double diag = std::sqrt(dx * dx + dy * dy + dz * dz);
+  for (auto& p : pb) p = frame.to_unit(p);
+  const double diag = internal::bbox_diagonal(pb);
   if (!(diag > 0)) return 0.0;
   return 100.0 * std::max(internal::directed_segment_distance(a, b), internal::directed_segment_distance(b, a)) / diag;
 }

@@ -66,7 +66,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///         `CGAL::Polyhedron_3`) whose faces are all triangles
 /// @pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh`);
 ///      Invalid_input is thrown for a face that is not a triangle, for non-finite
-///      coordinates or coordinates beyond 1e100 in magnitude, and for a vertex index map out of range (a `Surface_mesh`
+///      coordinates (any finite ones are accepted: the run computes in a unit frame,
+///      so the result does not depend on the scale), and for a vertex index map out of range (a `Surface_mesh`
 ///      with removed elements: call `collect_garbage()` first); a vertex whose
 ///      faces form several umbrellas stays in place
 /// @throws std::invalid_argument for an out-of-range option or bad density bounds
@@ -175,7 +176,7 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   type: readable map vertex -> `double`; default: none
 /// - `density_bounds`: (min, max) clamp of computed densities; refused unless 0 < min <= max,
 ///   whatever the method.
-///   type: `std::pair<double, double>`; default: none (density.h: (1e-5, inf) for
+///   type: `std::pair<double, double>`; default: none (density.h: (1e-5 / D, inf) for
 ///   curvature, (1 / D^2, inf) for feature size, D the bounding-box diagonal)
 /// - `iteration_visitor`: called after each outer iteration with its Iteration_figures;
 ///   returning `false` stops the run.

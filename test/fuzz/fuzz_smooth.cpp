@@ -15,23 +15,18 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace renka_cli;
-  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  renka_io::Soup soup;
+  try {  // the tool's own OFF reader and check
+    soup = renka_io::parse_off(std::string_view(reinterpret_cast<const char*>(data), size));
+    if (soup.points.size() > 20000 || soup.triangles.size() > 40000) return 0;  // bounded work per input
+    check_soup(soup);
+  } catch (const Bad_input&) {
+    return 0;
+  }
   std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polys;
-  bool ok = true;
-  try {  // the tool's own OFF reader
-    read_off_soup(in, size, points, polys);
-  } catch (const Bad_input&) {
-    return 0;
-  }
-  if (!ok || points.size() > 20000 || polys.size() > 40000) return 0;  // bounded work per input
-  try {
-    check_soup(points, polys);
-  } catch (const Bad_input&) {
-    return 0;
-  }
+  for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
   Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polys, mesh);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
   const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces();
   try {
     Renka::smooth_mesh(mesh, Renka::parameters::number_of_iterations(2).check_validity(true));

@@ -74,6 +74,7 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
   const Star_category sc = star_category(s, i, ctx);
   out.category = sc.category;
+  if (s.ring.n > max_moving_valence) return out;
   if (sc.category == Vertex_category::corner) return out;
   Vec3 dirs[8];
   int ndirs = 0;

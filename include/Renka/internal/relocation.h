@@ -397,6 +397,11 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
   return out;
 }
 
+/// A vertex of more neighbours stays where it is: each trial position of it
+/// checks its whole star against the input, so that its moves would cost
+/// O(valence^2) (a cone's apex of 40 000 triangles: minutes).
+constexpr int max_moving_valence = 1000;
+
 /// Moves vertex i of the flat arrays (seed 2.2): measure, categorize, step, guard.
 template <typename Arrays>
 Move_result relocate_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch) {
@@ -407,6 +412,7 @@ Move_result relocate_vertex(const Arrays& m, Index i, const Sweep_context& ctx, 
   if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
   const Star_category sc = star_category(s, i, ctx);
   out.category = sc.category;
+  if (s.ring.n > max_moving_valence) return out;
   Vec3 d;
   if (sc.category == Vertex_category::corner || !take_step(s, i, sc, ctx, d)) return out;
   return guard_move(s, i, d, ctx, out);

@@ -38,9 +38,6 @@
 namespace Renka {
 namespace internal {
 
-/// Largest accepted |coordinate|: squares of areas (degree 4) must stay finite.
-constexpr double max_coordinate = 1e100;
-
 /// Adds the seconds of its lifetime to a total.
 class Stopwatch {
  public:
@@ -126,8 +123,8 @@ class Smoother {
   };
 
  public:
-  /// Reads the positions; Invalid_input for a vertex index out of range, a
-  /// non-finite coordinate or one beyond max_coordinate.
+  /// Reads the positions into the unit frame; Invalid_input for a vertex index
+  /// out of range or a non-finite coordinate.
   Smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Settings& st)
       : tmesh_(tmesh), vpm_(vpm), st_(st), vindex_(CGAL::get_initialized_vertex_index_map(tmesh)),
         queued_(get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh)) {
@@ -141,6 +138,9 @@ class Smoother {
     }
     m_.pos.resize(nv);
     for (std::size_t i = 0; i < nv; ++i) m_.pos[i] = read_position(i);
+    frame_ = Unit_frame::of(m_.pos);
+    for (Vec3& p : m_.pos) p = frame_.to_unit(p);
+    start_ = m_.pos;
     for (edge_descriptor e : edges(tmesh)) put(queued_, e, std::uint8_t(0));
     fopt_.guard = st.flip_guard;
     fopt_.fold_bound = fold_bound_from_degrees(st.flip_dihedral_bound);
@@ -241,9 +241,15 @@ class Smoother {
     report_.creases = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::crease));
   }
 
-  /// Writes the positions of the vertices that may move.
+  /// Writes the positions of the vertices that moved, back in user units (a
+  /// vertex that did not move keeps its coordinates to the bit).
   void write_positions() {
-    for (Index i : region_->movers()) put(vpm_, verts_[i], Point(m_.pos[i].x, m_.pos[i].y, m_.pos[i].z));
+    for (Index i : region_->movers()) {
+      const Vec3& p = m_.pos[i];
+      if (p.x == start_[i].x && p.y == start_[i].y && p.z == start_[i].z) continue;
+      const Vec3 u = frame_.to_user(p);
+      put(vpm_, verts_[i], Point(u.x, u.y, u.z));
+    }
   }
 
   /// Writes every vertex's category into a writable vertex -> Vertex_category map.
@@ -261,9 +267,6 @@ class Smoother {
     const Point& p = get(vpm_, verts_[i]);
     const Vec3 x(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     if (!is_finite(x)) throw Invalid_input("vertex " + std::to_string(i) + " has a non-finite coordinate");
-    if (std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z)}) > max_coordinate)
-      throw Invalid_input("vertex " + std::to_string(i) + " has a coordinate beyond 1e100, where squared areas "
-                          "overflow; rescale the mesh");
     return x;
   }
 
@@ -409,11 +412,13 @@ class Smoother {
     {
       const Stopwatch watch(report_.seconds_density);
       const bool curvature = st_.method == Method::curvature_density;
+      const double diagonal = frame_.user_length(bbox_diagonal(m_.pos));
       const std::pair<double, double> bounds =
           st_.density_bounds ? *st_.density_bounds
-          : curvature        ? default_curvature_bounds()
-                             : default_feature_size_bounds(bbox_diagonal(m_.pos));
-      density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds) : feature_size_densities(m_.pos, bounds);
+          : curvature        ? default_curvature_bounds(diagonal)
+                             : default_feature_size_bounds(diagonal);
+      density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds, frame_)
+                           : feature_size_densities(m_.pos, bounds, frame_);
     }
     fig_ = compute_figures(m_, density());  // sigma and the sweep's figures with the new weights
   }
@@ -618,6 +623,8 @@ class Smoother {
   std::optional<Surface_model> model_;  // the input surface, when projecting
   std::vector<Index> home_;              // by vertex: its triangle or segment of model_
   double input_diagonal_ = 0;
+  Unit_frame frame_;        // the run computes in it (m_.pos)
+  std::vector<Vec3> start_;  // the input positions in the frame
   std::vector<std::uint8_t> curved_;     // by vertex: mark_curved()
   std::vector<double> tolerance_;        // by vertex: mark_curved()
   std::vector<Vertex_category> category_;

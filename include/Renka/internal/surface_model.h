@@ -111,6 +111,11 @@ class Surface_model {
     return closest_point_on_triangle(p, pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]], interior);
   }
 
+  /// A vertex with more elements than this is passed over by the walk (its
+  /// neighbours across edges are still reached through the other corners), so
+  /// that a projection near a vertex of high valence costs O(1), not O(valence).
+  static constexpr Index max_fan = 64;
+
   /// From element `home`, moves to the nearest element among those sharing a
   /// vertex with it while that gets closer (a few steps: moves are small).
   template <std::size_t N, typename Closest>
@@ -120,7 +125,8 @@ class Surface_model {
     double best_d = norm2(best - p);
     for (int step = 0; step < 8; ++step) {
       const Index from = home;
-      for (Index v : elems[from])
+      for (Index v : elems[from]) {
+        if (begin[v + 1] - begin[v] > max_fan) continue;
         for (Index k = begin[v]; k < begin[v + 1]; ++k) {
           const Vec3 q = closest(of[k]);
           const double d = norm2(q - p);
@@ -130,6 +136,7 @@ class Surface_model {
             home = of[k];
           }
         }
+      }
       if (home == from) break;
     }
     return best;

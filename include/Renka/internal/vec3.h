@@ -2,8 +2,10 @@
 #ifndef RENKA_INTERNAL_VEC3_H
 #define RENKA_INTERNAL_VEC3_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 // The star kernel's steps are separate functions for reading and testing, but
 // one vertex's move in the hot loop: they are inlined into it, as one function.
@@ -49,6 +51,46 @@ inline Vec3 area_vector(const Vec3& a, const Vec3& b, const Vec3& c) { return cr
 inline bool is_finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
+
+/// The diagonal of the bounding box of `pos`.
+inline double bbox_diagonal(const std::vector<Vec3>& pos) {
+  if (pos.empty()) return 0;
+  Vec3 lo = pos[0], hi = pos[0];
+  for (const Vec3& p : pos) {
+    lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
+    hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
+  }
+  return norm(hi - lo);
+}
+
+/// The frame a run computes in: user coordinates translated to the centre of
+/// their bounding box and scaled by a power of two to an extent in [1, 2), so
+/// that the same mesh at any scale gives the same result to rounding and no
+/// squared area overflows or underflows. Scaling by a power of two is exact.
+struct Unit_frame {
+  Vec3 centre;
+  double scale = 1;  ///< unit = (user - centre) * scale
+  /// The frame of the bounding box of `points` (any finite coordinates).
+  template <typename Range>
+  static Unit_frame of(const Range& points) {
+    Vec3 lo(HUGE_VAL, HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+    for (const Vec3& p : points) {
+      lo = {std::fmin(lo.x, p.x), std::fmin(lo.y, p.y), std::fmin(lo.z, p.z)};
+      hi = {std::fmax(hi.x, p.x), std::fmax(hi.y, p.y), std::fmax(hi.z, p.z)};
+    }
+    Unit_frame f;
+    if (!(lo.x <= hi.x)) return f;  // no points
+    // halves first: neither the centre nor the extent overflows
+    f.centre = Vec3(lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2);
+    const double half = std::fmax(hi.x / 2 - lo.x / 2, std::fmax(hi.y / 2 - lo.y / 2, hi.z / 2 - lo.z / 2));
+    if (half > 0 && std::isfinite(half)) f.scale = std::ldexp(1.0, -std::ilogb(half) - 1);
+    return f;
+  }
+  Vec3 to_unit(const Vec3& p) const { return (p - centre) * scale; }
+  Vec3 to_user(const Vec3& q) const { return Vec3(q.x / scale, q.y / scale, q.z / scale) + centre; }
+  /// A length of the unit frame in user units.
+  double user_length(double l) const { return l / scale; }
+};
 
 }  // namespace internal
 }  // namespace Renka

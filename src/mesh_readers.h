@@ -1,0 +1,743 @@
+// The tool's mesh readers: OFF, OBJ, PLY (ASCII and binary), STL (ASCII and
+// binary) and GOCAD TSurf, from bytes in memory into a triangle soup.
+//
+// Each reader checks every count against the bytes actually present before it
+// allocates, reads what it cannot represent as an error naming the fault
+// (Bad_input), and accepts only triangles. Plain C++17: no CGAL, so that the
+// fuzzers of scripts/fuzz.sh build in seconds.
+#ifndef RENKA_SRC_MESH_READERS_H
+#define RENKA_SRC_MESH_READERS_H
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace renka_io {
+
+/// A fault of the input file; the message names it (the caller adds the file name).
+struct Bad_input : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Points and triangles (indices into `points`), as read.
+struct Soup {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+};
+
+/// The most a pipe (a FIFO, a process substitution) may deliver.
+constexpr std::size_t max_pipe_bytes = std::size_t(1) << 31;
+
+/// The whole content of `path`, read once: a regular file, or a pipe up to
+/// max_pipe_bytes. Directories and devices are refused.
+inline std::string read_bytes(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Bad_input(std::string("cannot open the file for reading (") + std::strerror(errno) + ")");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw Bad_input(std::string("cannot read the file (") + std::strerror(errno) + ")");
+  if (S_ISDIR(st.st_mode)) throw Bad_input("is a directory, not a mesh file");
+  const bool regular = S_ISREG(st.st_mode);
+  if (!regular && !S_ISFIFO(st.st_mode)) throw Bad_input("is a device or socket, not a mesh file");
+  std::string bytes;
+  if (regular) bytes.reserve(std::size_t(st.st_size));
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw Bad_input(std::string("cannot read the file (") + std::strerror(errno) + ")");
+    if (n == 0) break;
+    if (bytes.size() + std::size_t(n) > (regular ? std::size_t(st.st_size) + (1 << 20) : max_pipe_bytes))
+      throw Bad_input(regular ? "the file grows while it is read" : "the pipe delivers more than 2 GiB");
+    bytes.append(buffer, std::size_t(n));
+  }
+  if (bytes.empty()) throw Bad_input("the file is empty");
+  return bytes;
+}
+
+namespace detail {
+
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+/// Lines of a text, '\r' and comments stripped, split into tokens.
+class Lines {
+ public:
+  explicit Lines(std::string_view text, char comment = '#') : text_(text), comment_(comment) {}
+  /// The next line with at least one token; false at the end of the text.
+  bool next() {
+    while (pos_ < text_.size()) {
+      const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
+      std::string_view line = text_.substr(pos_, end - pos_);
+      pos_ = end + 1;
+      ++number_;
+      if (comment_) line = line.substr(0, std::min(line.find(comment_), line.size()));
+      split(line);
+      if (!tokens.empty()) return true;
+    }
+    tokens.clear();
+    return false;
+  }
+  std::string where() const { return " (line " + std::to_string(number_) + ")"; }
+  std::vector<std::string_view> tokens;  // at most max_tokens
+  bool truncated = false;                // the line had more tokens than max_tokens
+  static constexpr std::size_t max_tokens = 32;
+
+ private:
+  void split(std::string_view line) {
+    tokens.clear();
+    truncated = false;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && is_space(line[i])) ++i;
+      const std::size_t b = i;
+      while (i < line.size() && !is_space(line[i])) ++i;
+      if (i == b) break;
+      if (tokens.size() == max_tokens) {
+        truncated = true;
+        break;
+      }
+      tokens.push_back(line.substr(b, i - b));
+    }
+  }
+  std::string_view text_;
+  char comment_;
+  std::size_t pos_ = 0, number_ = 0;
+};
+
+/// A token for a message: at most 20 characters, unprintable ones as '?'.
+inline std::string shown(std::string_view t) {
+  std::string s(t.substr(0, 20));
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return s;
+}
+
+inline double number(std::string_view t, const std::string& where) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  double v = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  // out of range: from_chars leaves v alone; a value beyond the doubles is refused below as non-finite
+  if (r.ec == std::errc::result_out_of_range && r.ptr == t.data() + t.size()) {
+    const bool tiny = t.find_first_of("eE") != std::string_view::npos &&
+                      t.find('-', t.find_first_of("eE")) != std::string_view::npos;
+    return tiny ? 0.0 : HUGE_VAL;
+  }
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
+    throw Bad_input("'" + shown(t) + "' is not a number" + where);
+  return v;
+}
+
+inline long long integer(std::string_view t, const char* what, const std::string& where) {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  long long v = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
+    throw Bad_input(std::string("the ") + what + " '" + shown(t) + "' is not an integer" + where);
+  return v;
+}
+
+/// A count that must fit in `bytes` when each entry takes `entry_bytes`.
+inline std::size_t count(std::string_view t, const char* what, std::size_t bytes, std::size_t entry_bytes,
+                         const std::string& where) {
+  const long long v = integer(t, what, where);
+  if (v < 0) throw Bad_input(std::string("the ") + what + " " + shown(t) + " is negative" + where);
+  if (entry_bytes > 0 && std::size_t(v) > bytes / entry_bytes)
+    throw Bad_input(std::string("the ") + what + " (" + shown(t) + ") cannot fit in a file of " +
+                    std::to_string(bytes) + " bytes");
+  return std::size_t(v);
+}
+
+inline void not_a_triangle(std::size_t face, long long corners) {
+  throw Bad_input("face " + std::to_string(face) + " has " + std::to_string(corners) +
+                  " vertices (only triangle meshes are accepted)");
+}
+
+inline std::size_t vertex_index(long long v, std::size_t face, std::size_t vertices) {
+  if (v < 0 || std::size_t(v) >= vertices)
+    throw Bad_input("face " + std::to_string(face) + " refers to vertex " + std::to_string(v) + " of " +
+                    std::to_string(vertices));
+  return std::size_t(v);
+}
+
+}  // namespace detail
+
+/// ASCII OFF (OFF, COFF, NOFF, CNOFF): a vertex line may carry up to 9 values
+/// after its coordinates (normal, colour, texture), a face line up to 4
+/// (colour); anything after the last face is an error.
+inline Soup parse_off(std::string_view text) {
+  using namespace detail;
+  Lines in(text);
+  if (!in.next()) throw Bad_input("the file holds no OFF header");
+  const std::string_view head = in.tokens[0];
+  if (head != "OFF" && head != "COFF" && head != "NOFF" && head != "CNOFF")
+    throw Bad_input("the header is '" + shown(head) + "', not OFF (binary and other variants are not read)");
+  if (in.tokens.size() > 1 && in.tokens[1] == "BINARY") throw Bad_input("binary OFF is not read");
+  std::vector<std::string_view> counts(in.tokens.begin() + 1, in.tokens.end());
+  if (counts.size() < 2) {
+    if (!in.next()) throw Bad_input("the OFF header has no counts");
+    counts = in.tokens;
+  }
+  if (counts.size() < 2 || counts.size() > 3) throw Bad_input("the OFF header needs vertex and face counts" + in.where());
+  // an entry takes at least 6 bytes ("0 0 0\n"), a face 8 ("3 0 1 2\n")
+  const std::size_t nv = count(counts[0], "vertex count", text.size(), 6, in.where());
+  const std::size_t nf = count(counts[1], "face count", text.size(), 8, in.where());
+  if (counts.size() == 3) count(counts[2], "edge count", text.size(), 0, in.where());
+  Soup s;
+  s.points.reserve(nv);
+  s.triangles.reserve(nf);
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (!in.next()) throw Bad_input("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (in.tokens.size() < 3) throw Bad_input("vertex " + std::to_string(i) + " has fewer than 3 coordinates" + in.where());
+    if (in.tokens.size() > 12 || in.truncated)
+      throw Bad_input("vertex " + std::to_string(i) + " has " +
+                      (in.truncated ? std::string("over 32") : std::to_string(in.tokens.size())) +
+                      " values (at most 12: coordinates, normal, colour, texture)" + in.where());
+    s.points.push_back({number(in.tokens[0], in.where()), number(in.tokens[1], in.where()), number(in.tokens[2], in.where())});
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!in.next()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    const long long k = integer(in.tokens[0], "vertex count of a face", in.where());
+    if (k != 3) not_a_triangle(f, k);
+    if (in.tokens.size() < 4) throw Bad_input("face " + std::to_string(f) + " lists fewer than 3 vertices" + in.where());
+    if (in.tokens.size() > 8 || in.truncated)
+      throw Bad_input("face " + std::to_string(f) + " has " +
+                      (in.truncated ? std::string("over 28") : std::to_string(in.tokens.size() - 4)) +
+                      " values after its vertices (at most 4: a colour)" + in.where());
+    std::array<std::size_t, 3> t{};
+    for (int j = 0; j < 3; ++j) t[j] = vertex_index(integer(in.tokens[j + 1], "vertex index", in.where()), f, nv);
+    s.triangles.push_back(t);
+  }
+  if (in.next())
+    throw Bad_input("the file goes on after the " + std::to_string(nf) + " faces its header announces" + in.where());
+  return s;
+}
+
+/// Wavefront OBJ: `v x y z [w]` (colours after them ignored) and `f` lines of
+/// three corners `i`, `i/t`, `i//n` or `i/t/n`, indices from 1 or negative
+/// (relative to the last vertex read); other statements are ignored.
+inline Soup parse_obj(std::string_view text) {
+  using namespace detail;
+  Lines in(text);
+  Soup s;
+  std::vector<std::pair<std::array<long long, 3>, std::size_t>> faces;  // raw indices, vertices read before
+  while (in.next()) {
+    const std::string_view key = in.tokens[0];
+    if (in.truncated) throw Bad_input("a line of more than 32 values" + in.where());
+    if (key == "v") {
+      if (in.tokens.size() < 4) throw Bad_input("vertex " + std::to_string(s.points.size()) + " has fewer than 3 coordinates" + in.where());
+      s.points.push_back({number(in.tokens[1], in.where()), number(in.tokens[2], in.where()), number(in.tokens[3], in.where())});
+    } else if (key == "f") {
+      const std::size_t f = faces.size();
+      if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
+      std::array<long long, 3> t{};
+      for (int j = 0; j < 3; ++j) {
+        const std::string_view corner = in.tokens[j + 1];
+        t[j] = integer(corner.substr(0, corner.find('/')), "vertex index", in.where());
+        if (t[j] == 0) throw Bad_input("face " + std::to_string(f) + " refers to vertex 0 (OBJ counts from 1)" + in.where());
+      }
+      faces.push_back({t, s.points.size()});
+    } else if (key.size() > 8) {
+      // statements are short words (v, vt, vn, f, l, g, o, s, usemtl, mtllib, ...)
+      throw Bad_input("'" + shown(key) + "' is not an OBJ statement" + in.where());
+    }
+  }
+  if (s.points.empty() && faces.empty()) throw Bad_input("the file holds no OBJ vertex or face");
+  s.triangles.reserve(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    std::array<std::size_t, 3> t{};
+    for (int j = 0; j < 3; ++j) {
+      const long long raw = faces[f].first[j];
+      const long long before = (long long)faces[f].second;
+      const long long v = raw > 0 ? raw - 1 : before + raw;  // -1: the last vertex read before the face
+      if (v < 0 || v >= (long long)s.points.size())
+        throw Bad_input("face " + std::to_string(f) + " refers to vertex " + std::to_string(raw) + ", beyond the " +
+                        std::to_string(raw > 0 ? s.points.size() : faces[f].second) + " vertices read" +
+                        (raw > 0 ? "" : " before it"));
+      t[j] = std::size_t(v);
+    }
+    s.triangles.push_back(t);
+  }
+  return s;
+}
+
+namespace detail {
+
+/// A PLY scalar type: its size in bytes, whether integer, whether signed.
+struct Ply_type {
+  int bytes = 0;
+  bool integer = false, is_signed = false;
+};
+
+inline Ply_type ply_type(std::string_view name, const std::string& where) {
+  if (name == "char" || name == "int8") return {1, true, true};
+  if (name == "uchar" || name == "uint8") return {1, true, false};
+  if (name == "short" || name == "int16") return {2, true, true};
+  if (name == "ushort" || name == "uint16") return {2, true, false};
+  if (name == "int" || name == "int32") return {4, true, true};
+  if (name == "uint" || name == "uint32") return {4, true, false};
+  if (name == "float" || name == "float32") return {4, false, true};
+  if (name == "double" || name == "float64") return {8, false, true};
+  throw Bad_input("'" + shown(name) + "' is not a PLY type" + where);
+}
+
+struct Ply_property {
+  std::string name;
+  Ply_type type;        // of the value, or of a list's items
+  bool list = false;
+  Ply_type count_type;  // of a list's count
+};
+
+struct Ply_element {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Ply_property> properties;
+};
+
+/// Reads PLY values, ASCII or binary, from the body of the file.
+class Ply_body {
+ public:
+  Ply_body(std::string_view body, int format, std::size_t first_line)
+      : body_(body), format_(format), line_(first_line) {}
+  std::size_t left() const { return body_.size() - pos_; }
+  bool ascii() const { return format_ == 0; }
+  /// The next value as a double (integers exactly up to 2^53).
+  double value(const Ply_type& t) {
+    if (ascii()) {
+      const std::string_view tok = token();
+      if (t.integer) return double(integer(tok, "PLY integer", where()));
+      return number(tok, where());
+    }
+    if (left() < std::size_t(t.bytes)) throw Bad_input("the file ends inside the PLY data");
+    unsigned char b[8];
+    std::memcpy(b, body_.data() + pos_, std::size_t(t.bytes));
+    pos_ += std::size_t(t.bytes);
+    if (format_ == 2) std::reverse(b, b + t.bytes);  // big endian: to the little-endian order below
+    std::uint64_t u = 0;
+    for (int k = t.bytes - 1; k >= 0; --k) u = (u << 8) | b[k];
+    if (!t.integer) {
+      if (t.bytes == 4) {
+        float f;
+        const std::uint32_t u32 = std::uint32_t(u);
+        std::memcpy(&f, &u32, 4);
+        return double(f);
+      }
+      double d;
+      std::memcpy(&d, &u, 8);
+      return d;
+    }
+    if (t.is_signed && (u >> (8 * t.bytes - 1)) & 1u) return double(std::int64_t(u | (~std::uint64_t(0) << (8 * t.bytes))));
+    return double(u);
+  }
+  /// Whether only white space is left.
+  bool at_end() const {
+    for (std::size_t i = pos_; i < body_.size(); ++i)
+      if (!is_space(body_[i]) && body_[i] != '\n' && body_[i] != '\0') return false;
+    return true;
+  }
+  std::string where() const { return ascii() ? " (line " + std::to_string(line_) + ")" : ""; }
+
+ private:
+  std::string_view token() {
+    while (pos_ < body_.size() && (is_space(body_[pos_]) || body_[pos_] == '\n')) {
+      if (body_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    const std::size_t b = pos_;
+    while (pos_ < body_.size() && !is_space(body_[pos_]) && body_[pos_] != '\n') ++pos_;
+    if (pos_ == b) throw Bad_input("the file ends inside the PLY data");
+    return body_.substr(b, pos_ - b);
+  }
+  std::string_view body_;
+  int format_;  // 0 ascii, 1 binary little endian, 2 binary big endian
+  std::size_t line_, pos_ = 0;
+};
+
+/// The fewest bytes an instance of `e` takes.
+inline std::size_t least_bytes(const Ply_element& e, bool ascii) {
+  std::size_t n = 0;
+  for (const auto& p : e.properties) n += ascii ? 2 : std::size_t(p.list ? p.count_type.bytes : p.type.bytes);
+  return n;
+}
+
+}  // namespace detail
+
+/// PLY, ASCII or binary (either byte order): a `vertex` element with `x`, `y`,
+/// `z` of any numeric type, a `face` element with a list `vertex_indices` (or
+/// `vertex_index`) of an integer type; other elements and properties are read
+/// over. Every element count must fit in the bytes after the header.
+inline Soup parse_ply(std::string_view text) {
+  using namespace detail;
+  const std::size_t header_end = text.find("end_header");
+  if (text.substr(0, 3) != "ply") throw Bad_input("the file does not start with 'ply'");
+  if (header_end == std::string_view::npos) throw Bad_input("the PLY header has no end_header line");
+  std::size_t body_begin = text.find('\n', header_end);
+  body_begin = body_begin == std::string_view::npos ? text.size() : body_begin + 1;
+  Lines head(text.substr(0, header_end), 0);
+  int format = -1;
+  std::vector<Ply_element> elements;
+  head.next();  // "ply"
+  if (head.tokens.size() != 1 || head.tokens[0] != "ply") throw Bad_input("the first line is not 'ply'");
+  const std::size_t body_bytes = text.size() - body_begin;
+  while (head.next()) {
+    const auto& t = head.tokens;
+    if (t[0] == "comment" || t[0] == "obj_info") continue;
+    if (t[0] == "format") {
+      if (t.size() < 2) throw Bad_input("the PLY format line names no format" + head.where());
+      format = t[1] == "ascii" ? 0 : t[1] == "binary_little_endian" ? 1 : t[1] == "binary_big_endian" ? 2 : -2;
+      if (format == -2) throw Bad_input("'" + shown(t[1]) + "' is not a PLY format" + head.where());
+    } else if (t[0] == "element") {
+      if (t.size() != 3) throw Bad_input("a PLY element line needs a name and a count" + head.where());
+      elements.push_back({std::string(t[1]), count(t[2], "element count", body_bytes, 0, head.where()), {}});
+    } else if (t[0] == "property") {
+      if (elements.empty()) throw Bad_input("a PLY property comes before any element" + head.where());
+      Ply_property p;
+      if (t.size() == 5 && t[1] == "list") {
+        p.list = true;
+        p.count_type = ply_type(t[2], head.where());
+        p.type = ply_type(t[3], head.where());
+        p.name = std::string(t[4]);
+        if (!p.count_type.integer) throw Bad_input("a PLY list count of type " + shown(t[2]) + head.where());
+      } else if (t.size() == 3) {
+        p.type = ply_type(t[1], head.where());
+        p.name = std::string(t[2]);
+      } else {
+        throw Bad_input("a PLY property line needs a type and a name" + head.where());
+      }
+      elements.back().properties.push_back(p);
+    } else {
+      throw Bad_input("'" + shown(t[0]) + "' is not a PLY header keyword" + head.where());
+    }
+  }
+  if (format < 0) throw Bad_input("the PLY header has no format line");
+  Ply_body body(text.substr(body_begin), format,
+                std::size_t(std::count(text.begin(), text.begin() + std::ptrdiff_t(body_begin), '\n')) + 1);
+  // every count against what is left (a bound for the whole file, checked before anything is allocated)
+  std::size_t need = 0;
+  for (const auto& e : elements) {
+    const std::size_t least = least_bytes(e, body.ascii());
+    if (least > 0 && e.count > (body.left() - std::min(need, body.left())) / least)
+      throw Bad_input("the PLY element '" + shown(e.name) + "' (" + std::to_string(e.count) +
+                      ") cannot fit in the " + std::to_string(body.left()) + " bytes after the header");
+    need += least * e.count;
+  }
+  Soup s;
+  bool have_vertices = false, have_faces = false;
+  for (const auto& e : elements) {
+    const bool vertex = e.name == "vertex" && !have_vertices, face = e.name == "face" && !have_faces;
+    int xyz[3] = {-1, -1, -1}, indices = -1;
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+      const auto& p = e.properties[k];
+      for (int c = 0; c < 3 && vertex; ++c)
+        if (!p.list && p.name == std::string(1, char('x' + c))) xyz[c] = int(k);
+      if (face && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) indices = int(k);
+    }
+    if (vertex)
+      for (int c = 0; c < 3; ++c)
+        if (xyz[c] < 0) throw Bad_input(std::string("the PLY vertex element has no ") + char('x' + c) + " property");
+    if (face && indices < 0) throw Bad_input("the PLY face element has no list vertex_indices");
+    if (face && !e.properties[std::size_t(indices)].type.integer)
+      throw Bad_input("the PLY face indices are not of an integer type");
+    if (face && !have_vertices) throw Bad_input("the PLY face element comes before the vertex element");
+    if (e.properties.empty()) continue;  // takes no bytes
+    if (vertex) s.points.reserve(e.count);
+    if (face) s.triangles.reserve(e.count);
+    for (std::size_t i = 0; i < e.count; ++i) {
+      std::array<double, 3> point{};
+      for (std::size_t k = 0; k < e.properties.size(); ++k) {
+        const auto& p = e.properties[k];
+        if (!p.list) {
+          const double v = body.value(p.type);
+          for (int c = 0; c < 3; ++c)
+            if (vertex && xyz[c] == int(k)) point[std::size_t(c)] = v;
+          continue;
+        }
+        const double n = body.value(p.count_type);
+        if (face && int(k) == indices) {
+          if (n != 3) not_a_triangle(i, (long long)n);
+          std::array<std::size_t, 3> t{};
+          for (int j = 0; j < 3; ++j) {
+            const double v = body.value(p.type);
+            t[std::size_t(j)] = vertex_index(std::abs(v) < 9e18 ? (long long)v : -1, i, s.points.size());
+          }
+          s.triangles.push_back(t);
+          continue;
+        }
+        const std::size_t item = body.ascii() ? 2 : std::size_t(p.type.bytes);
+        if (n < 0 || n > double(body.left() / item))
+          throw Bad_input("a PLY list of " + std::to_string((long long)n) + " items cannot fit in the file" + body.where());
+        for (long long j = 0; j < (long long)n; ++j) body.value(p.type);
+      }
+      if (vertex) s.points.push_back(point);
+    }
+    have_vertices = have_vertices || vertex;
+    have_faces = have_faces || face;
+  }
+  if (!have_vertices) throw Bad_input("the PLY file has no vertex element");
+  if (!have_faces) throw Bad_input("the PLY file has no face element");
+  if (!body.at_end()) throw Bad_input("the file goes on after the elements its PLY header announces" + body.where());
+  return s;
+}
+
+namespace detail {
+
+/// Merges points given by value (STL) into indexed vertices; -0 and +0 are one.
+class Point_merger {
+ public:
+  std::size_t index(const std::array<double, 3>& p, Soup& s) {
+    Key k{};
+    for (int c = 0; c < 3; ++c) {
+      const double v = p[std::size_t(c)] == 0 ? 0.0 : p[std::size_t(c)];
+      std::memcpy(&k[std::size_t(c)], &v, 8);
+    }
+    const auto ins = map_.emplace(k, s.points.size());
+    if (ins.second) s.points.push_back(p);
+    return ins.first->second;
+  }
+
+ private:
+  using Key = std::array<std::uint64_t, 3>;
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ (k[1] + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full ^ k[2]);
+    }
+  };
+  std::unordered_map<Key, std::size_t, Hash> map_;
+};
+
+inline Soup parse_ascii_stl(std::string_view text) {
+  Lines in(text, 0);
+  Soup s;
+  Point_merger merge;
+  std::array<std::size_t, 3> t{};
+  int corners = -1;  // corners read of the current facet; -1 outside a facet
+  bool solid = false;
+  while (in.next()) {
+    const std::string_view key = in.tokens[0];
+    const std::size_t f = s.triangles.size();
+    if (key == "solid") {
+      if (solid) throw Bad_input("'solid' inside a solid" + in.where());
+      solid = true;
+    } else if (key == "endsolid") {
+      if (!solid || corners >= 0) throw Bad_input("'endsolid' outside a solid or inside a facet" + in.where());
+      solid = false;
+    } else if (key == "facet") {
+      if (!solid || corners >= 0) throw Bad_input("'facet' outside a solid or inside a facet" + in.where());
+      corners = 0;
+    } else if (key == "vertex") {
+      if (corners < 0) throw Bad_input("'vertex' outside a facet" + in.where());
+      if (in.tokens.size() != 4) throw Bad_input("an STL vertex needs 3 coordinates" + in.where());
+      if (corners == 3) not_a_triangle(f, 4);
+      t[std::size_t(corners++)] = merge.index({number(in.tokens[1], in.where()), number(in.tokens[2], in.where()),
+                                               number(in.tokens[3], in.where())}, s);
+    } else if (key == "endfacet") {
+      if (corners != 3) not_a_triangle(f, corners < 0 ? 0 : corners);
+      s.triangles.push_back(t);
+      corners = -1;
+    } else if (key != "outer" && key != "endloop") {
+      throw Bad_input("'" + shown(key) + "' is not an STL keyword" + in.where());
+    }
+  }
+  if (corners >= 0) throw Bad_input("the file ends inside a facet");
+  return s;
+}
+
+}  // namespace detail
+
+/// STL: binary when the file is exactly 84 + 50 n bytes for the n triangles
+/// its header announces, else ASCII (starting with `solid`); equal points are
+/// one vertex.
+inline Soup parse_stl(std::string_view text) {
+  using namespace detail;
+  std::size_t first = 0;
+  while (first < text.size() && (is_space(text[first]) || text[first] == '\n')) ++first;
+  const bool ascii_start = text.substr(first, 5) == "solid" && (first + 5 == text.size() || is_space(text[first + 5]) || text[first + 5] == '\n');
+  std::uint32_t n = 0;
+  if (text.size() >= 84)
+    for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(text[80 + std::size_t(k)]);
+  if (text.size() >= 84 && text.size() == 84 + 50 * std::size_t(n)) {
+    Soup s;
+    Point_merger merge;
+    s.triangles.reserve(n);
+    for (std::size_t f = 0; f < n; ++f) {
+      const char* rec = text.data() + 84 + 50 * f;
+      std::array<std::size_t, 3> t{};
+      for (int j = 0; j < 3; ++j) {
+        std::array<double, 3> p{};
+        for (int c = 0; c < 3; ++c) {
+          float v;  // little endian, as the format says
+          unsigned char b[4];
+          std::memcpy(b, rec + 12 + 12 * j + 4 * c, 4);
+          const std::uint32_t u = std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+          std::memcpy(&v, &u, 4);
+          p[std::size_t(c)] = double(v);
+        }
+        t[std::size_t(j)] = merge.index(p, s);
+      }
+      s.triangles.push_back(t);
+    }
+    return s;
+  }
+  if (ascii_start) return parse_ascii_stl(text);
+  if (text.size() >= 84)
+    throw Bad_input("binary STL: the header announces " + std::to_string(n) + " triangles, " +
+                    std::to_string(84 + 50 * std::size_t(n)) + " bytes, but the file has " + std::to_string(text.size()));
+  throw Bad_input("neither ASCII STL (no 'solid') nor binary STL (shorter than 84 bytes)");
+}
+
+/// GOCAD TSurf (.ts): VRTX / PVRTX id x y z, ATOM / PATOM id id-of-vertex,
+/// TRGL a b c by vertex id; ids are any distinct integers. Other lines
+/// (HEADER blocks, properties, TFACE, END) are read over.
+inline Soup parse_ts(std::string_view text) {
+  using namespace detail;
+  Lines in(text, 0);
+  if (!in.next() || in.tokens[0] != "GOCAD" || in.tokens.size() < 2 || in.tokens[1] != "TSurf")
+    throw Bad_input("the file does not start with 'GOCAD TSurf'");
+  Soup s;
+  std::unordered_map<long long, std::size_t> id;
+  bool in_header = false;
+  while (in.next()) {
+    const std::string_view key = in.tokens[0];
+    if (in_header) {
+      in_header = key.find('}') == std::string_view::npos;
+      continue;
+    }
+    if (key.substr(0, 7) == "HEADER{" || (key == "HEADER" && in.tokens.size() > 1 && in.tokens[1].substr(0, 1) == "{")) {
+      in_header = in.tokens.back().find('}') == std::string_view::npos;
+    } else if (key == "VRTX" || key == "PVRTX") {
+      if (in.tokens.size() < 5) throw Bad_input("a " + std::string(key) + " line needs an id and 3 coordinates" + in.where());
+      const long long k = integer(in.tokens[1], "vertex id", in.where());
+      if (!id.emplace(k, s.points.size()).second) throw Bad_input("vertex id " + std::to_string(k) + " is defined twice" + in.where());
+      s.points.push_back({number(in.tokens[2], in.where()), number(in.tokens[3], in.where()), number(in.tokens[4], in.where())});
+    } else if (key == "ATOM" || key == "PATOM") {
+      if (in.tokens.size() < 3) throw Bad_input("an ATOM line needs two vertex ids" + in.where());
+      const long long k = integer(in.tokens[1], "vertex id", in.where()), ref = integer(in.tokens[2], "vertex id", in.where());
+      const auto it = id.find(ref);
+      if (it == id.end()) throw Bad_input("ATOM " + std::to_string(k) + " refers to vertex id " + std::to_string(ref) + ", not defined before" + in.where());
+      if (!id.emplace(k, it->second).second) throw Bad_input("vertex id " + std::to_string(k) + " is defined twice" + in.where());
+    } else if (key == "TRGL") {
+      const std::size_t f = s.triangles.size();
+      if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
+      std::array<std::size_t, 3> t{};
+      for (int j = 0; j < 3; ++j) {
+        const long long k = integer(in.tokens[std::size_t(j) + 1], "vertex id", in.where());
+        const auto it = id.find(k);
+        if (it == id.end()) throw Bad_input("face " + std::to_string(f) + " refers to vertex id " + std::to_string(k) + ", not defined before it" + in.where());
+        t[std::size_t(j)] = it->second;
+      }
+      s.triangles.push_back(t);
+    }
+  }
+  return s;
+}
+
+/// Checks that a triangle soup is an oriented 2-manifold mesh, with a message
+/// naming the first fault found.
+inline void check_soup(const Soup& soup) {
+  const auto& points = soup.points;
+  const auto& polys = soup.triangles;
+  if (polys.empty()) throw Bad_input("the mesh has no faces");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Bad_input("vertex " + std::to_string(i) +
+                      " has a coordinate that is not a finite double (NaN, infinity, or beyond 1.8e308)");
+  }
+  const std::size_t np = points.size();
+  for (std::size_t f = 0; f < polys.size(); ++f) {
+    const auto& p = polys[f];
+    for (std::size_t v : p)
+      if (v >= np)
+        throw Bad_input("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
+                        std::to_string(np));
+    if (p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
+      throw Bad_input("face " + std::to_string(f) + " repeats a vertex");
+  }
+  if (np > std::size_t(std::numeric_limits<std::uint32_t>::max())) throw Bad_input("the mesh has more than 2^32 vertices");
+  // directed edges: each at most once; an undirected edge at most twice
+  std::unordered_map<unsigned long long, std::size_t> directed;
+  directed.reserve(polys.size() * 3);
+  auto key = [](std::size_t a, std::size_t b) { return (static_cast<unsigned long long>(a) << 32) | b; };
+  for (std::size_t f = 0; f < polys.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t a = polys[f][k], b = polys[f][(k + 1) % 3];
+      auto ins = directed.emplace(key(a, b), f);
+      if (!ins.second) {
+        throw Bad_input("faces " + std::to_string(ins.first->second) + " and " + std::to_string(f) +
+                        " both run along edge " + std::to_string(a) + "-" + std::to_string(b) +
+                        " in the same direction (inconsistent orientation, a duplicate face, or a "
+                        "non-manifold edge)");
+      }
+    }
+  // each vertex: its link (b -> c for every face (v, b, c)) must be one path or one cycle
+  std::vector<std::size_t> begin(np + 1, 0);
+  for (const auto& p : polys)
+    for (std::size_t v : p) ++begin[v + 1];
+  for (std::size_t i = 0; i < np; ++i) begin[i + 1] += begin[i];
+  std::vector<std::pair<std::size_t, std::size_t>> link(begin[np]);
+  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+  for (const auto& p : polys)
+    for (int k = 0; k < 3; ++k) link[fill[p[k]]++] = {p[(k + 1) % 3], p[(k + 2) % 3]};
+  std::unordered_map<std::size_t, std::size_t> next;
+  std::unordered_map<std::size_t, int> indeg;
+  for (std::size_t v = 0; v < np; ++v) {
+    const std::size_t n = begin[v + 1] - begin[v];
+    if (n == 0) continue;  // isolated vertex: kept, never moved
+    next.clear();
+    indeg.clear();
+    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j) {
+      next[link[j].first] = link[j].second;
+      ++indeg[link[j].second];
+    }
+    // start at the link vertex without predecessor (open fan), else anywhere
+    std::size_t start = link[begin[v]].first;
+    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j)
+      if (!indeg.count(link[j].first)) { start = link[j].first; break; }
+    std::size_t walked = 0, cur = start;
+    while (walked <= n) {
+      auto it = next.find(cur);
+      if (it == next.end()) break;
+      cur = it->second;
+      ++walked;
+      if (cur == start) break;
+    }
+    if (walked != n)
+      throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
+                      "more than one fan)");
+  }
+}
+
+/// The formats read (and written), by lower-case file extension.
+inline bool supported_extension(const std::string& e) {
+  return e == "off" || e == "obj" || e == "ply" || e == "stl" || e == "ts";
+}
+
+/// Parses `bytes` as the format of extension `ext` (one of supported_extension).
+inline Soup parse(const std::string& ext, std::string_view bytes) {
+  if (ext == "off") return parse_off(bytes);
+  if (ext == "obj") return parse_obj(bytes);
+  if (ext == "ply") return parse_ply(bytes);
+  if (ext == "stl") return parse_stl(bytes);
+  if (ext == "ts") return parse_ts(bytes);
+  throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
+}
+
+}  // namespace renka_io
+
+#endif
