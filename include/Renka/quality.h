@@ -122,8 +122,10 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   triangles.reserve(tb.size());
   for (const auto& t : tb) triangles.emplace_back(point(pb[t[0]]), point(pb[t[1]]), point(pb[t[2]]));
   using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
+  // no accelerate_distance_queries(): its k-d tree of the triangles' first corners
+  // recurses without end where thousands share one corner (a cone's apex); each
+  // query starts from the last nearest triangle instead
   CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(triangles.cbegin(), triangles.cend());
-  tree.accelerate_distance_queries();
   // triangles of b around each vertex, when a and b share their vertices
   const bool shared = pa.size() == pb.size();
   std::vector<std::size_t> first(shared ? pb.size() + 1 : 1, 0), around;
@@ -136,7 +138,9 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
     for (std::size_t f = 0; f < tb.size(); ++f)
       for (Index v : tb[f]) around[fill[v]++] = f;
   }
-  double worst2 = 0;
+  // a sample within a thousandth of the spacing of b counts as on it: where the
+  // meshes coincide no sample needs the tree (which is slow at a vertex of high valence)
+  double worst2 = 1e-6 * spacing * spacing;
   std::size_t last = 0;  // the triangle of b nearest to the last sample measured exactly
   for (const auto& t : ta) {
     const Vec3 &p0 = pa[t[0]], &p1 = pa[t[1]], &p2 = pa[t[2]];
@@ -147,16 +151,23 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
         const double u = double(i) / n, v = double(j) / n;
         const K::Point_3 q = point(p0 + u * (p1 - p0) + v * (p2 - p0));
         double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
-        if (shared)
-          for (std::size_t k = first[t[0]]; k < first[t[0] + 1] && bound > worst2; ++k)
+        if (shared) {  // the fan of the corner of fewest triangles, at most 32 of them
+          Index c = t[0];
+          for (Index x : t)
+            if (first[x + 1] - first[x] < first[c + 1] - first[c]) c = x;
+          for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k)
             bound = std::min(bound, CGAL::squared_distance(q, triangles[around[k]]));
+        }
         if (bound <= worst2) continue;
-        const auto hit = tree.closest_point_and_primitive(q);
+        const auto near = triangles.cbegin() + std::ptrdiff_t(last);
+        const auto hit = tree.closest_point_and_primitive(q, {near->vertex(0), near});
         last = std::size_t(hit.second - triangles.cbegin());
-        worst2 = std::max(worst2, CGAL::squared_distance(q, hit.first));
+        // the distance to the triangle found, by CGAL::squared_distance, which takes a
+        // degenerate triangle by its sides (the tree's projection does not)
+        worst2 = std::max(worst2, std::min(bound, CGAL::squared_distance(q, *hit.second)));
       }
   }
-  return std::sqrt(worst2);
+  return worst2 > 1e-6 * spacing * spacing ? std::sqrt(worst2) : 0.0;
 }
 
 }  // namespace internal
@@ -225,12 +236,16 @@ inline double directed_segment_distance(const std::vector<std::array<Vec3, 2>>& 
   for (const auto& s : to) segments.emplace_back(K::Point_3(s[0].x, s[0].y, s[0].z), K::Point_3(s[1].x, s[1].y, s[1].z));
   using Primitive = CGAL::AABB_segment_primitive<K, typename std::vector<K::Segment_3>::const_iterator>;
   CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(segments.cbegin(), segments.cend());
-  tree.accelerate_distance_queries();
+  // from the last nearest segment, not accelerate_distance_queries() (see directed_distance)
+  auto near = segments.cbegin();
   double worst = 0;
   for (const auto& s : from)
     for (int k = 0; k <= 4; ++k) {
       const Vec3 p = s[0] + (s[1] - s[0]) * (k / 4.0);
-      worst = std::max(worst, tree.squared_distance(K::Point_3(p.x, p.y, p.z)));
+      const K::Point_3 q(p.x, p.y, p.z);
+      const auto hit = tree.closest_point_and_primitive(q, {near->source(), near});
+      near = hit.second;
+      worst = std::max(worst, CGAL::squared_distance(q, *hit.second));
     }
   return std::sqrt(worst);
 }
