@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
     o = parse(argc, argv);
     check_paths(o);
   } catch (const Usage_error& e) {
-    std::cerr << "renka-smooth: " << e.what() << "\n" << usage_text();
+    std::cerr << "renka-smooth: " << e.what() << " (renka-smooth --help lists the options)\n";
     return 1;
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";

@@ -173,8 +173,8 @@ done
 # files: the report never names the INPUT or the OUTPUT; a report that cannot
 # be written leaves no OUTPUT (exit 3); links are written through
 cp "$data/sphere162.off" "$work/in.off"
-"$tool" "$work/in.off" "$work/o1.off" --report "$work/in.off" 2>/dev/null
-check "--report = INPUT refused, input kept" "[ $? -eq 1 ] && cmp -s '$work/in.off' '$data/sphere162.off' && [ ! -e '$work/o1.off' ]"
+"$tool" "$work/in.off" "$work/o1.off" --report "$work/in.off" 2> "$work/err"
+check "--report = INPUT refused in one line, input kept" "[ $? -eq 1 ] && [ \$(wc -l < '$work/err') -eq 1 ] && cmp -s '$work/in.off' '$data/sphere162.off' && [ ! -e '$work/o1.off' ]"
 "$tool" "$work/in.off" "$work/o1.off" --report "$work/./o1.off" 2>/dev/null
 check "--report = OUTPUT refused" "[ $? -eq 1 ] && [ ! -e '$work/o1.off' ]"
 "$tool" "$work/in.off" "$work/o1.off" --report "$work/missing/r.json" 2> "$work/err"
