@@ -113,7 +113,7 @@ def contact_sheets(render_dir, figs):
     made = []
     for mesh, files in by_mesh.items():
         files.sort(key=lambda x: (0 if "__input" in x else 1 if "__seed" in x else 2 if "__defaults" in x else 3, x))
-        cols, cell = 5, 220
+        cols, cell = 5, 200  # under 1 MiB a sheet
         rows = (len(files) + cols - 1) // cols
         parts = [f'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
                  f'width="{cols * cell}" height="{rows * cell}"><rect width="100%" height="100%" fill="white"/>']
