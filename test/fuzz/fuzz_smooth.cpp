@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<Point> points;
   for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
   Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
+  build_mesh(points, soup.triangles, mesh);  // as the tool builds it
   const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces();
   try {
     Renka::smooth_mesh(mesh, Renka::parameters::number_of_iterations(2).check_validity(true));

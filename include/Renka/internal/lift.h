@@ -70,11 +70,8 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   out.position = m.pos[i];
   out.home = ctx.home ? ctx.home[i] : 0;
   Star s;
-  const Index b = m.ring_begin[i];
-  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
-  const Star_category sc = star_category(s, i, ctx);
-  out.category = sc.category;
-  if (s.ring.n > max_moving_valence) return out;
+  Star_category sc;
+  if (!movable_star(m, i, ctx, scratch, s, sc, out)) return out;
   if (sc.category == Vertex_category::corner) return out;
   Vec3 dirs[8];
   int ndirs = 0;

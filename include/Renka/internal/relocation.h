@@ -402,17 +402,27 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
 /// O(valence^2) (a cone's apex of 40 000 triangles: minutes).
 constexpr int max_moving_valence = 1000;
 
+/// Measures and categorizes the star of vertex i (the category goes into
+/// `out`); false when the vertex stays: no normal, or more neighbours than
+/// max_moving_valence. The first steps of every move (relocate, lift).
+template <typename Arrays>
+RENKA_HOT_INLINE bool movable_star(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch, Star& s,
+                                   Star_category& sc, Move_result& out) {
+  const Index b = m.ring_begin[i];
+  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return false;
+  sc = star_category(s, i, ctx);
+  out.category = sc.category;
+  return s.ring.n <= max_moving_valence;
+}
+
 /// Moves vertex i of the flat arrays (seed 2.2): measure, categorize, step, guard.
 template <typename Arrays>
 Move_result relocate_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch) {
   Move_result out;
   out.position = m.pos[i];
   Star s;
-  const Index b = m.ring_begin[i];
-  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return out;
-  const Star_category sc = star_category(s, i, ctx);
-  out.category = sc.category;
-  if (s.ring.n > max_moving_valence) return out;
+  Star_category sc;
+  if (!movable_star(m, i, ctx, scratch, s, sc, out)) return out;
   Vec3 d;
   if (sc.category == Vertex_category::corner || !take_step(s, i, sc, ctx, d)) return out;
   return guard_move(s, i, d, ctx, out);
