@@ -36,6 +36,36 @@ struct Mesh_quality {
   std::size_t degenerate = 0;  ///< triangles of zero area
 };
 
+namespace internal {
+
+/// Positions (user units, through `vpm`) and triangles of a face graph, in
+/// vertex order, the corners in the order of the smoother's triangles
+/// (internal/mesh_arrays.h).
+template <typename TriangleMesh, typename VertexPointMap>
+void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::vector<Vec3>& pos,
+                    std::vector<std::array<Index, 3>>& tri) {
+  auto vindex = get(CGAL::dynamic_vertex_property_t<Index>(), tmesh);
+  pos.clear();
+  tri.clear();
+  for (auto v : vertices(tmesh)) {
+    put(vindex, v, Index(pos.size()));
+    const auto& p = get(vpm, v);
+    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  tri.reserve(num_faces(tmesh));
+  for (auto f : faces(tmesh)) {
+    const auto h = halfedge(f, tmesh);
+    tri.push_back({get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh)), get(vindex, source(h, tmesh))});
+  }
+}
+
+template <typename TriangleMesh>
+void mesh_arrays_of(const TriangleMesh& tmesh, std::vector<Vec3>& pos, std::vector<std::array<Index, 3>>& tri) {
+  mesh_arrays_of(tmesh, get_const_property_map(CGAL::vertex_point, tmesh), pos, tri);
+}
+
+}  // namespace internal
+
 /// Computes Mesh_quality of `tmesh`, any face graph of triangles, with the
 /// measure the smoother's history uses (internal/measures.h), so that a run's
 /// last `history` entry and the quality of its result agree.
@@ -51,22 +81,12 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tmesh));
   constexpr bool has_density = !is_default_parameter<NamedParameters, internal_np::vertex_density_map_t>::value;
-  // flat arrays, the corners in the order of the smoother's triangles (internal/mesh_arrays.h)
-  auto vindex = get(CGAL::dynamic_vertex_property_t<internal::Index>(), tmesh);
   std::vector<internal::Vec3> pos;
-  std::vector<double> density;
-  for (auto v : vertices(tmesh)) {
-    put(vindex, v, internal::Index(pos.size()));
-    const auto& p = get(vpm, v);
-    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    if constexpr (has_density) density.push_back(double(get(get_parameter(np, internal_np::vertex_density_map_tag), v)));
-  }
   std::vector<std::array<internal::Index, 3>> tri;
-  tri.reserve(num_faces(tmesh));
-  for (auto f : faces(tmesh)) {
-    const auto h = halfedge(f, tmesh);
-    tri.push_back({get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh)), get(vindex, source(h, tmesh))});
-  }
+  internal::mesh_arrays_of(tmesh, vpm, pos, tri);
+  std::vector<double> density;
+  if constexpr (has_density)
+    for (auto v : vertices(tmesh)) density.push_back(double(get(get_parameter(np, internal_np::vertex_density_map_tag), v)));
   // in the unit frame: no squared area overflows or underflows at any scale
   const internal::Unit_frame frame = internal::Unit_frame::of(pos);
   for (internal::Vec3& p : pos) p = frame.to_unit(p);
@@ -85,23 +105,6 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
 }
 
 namespace internal {
-
-/// Positions (user units) and triangles of a face graph, in vertex order.
-template <typename TriangleMesh>
-void mesh_arrays_of(const TriangleMesh& tmesh, std::vector<Vec3>& pos, std::vector<std::array<Index, 3>>& tri) {
-  auto vindex = get(CGAL::dynamic_vertex_property_t<Index>(), tmesh);
-  pos.clear();
-  tri.clear();
-  for (auto v : vertices(tmesh)) {
-    put(vindex, v, Index(pos.size()));
-    const auto& p = get(CGAL::vertex_point, tmesh, v);
-    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  for (auto f : faces(tmesh)) {
-    const auto h = halfedge(f, tmesh);
-    tri.push_back({get(vindex, source(h, tmesh)), get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh))});
-  }
-}
 
 /// The largest distance from points sampled on the triangles of `a` to the
 /// surface of `b` (both in one unit frame). Deterministic: each triangle is
