@@ -1,8 +1,17 @@
 cmake_minimum_required(VERSION 3.16)
-project(Renka VERSION 0.1.0 LANGUAGES CXX)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/Renka/version.h RENKA_VERSION_LINE REGEX "define RENKA_VERSION \"")
+string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" RENKA_VERSION_STRING "${RENKA_VERSION_LINE}")
+project(Renka VERSION ${RENKA_VERSION_STRING} LANGUAGES CXX)
 
-option(RENKA_BUILD_TOOLS "Build the renka-smooth command-line tool" ON)
-option(RENKA_BUILD_TESTS "Build the GoogleTest suite" ON)
+# the tools and tests by default only when this is the top-level project (not
+# when another project adds it with add_subdirectory or FetchContent)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(RENKA_TOP_LEVEL ON)
+else()
+  set(RENKA_TOP_LEVEL OFF)
+endif()
+option(RENKA_BUILD_TOOLS "Build the renka-smooth and renka-render command-line tools" ${RENKA_TOP_LEVEL})
+option(RENKA_BUILD_TESTS "Build the test suite" ${RENKA_TOP_LEVEL})
 option(RENKA_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(RENKA_SANITIZE "Build tools and tests with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -73,9 +82,14 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/Renka DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Renka EXPORT RenkaTargets)
 install(EXPORT RenkaTargets NAMESPACE Renka:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Renka)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake.in
-  "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(CGAL 5.5)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/RenkaTargets.cmake\")\n")
-configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake.in
+# the package finds what the exported target links: CGAL, and TBB when this
+# build used it (CGAL::TBB_support comes from CGAL's CGAL_TBB_support module)
+if(TBB_FOUND)
+  set(RENKA_WITH_TBB ON)
+else()
+  set(RENKA_WITH_TBB OFF)
+endif()
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/RenkaConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Renka)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/RenkaConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/RenkaConfigVersion.cmake

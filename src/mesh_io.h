@@ -329,6 +329,22 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
   file.finish(ok && os.good());
 }
 
+/// The arguments, with each `--option=value` split into `--option` and `value`.
+inline std::vector<std::string> split_arguments(int argc, char** argv) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const std::size_t eq = a.find('=');
+    if (a.size() > 2 && a.compare(0, 2, "--") == 0 && eq != std::string::npos) {
+      args.push_back(a.substr(0, eq));
+      args.push_back(a.substr(eq + 1));
+    } else {
+      args.push_back(a);
+    }
+  }
+  return args;
+}
+
 }  // namespace renka_cli
 
 #endif

@@ -9,9 +9,13 @@
 #include <Renka/density.h>
 #include <Renka/categorize_vertices.h>
 #include <Renka/internal/measures.h>
+#include <Renka/version.h>
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <cstring>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -56,10 +60,69 @@ std::string hex(const Rgb& c, double shade) {
   return buf;
 }
 
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// The legend under the picture: what the colours of --color mean.
+std::string legend(const Options& o, double top, double log_dmin, double log_dmax) {
+  std::ostringstream s;
+  s.precision(2);
+  s << std::fixed;
+  const double font = 0.025 * o.size, y = top + 0.035 * o.size, x0 = 0.05 * o.size;
+  auto text = [&](double x, const std::string& t, const char* anchor = "start") {
+    s << "<text x=\"" << x << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\"" << font
+      << "\" text-anchor=\"" << anchor << "\">" << t << "</text>\n";
+  };
+  if (o.color == "category") {
+    const double r = std::max(1.5, 2.5 * o.size / 800.0);
+    double x = x0;
+    for (const auto& [label, fill, radius] : {std::tuple{"smooth (unmarked)", "#c7ccd6", 2.0 * r}, {"crease", "#20a040", r},
+                                              {"corner", "#e02020", 1.6 * r}}) {
+      s << "<circle cx=\"" << x << "\" cy=\"" << y - 0.35 * font << "\" r=\"" << radius << "\" fill=\"" << fill
+        << "\" stroke=\"#303030\" stroke-width=\"0.3\"/>\n";
+      text(x + 2.5 * r + 0.3 * font, label);
+      x += 0.22 * o.size;
+    }
+    return s.str();
+  }
+  // a colour bar of 20 steps with its two ends labelled
+  const bool quality = o.color == "quality";
+  text(x0, quality ? "smallest angle 0" : "density (log) " + std::to_string(log_dmin).substr(0, 6));
+  const double bar0 = x0 + (quality ? 0.22 : 0.34) * o.size, w = 0.4 * o.size / 20, h = 0.6 * font;
+  for (int k = 0; k < 20; ++k) {
+    const double t = (k + 0.5) / 20;
+    s << "<rect x=\"" << bar0 + k * w << "\" y=\"" << y - h << "\" width=\"" << w + 0.5 << "\" height=\"" << h
+      << "\" fill=\"" << hex(quality ? ramp(t) : heat(t), 1.0) << "\"/>\n";
+  }
+  text(bar0 + 20 * w + 0.3 * font, quality ? "60 degrees" : std::to_string(log_dmax).substr(0, 6));
+  return s.str();
+}
+
+const char* const usage_text =
+    "usage: renka-render INPUT OUTPUT.svg|OUTPUT.png [options]\n"
+    "  --view AZ EL      azimuth and elevation of the view, degrees (default 30 20)\n"
+    "  --color C         none | category | quality | density (default none); a legend says what the colours mean\n"
+    "  --size W          width in pixels (default 800, at least 100)\n"
+    "  --title TEXT      a title above the picture\n"
+    "  --no-edges        faces only\n"
+    "  --up x|y|z        the axis drawn upwards (default z)\n"
+    "  --help, --version\n"
+    "an option's value may also follow '=': --size=400\n"
+    "exit status: 0 success, 1 usage error, 2 bad input, 3 the picture cannot be written\n";
+
 int usage(const std::string& why) {
-  std::cerr << "renka-render: " << why << "\n"
-            << "usage: renka-render INPUT OUTPUT.svg|OUTPUT.png [--view AZ EL] "
-               "[--color none|category|quality|density] [--size W] [--title TEXT] [--no-edges] [--up x|y|z]\n";
+  std::cerr << "renka-render: " << why << " (renka-render --help lists the options)\n";
   return 1;
 }
 
@@ -68,15 +131,19 @@ int usage(const std::string& why) {
 int main(int argc, char** argv) {
   Options o;
   std::vector<std::string> pos;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto need = [&](int k) { return i + k < argc; };
-    if (a == "--view" && need(2)) { o.az = std::atof(argv[++i]); o.el = std::atof(argv[++i]); }
-    else if (a == "--color" && need(1)) o.color = argv[++i];
-    else if (a == "--size" && need(1)) o.size = std::max(100, std::atoi(argv[++i]));
-    else if (a == "--title" && need(1)) o.title = argv[++i];
+  const std::vector<std::string> args = renka_cli::split_arguments(argc, argv);
+  const int n = int(args.size());
+  for (int i = 0; i < n; ++i) {
+    const std::string& a = args[i];
+    auto need = [&](int k) { return i + k < n; };
+    if (a == "--help" || a == "-h") { std::cout << usage_text; return 0; }
+    else if (a == "--version") { std::cout << "renka-render " << RENKA_VERSION << "\n"; return 0; }
+    else if (a == "--view" && need(2)) { o.az = std::atof(args[++i].c_str()); o.el = std::atof(args[++i].c_str()); }
+    else if (a == "--color" && need(1)) o.color = args[++i];
+    else if (a == "--size" && need(1)) o.size = std::max(100, std::atoi(args[++i].c_str()));
+    else if (a == "--title" && need(1)) o.title = args[++i];
     else if (a == "--no-edges") o.edges = false;
-    else if (a == "--up" && need(1)) o.up = argv[++i][0];
+    else if (a == "--up" && need(1)) o.up = args[++i].empty() ? 'z' : args[i][0];
     else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
     else pos.push_back(a);
   }
@@ -129,10 +196,11 @@ int main(int argc, char** argv) {
     xmin = std::min(xmin, P[v.idx()].x); xmax = std::max(xmax, P[v.idx()].x);
     ymin = std::min(ymin, P[v.idx()].y); ymax = std::max(ymax, P[v.idx()].y);
   }
-  const double margin = 0.04, title_h = o.title.empty() ? 0.0 : 0.06;
+  const double margin = 0.04, title_h = o.title.empty() ? 0.0 : 0.06, legend_h = o.color == "none" ? 0.0 : 0.06;
   const double span = std::max(xmax - xmin, ymax - ymin);
   const double scale = span > 0 ? o.size * (1 - 2 * margin) / span : 1.0;
-  const double height = (ymax - ymin) * scale + 2 * margin * o.size + title_h * o.size;
+  const double picture_h = (ymax - ymin) * scale + 2 * margin * o.size + title_h * o.size;
+  const double height = picture_h + legend_h * o.size;
   auto X = [&](const Vec3& q) { return margin * o.size + (q.x - xmin) * scale + 0.5 * (o.size * (1 - 2 * margin) - (xmax - xmin) * scale); };
   auto Y = [&](const Vec3& q) { return (margin + title_h) * o.size + (q.y - ymin) * scale; };
 
@@ -203,18 +271,23 @@ int main(int argc, char** argv) {
         << "\" viewBox=\"0 0 " << o.size << " " << int(height) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     if (!o.title.empty())
       out << "<text x=\"" << o.size / 2 << "\" y=\"" << 0.055 * o.size
-          << "\" font-family=\"sans-serif\" font-size=\"" << 0.035 * o.size << "\" text-anchor=\"middle\">" << o.title
-          << "</text>\n";
+          << "\" font-family=\"sans-serif\" font-size=\"" << 0.035 * o.size << "\" text-anchor=\"middle\">"
+          << xml_escaped(o.title) << "</text>\n";
     for (const auto& it : items) out << it.svg;
+    if (legend_h > 0) out << legend(o, picture_h, dmin, dmax);
     out << "</svg>\n";
     if (!out) {
       std::remove(svg_path.c_str());
       std::cerr << "renka-render: cannot write " << o.output << "\n";
-      return 2;
+      return 3;
     }
   }
   if (ext == "svg") {
-    if (std::rename(svg_path.c_str(), o.output.c_str()) != 0) return 2;
+    if (std::rename(svg_path.c_str(), o.output.c_str()) != 0) {
+      std::remove(svg_path.c_str());
+      std::cerr << "renka-render: cannot write " << o.output << ": " << std::strerror(errno) << "\n";
+      return 3;
+    }
     return 0;
   }
   const std::string tmp_png = o.output + ".tmp" + std::to_string(::getpid()) + ".png";
@@ -224,7 +297,7 @@ int main(int argc, char** argv) {
   if (rc != 0 || std::rename(tmp_png.c_str(), o.output.c_str()) != 0) {
     std::remove(tmp_png.c_str());
     std::cerr << "renka-render: rsvg-convert failed (install librsvg2-bin)\n";
-    return 2;
+    return 3;
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
+#include <Renka/version.h>
 
 #include <nlohmann/json.hpp>
 
@@ -76,9 +77,11 @@ std::string usage_text() {
          "  --density-bounds MIN MAX  clamp of the computed densities (curvature, feature-size)\n"
          "  --write-density       with a .ply OUTPUT: store each vertex's density and category\n"
          "                        (0 smooth, 1 crease, 2 corner, 3 fixed) as vertex properties\n"
-         "  --report FILE.json    write the quality and timing report\n"
+         "  --report FILE.json    write the quality and timing report ('-': to standard output)\n"
          "  --in-place            allow OUTPUT to be INPUT (still written atomically)\n"
          "  --quiet               print nothing on success\n"
+         "  --version             print the version\n"
+         "an option's value may also follow '=': --iterations=5\n"
          "exit status: 0 success, 1 usage error, 2 bad input, 3 an output cannot be written\n"
          "(with 1, 2 or 3 nothing is written: OUTPUT and the report go through temporaries)\n";
 }
@@ -112,19 +115,33 @@ int parse_int(const std::string& flag, const char* s, int lo) {
 
 Options parse(int argc, char** argv) {
   Options o;
+  const std::vector<std::string> args = renka_cli::split_arguments(argc, argv);
+  const int n = int(args.size());
+  // options without a value: `--quiet=1` is an error, not a stray positional argument
+  for (int i = 1; i <= argc - 1; ++i) {
+    const std::string a = argv[i];
+    const std::size_t eq = a.find('=');
+    if (a.compare(0, 2, "--") != 0 || eq == std::string::npos) continue;
+    const std::string flag = a.substr(0, eq);
+    for (const char* f : {"--help", "--version", "--write-density", "--in-place", "--no-flips", "--no-project",
+                          "--structure-tensor", "--preserve-volume", "--seed-settings", "--quiet"})
+      if (flag == f) throw Usage_error(flag + " takes no value");
+    if (flag == "--density-bounds") throw Usage_error("--density-bounds takes two values: --density-bounds MIN MAX");
+  }
   std::vector<std::string> positional;
   const std::map<std::string, Renka::Method> methods = {
       {"laplacian", Renka::Method::laplacian},       {"sodt", Renka::Method::sodt},
       {"angle", Renka::Method::angle_based},         {"area", Renka::Method::uniform_area},
       {"hybrid", Renka::Method::hybrid},             {"curvature", Renka::Method::curvature_density},
       {"feature-size", Renka::Method::feature_size_density}};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+  for (int i = 0; i < n; ++i) {
+    const std::string& a = args[i];
     auto value = [&]() -> const char* {
-      if (i + 1 >= argc) throw Usage_error(a + " needs a value");
-      return argv[++i];
+      if (i + 1 >= n) throw Usage_error(a + " needs a value");
+      return args[++i].c_str();
     };
     if (a == "--help" || a == "-h") { std::cout << usage_text(); std::exit(0); }
+    else if (a == "--version") { std::cout << "renka-smooth " << RENKA_VERSION << "\n"; std::exit(0); }
     else if (a == "--method") {
       o.method_name = value();
       auto it = methods.find(o.method_name);
@@ -213,7 +230,7 @@ void check_paths(const Options& o) {
   const std::string output = renka_cli::target_of(o.output);
   if (!o.in_place && output == input)
     throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
-  if (o.report.empty()) return;
+  if (o.report.empty() || o.report == "-") return;
   const std::string report = renka_cli::target_of(o.report);
   if (report == input) throw Usage_error("--report names the INPUT file; refusing to overwrite it");
   if (report == output) throw Usage_error("--report names the OUTPUT file");
@@ -359,13 +376,14 @@ int main(int argc, char** argv) {
     renka_cli::Atomic_file out(o.output, 0);
     renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density);
     std::unique_ptr<renka_cli::Atomic_file> report;
-    if (!o.report.empty()) {
+    if (!o.report.empty() && o.report != "-") {
       report = std::make_unique<renka_cli::Atomic_file>(o.report, 1);
       report->stream() << report_json(o, rep, before, after, h).dump(2) << "\n";
       report->finish(true);
     }
     out.commit();
     if (report) report->commit();
+    if (o.report == "-") std::cout << report_json(o, rep, before, after, h).dump(2) << std::endl;
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 3;

@@ -225,12 +225,36 @@ check "unknown output format exits 1" "[ $? -eq 1 ] && [ ! -e '$work/x.xyz' ]"
 "$tool" "$data/sphere162.off" 2>/dev/null
 check "missing OUTPUT exits 1" "[ $? -eq 1 ]"
 
+# the conventions of command-line tools: --version, --option=value, --report -
+"$tool" --version > "$work/version.txt"
+check "--version" "[ $? -eq 0 ] && grep -Eq '^renka-smooth [0-9]+\.[0-9]+\.[0-9]+$' '$work/version.txt'"
+"$tool" "$data/sphere162.off" "$work/eq.off" --iterations=3 --max-step=0.05 --report="$work/eq.json" --quiet
+check "--option=value" "[ $? -eq 0 ] && [ -s '$work/eq.off' ] && grep -q '\"iterations\"' '$work/eq.json'"
+"$tool" "$data/sphere162.off" "$work/eq2.off" --quiet=1 2>"$work/err"
+check "--quiet=1 refused in one line" "[ $? -eq 1 ] && [ \$(wc -l < '$work/err') -eq 1 ] && grep -q 'takes no value' '$work/err' && [ ! -e '$work/eq2.off' ]"
+"$tool" "$data/sphere162.off" "$work/so.off" --report - > "$work/stdout.json" 2>"$work/summary.txt"
+python3 - "$work/stdout.json" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: --report - gives JSON on stdout"; }
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["iterations"] > 0 and "hausdorff_percent" in r["output"], r
+PY
+check "--report - keeps the summary on stderr" "grep -q 'alpha_min' '$work/summary.txt' && [ ! -e '$work/-' ]"
+
 # the renderer: SVG always, PNG through rsvg-convert
 if [ -n "$render" ]; then
   for c in none category quality density; do
     "$render" "$data/sphere162.off" "$work/r-$c.svg" --color $c --title "$c"
     check "render --color $c" "[ $? -eq 0 ] && grep -q '<polygon' '$work/r-$c.svg'"
   done
+  for c in category quality density; do
+    check "render --color $c has a legend" "grep -q '<text' '$work/r-$c.svg' && [ \$(grep -c '<text' '$work/r-$c.svg') -ge 3 ]"
+  done
+  "$render" --help > "$work/rh.txt"
+  check "render --help exits 0" "[ $? -eq 0 ] && grep -q 'usage: renka-render' '$work/rh.txt'"
+  "$render" --version > "$work/rv.txt"
+  check "render --version" "[ $? -eq 0 ] && grep -Eq '^renka-render [0-9.]+$' '$work/rv.txt'"
+  "$render" "$data/sphere162.off" "$work/r-eq.svg" --size=300 --title "a <b> & c"
+  check "render --size=300, title escaped" "[ $? -eq 0 ] && grep -q 'width=\"300\"' '$work/r-eq.svg' && grep -q '&lt;b&gt; &amp;' '$work/r-eq.svg'"
   "$render" "$data/sphere162.off" "$work/r.png" --up y
   check "render PNG" "[ $? -eq 0 ] && head -c 8 '$work/r.png' | grep -q PNG"
   "$render" "$data/bad/quad.off" "$work/bad.png" 2>/dev/null

@@ -620,16 +620,63 @@ TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
   EXPECT_THROW(Renka::smooth_mesh(quad), Renka::Invalid_input);
   Mesh empty;
   EXPECT_EQ(Renka::smooth_mesh(empty).iterations, 0);
-  // removed but uncollected elements: a clear error, not a write out of bounds
-  Mesh holes = Renka_test::random_sphere(100, 5);
+}
+
+TEST(Driver, RemovedElementsAreSkippedAsCgalDoes) {
+  // a Surface_mesh with removed, uncollected elements (isotropic_remeshing leaves
+  // them): the valid elements are smoothed, the removed ones left alone
+  Mesh holes = Renka_test::random_sphere(400, 5);
   const V gone = *holes.vertices().begin();
   std::vector<Mesh::Face_index> star;
   for (auto f : CGAL::faces_around_target(holes.halfedge(gone), holes)) star.push_back(f);
   for (auto f : star) CGAL::Euler::remove_face(holes.halfedge(f), holes);  // leaves a hole; `gone` is removed
+  const V last = *std::prev(holes.vertices().end());
+  std::vector<Mesh::Face_index> last_star;
+  for (auto f : CGAL::faces_around_target(holes.halfedge(last), holes)) last_star.push_back(f);
+  for (auto f : last_star) CGAL::Euler::remove_face(holes.halfedge(f), holes);
   ASSERT_TRUE(holes.has_garbage());
-  EXPECT_THROW(Renka::smooth_mesh(holes), Renka::Invalid_input);
-  holes.collect_garbage();
-  EXPECT_GT(Renka::smooth_mesh(holes).iterations, 0);
+  ASSERT_TRUE(holes.is_removed(gone));
+  const Mesh before = holes;
+  const double alpha_in = Renka::mesh_quality(holes).alpha_min;
+  const Renka::Smoothing_report r = Renka::smooth_mesh(holes);
+  EXPECT_GT(r.returned_iteration, 0);
+  EXPECT_GT(Renka::mesh_quality(holes).alpha_min, alpha_in + 5);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(holes));
+  EXPECT_EQ(holes.number_of_vertices(), before.number_of_vertices());
+  EXPECT_EQ(holes.number_of_removed_vertices(), before.number_of_removed_vertices());
+  EXPECT_EQ(holes.point(gone), before.point(gone));  // a removed vertex is not touched
+  std::size_t moved = 0;
+  for (V v : holes.vertices()) {
+    ASSERT_TRUE(std::isfinite(CGAL::to_double(holes.point(v).x())));
+    moved += holes.point(v) != before.point(v);
+  }
+  EXPECT_GT(moved, holes.number_of_vertices() / 2);
+  // a copy without the garbage gets as good a result
+  Mesh collected = before;
+  collected.collect_garbage();
+  Renka::smooth_mesh(collected);
+  EXPECT_GT(Renka::mesh_quality(collected).alpha_min, alpha_in + 5);
+}
+
+TEST(Driver, FacesOutsideTheRangeMayHaveAnyDegree) {
+  // a triangulated patch beside a quad: only the patch is smoothed, the quad's
+  // vertices stay to the bit; a quad inside the range is refused
+  Mesh m = Renka_test::random_square(300, 12, 3);
+  std::vector<Mesh::Face_index> patch(m.faces().begin(), m.faces().end());
+  // a quad on a border edge of the square
+  Mesh::Halfedge_index border;
+  for (auto h : m.halfedges())
+    if (m.is_border(h)) { border = h; break; }
+  const V a = m.source(border), b = m.target(border);
+  const K::Point_3 pa = m.point(a), pb = m.point(b);
+  const K::Vector_3 out = CGAL::cross_product(K::Vector_3(0, 0, 1), pb - pa);  // away from the square
+  const V c = m.add_vertex(pa + out), d = m.add_vertex(pb + out);
+  ASSERT_NE(m.add_face(a, b, d, c), Mesh::null_face());
+  const Mesh before = m;
+  const Renka::Smoothing_report r = Renka::smooth_mesh(patch, m);
+  EXPECT_GT(r.returned_iteration, 0);  // an iterate with a larger smallest angle than the input's
+  for (V v : {a, b, c, d}) EXPECT_EQ(m.point(v), before.point(v));
+  EXPECT_THROW(Renka::smooth_mesh(m), Renka::Invalid_input);
 }
 
 TEST(Driver, BadDensityBoundsAreRefusedWhateverTheMethod) {

@@ -13,6 +13,7 @@
 #include <Renka/internal/settings.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -398,6 +399,12 @@ TEST(NamedParameters, ChainInAnyOrderAndPassToCgal) {
   const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(
       *m.faces().begin(), m, Renka::parameters::method(Renka::Method::sodt).vertex_point_map(m.points()));
   EXPECT_NEAR(n.squared_length(), 1.0, 1e-12);
+  // held in a variable: CGAL's overloads with a range first would take the pack
+  // as the mesh (an exact match, where the pack overload needs a conversion to
+  // CGAL's base type), so it goes as np.cgal()
+  const auto held = Renka::parameters::method(Renka::Method::sodt).vertex_point_map(m.points());
+  EXPECT_DOUBLE_EQ(CGAL::Polygon_mesh_processing::area(m, held.cgal()), CGAL::Polygon_mesh_processing::area(m));
+  EXPECT_EQ(read_settings(held.cgal()).method, Renka::Method::sodt);  // our names survive the conversion
 }
 
 TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {

@@ -36,14 +36,18 @@ RENKA_OWN_NAMED_PARAMETERS(RENKA_DECLARE_TAG)
 }  // namespace internal_np
 
 /// A CGAL named-parameter pack whose members also start our parameters, so
-/// that chains mix CGAL's names and ours in any order. Every CGAL function
-/// accepts it, since it is a CGAL::Named_function_parameters.
+/// that chains mix CGAL's names and ours in any order. It is a
+/// CGAL::Named_function_parameters, so a CGAL function takes it as a temporary;
+/// a pack held in a variable is a better match, for CGAL's overloads that take a
+/// range first, as the mesh argument than as the pack: pass `np.cgal()` then.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   using cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;
   using self = Named_parameters<T, Tag, Base>;
 
   Named_parameters() = default;
+  /// This pack as CGAL's own type, for CGAL's functions (see above).
+  cgal_base cgal() const { return *this; }
   explicit Named_parameters(const T& v) : cgal_base(v) {}
   Named_parameters(const T& v, const Base& b) : cgal_base(v, b) {}
 

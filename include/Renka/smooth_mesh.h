@@ -28,7 +28,11 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
   const auto start = std::chrono::steady_clock::now();
   const Settings st = read_settings(np);
   check_settings(st);
-  if (!CGAL::is_triangle_mesh(tmesh)) throw Invalid_input("the mesh has a face that is not a triangle");
+  // faces outside the range may have any degree: their vertices do not move
+  for (auto f : face_range)
+    if (CGAL::halfedges_around_face(halfedge(f, tmesh), tmesh).size() != 3)
+      throw Invalid_input(whole_mesh ? "the mesh has a face that is not a triangle"
+                                     : "a face of the range to smooth is not a triangle");
   Smoothing_report report;
   if (num_faces(tmesh) > 0) {
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
@@ -63,13 +67,14 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///
 /// @tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::face_descriptor`
 /// @tparam TriangleMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`,
-///         `CGAL::Polyhedron_3`) whose faces are all triangles
-/// @pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh`);
-///      Invalid_input is thrown for a face that is not a triangle, for non-finite
-///      coordinates (any finite ones are accepted: the run computes in a unit frame,
-///      so the result does not depend on the scale), and for a vertex index map out of range (a `Surface_mesh`
-///      with removed elements: call `collect_garbage()` first); a vertex whose
-///      faces form several umbrellas stays in place
+///         `CGAL::Polyhedron_3`) whose faces in `face_range` are triangles (faces
+///         outside it may have any degree; their vertices do not move)
+/// @pre `tmesh` is a valid polygon mesh (`CGAL::is_valid_polygon_mesh`);
+///      Invalid_input is thrown for a face of the range that is not a triangle and
+///      for non-finite coordinates (any finite ones are accepted: the run computes in
+///      a unit frame, so the result does not depend on the scale); removed elements
+///      of a `Surface_mesh` (left by `isotropic_remeshing`) are skipped, as CGAL's
+///      functions skip them; a vertex whose faces form several umbrellas stays in place
 /// @throws std::invalid_argument for an out-of-range option or bad density bounds
 ///
 /// Named parameters (name: description; type; default):

@@ -91,7 +91,9 @@ class Smoother {
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using edge_descriptor = typename GT::edge_descriptor;
   using Point = typename boost::property_traits<VertexPointMap>::value_type;
-  using Vertex_index_map = decltype(CGAL::get_initialized_vertex_index_map(std::declval<TriangleMesh&>()));
+  // dense indices 0..n-1 in iteration order: a Surface_mesh's own indices have
+  // holes where elements were removed (isotropic_remeshing leaves them)
+  using Vertex_index_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Index>>::type;
   using Edge_flag_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::uint8_t>>::type;
 
   /// Progress within a phase, for stall_iterations: an iteration makes progress
@@ -123,19 +125,16 @@ class Smoother {
   };
 
  public:
-  /// Reads the positions into the unit frame; Invalid_input for a vertex index
-  /// out of range or a non-finite coordinate.
+  /// Reads the positions into the unit frame; Invalid_input for a non-finite coordinate.
   Smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Settings& st)
-      : tmesh_(tmesh), vpm_(vpm), st_(st), vindex_(CGAL::get_initialized_vertex_index_map(tmesh)),
+      : tmesh_(tmesh), vpm_(vpm), st_(st), vindex_(get(CGAL::dynamic_vertex_property_t<Index>(), tmesh)),
         queued_(get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh)) {
-    const std::size_t nv = std::size_t(std::distance(vertices(tmesh).begin(), vertices(tmesh).end()));
-    verts_.resize(nv);
     for (vertex_descriptor v : vertices(tmesh)) {
-      if (index(v) >= nv)
-        throw Invalid_input("vertex index " + std::to_string(index(v)) +
-                            " out of range (removed elements? collect_garbage())");
-      verts_[index(v)] = v;
+      if (verts_.size() >= std::size_t(no_index)) throw Invalid_input("more than 2^32 - 1 vertices");
+      put(vindex_, v, Index(verts_.size()));
+      verts_.push_back(v);
     }
+    const std::size_t nv = verts_.size();
     m_.pos.resize(nv);
     for (std::size_t i = 0; i < nv; ++i) m_.pos[i] = read_position(i);
     frame_ = Unit_frame::of(m_.pos);
