@@ -329,19 +329,24 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
   file.finish(ok && os.good());
 }
 
-/// The arguments, with each `--option=value` split into `--option` and `value`.
-inline std::vector<std::string> split_arguments(int argc, char** argv) {
+/// The arguments, with each `--option=value` split into `--option` and `value`;
+/// `attached[k]` says that argument k is a value split off that way.
+inline std::vector<std::string> split_arguments(int argc, char** argv, std::vector<bool>* attached = nullptr) {
   std::vector<std::string> args;
+  std::vector<bool> split;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const std::size_t eq = a.find('=');
     if (a.size() > 2 && a.compare(0, 2, "--") == 0 && eq != std::string::npos) {
       args.push_back(a.substr(0, eq));
       args.push_back(a.substr(eq + 1));
+      split.insert(split.end(), {false, true});
     } else {
       args.push_back(a);
+      split.push_back(false);
     }
   }
+  if (attached) *attached = split;
   return args;
 }
 

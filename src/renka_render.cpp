@@ -12,16 +12,16 @@
 #include <Renka/version.h>
 
 #include <algorithm>
-#include <cmath>
-#include <tuple>
-#include <cstring>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 #include <unistd.h>
 
@@ -80,9 +80,9 @@ std::string legend(const Options& o, double top, double log_dmin, double log_dma
   s.precision(2);
   s << std::fixed;
   const double font = 0.025 * o.size, y = top + 0.035 * o.size, x0 = 0.05 * o.size;
-  auto text = [&](double x, const std::string& t, const char* anchor = "start") {
-    s << "<text x=\"" << x << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\"" << font
-      << "\" text-anchor=\"" << anchor << "\">" << t << "</text>\n";
+  auto text = [&](double x, const std::string& t) {
+    s << "<text x=\"" << x << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\"" << font << "\">" << t
+      << "</text>\n";
   };
   if (o.color == "category") {
     const double r = std::max(1.5, 2.5 * o.size / 800.0);

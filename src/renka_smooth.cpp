@@ -115,18 +115,16 @@ int parse_int(const std::string& flag, const char* s, int lo) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  const std::vector<std::string> args = renka_cli::split_arguments(argc, argv);
+  std::vector<bool> attached;
+  const std::vector<std::string> args = renka_cli::split_arguments(argc, argv, &attached);
   const int n = int(args.size());
   // options without a value: `--quiet=1` is an error, not a stray positional argument
-  for (int i = 1; i <= argc - 1; ++i) {
-    const std::string a = argv[i];
-    const std::size_t eq = a.find('=');
-    if (a.compare(0, 2, "--") != 0 || eq == std::string::npos) continue;
-    const std::string flag = a.substr(0, eq);
+  for (int i = 0; i + 1 < n; ++i) {
+    if (!attached[i + 1]) continue;
     for (const char* f : {"--help", "--version", "--write-density", "--in-place", "--no-flips", "--no-project",
                           "--structure-tensor", "--preserve-volume", "--seed-settings", "--quiet"})
-      if (flag == f) throw Usage_error(flag + " takes no value");
-    if (flag == "--density-bounds") throw Usage_error("--density-bounds takes two values: --density-bounds MIN MAX");
+      if (args[i] == f) throw Usage_error(args[i] + " takes no value");
+    if (args[i] == "--density-bounds") throw Usage_error("--density-bounds takes two values: --density-bounds MIN MAX");
   }
   std::vector<std::string> positional;
   const std::map<std::string, Renka::Method> methods = {
