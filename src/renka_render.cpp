@@ -226,9 +226,9 @@ int main(int argc, char** argv) {
     auto rot = [&](const Vec3& q) {
       return o.up == 'y' ? Vec3(q.x, -q.z, q.y) : o.up == 'x' ? Vec3(q.y, q.z, q.x) : q;
     };
-    const Vec3 n = rot(Renka::internal::cross(B - A, C - A));
-    const double ln = Renka::internal::norm(n);
-    const double lambert = ln > 0 ? std::abs(Renka::internal::dot(n, dir)) / ln : 0.0;
+    const Vec3 normal = rot(Renka::internal::cross(B - A, C - A));
+    const double ln = Renka::internal::norm(normal);
+    const double lambert = ln > 0 ? std::abs(Renka::internal::dot(normal, dir)) / ln : 0.0;
     const double shade = 0.35 + 0.65 * lambert;
     Rgb base{0.78, 0.80, 0.84};
     if (o.color == "quality") {

@@ -7,6 +7,7 @@ add_executable(renka_tests
   test_smoothing.cpp)
 target_include_directories(renka_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(renka_tests PRIVATE Renka::Renka GTest::gtest GTest::gtest_main)
+target_compile_options(renka_tests PRIVATE ${RENKA_WARNING_FLAGS})
 target_compile_definitions(renka_tests PRIVATE
   RENKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RENKA_DATA_DIR="${RENKA_DATA_DIR}")
@@ -27,4 +28,31 @@ if(RENKA_BUILD_TOOLS)
                    -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/sphere162.off
                    -DCAD_MESH=${RENKA_DATA_DIR}/fandisk.off -P ${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
   set_tests_properties(examples_downstream PROPERTIES TIMEOUT 900)
+endif()
+
+# What the library refuses at compile time (static_assert with a message), and
+# the control that the same call with a kernel it serves compiles.
+set(RENKA_COMPILE_CHECK ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+    "-I$<JOIN:$<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
+foreach(case epeck_points geom_traits_not_a_kernel)
+  add_test(NAME compile_refuses_${case}
+           COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/${case}.cpp COMMAND_EXPAND_LISTS)
+  set_tests_properties(compile_refuses_${case} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "static assertion failed: Renka::smooth_mesh")
+endforeach()
+add_test(NAME compile_accepts_geom_traits
+         COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/geom_traits_epick.cpp
+         COMMAND_EXPAND_LISTS)
+
+# -Wall -Wextra -Wshadow clean, with and without TBB (test/warnings.sh)
+add_test(NAME no_warnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/warnings.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR})
+
+# The reference documentation (doc/Doxyfile) builds with no warning
+find_program(RENKA_DOXYGEN doxygen)
+if(RENKA_DOXYGEN)
+  add_test(NAME reference_docs
+           COMMAND ${CMAKE_COMMAND} -E env RENKA_DOC_OUT=${PROJECT_BINARY_DIR}/doc ${RENKA_DOXYGEN} doc/Doxyfile
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  message(STATUS "doxygen not found: the reference_docs test is left out")
 endif()

@@ -34,8 +34,8 @@ PY
 python3 - "$work/help.txt" "$data/../../include/Renka/smooth_mesh.h" <<'PY' && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAILED: --help defaults"; }
 import re, sys
 help_text, header = open(sys.argv[1]).read(), open(sys.argv[2]).read()
-doc = dict(re.findall(r"/// - `(\w+)`:[\s\S]*?default: `([^`]*)`", header))
-angle = re.search(r"default: `(\d+)` after hybrid, `(\d+)` after a density method", header)
+doc = dict(re.findall(r"\\cgalParamNBegin\{(\w+)\}(?:(?!\\cgalParamNEnd)[\s\S])*?\\cgalParamDefault\{`([^`]*)`", header))
+angle = re.search(r"cgalParamDefault\{`(\d+)` after hybrid, `(\d+)` after a density method", header)
 want = {"--iterations": doc["number_of_iterations"], "--sweeps": doc["sweeps_per_iteration"],
         "--max-step": doc["max_step"], "--tolerance": doc["convergence_tolerance"],
         "--threads": doc["number_of_threads"], "--epsilon": doc["feature_epsilon"] + ", " + doc["feature_eta"],

@@ -506,7 +506,9 @@ TEST(Constraints, FaceRangeLeavesTheRestAlone) {
     bool inside = true;
     for (auto h : CGAL::halfedges_around_target(v, out))
       if (std::find(upper.begin(), upper.end(), out.face(h)) == upper.end()) inside = false;
-    if (!inside) EXPECT_TRUE(same_bits(out.point(v), in.point(v)));
+    if (!inside) {
+      EXPECT_TRUE(same_bits(out.point(v), in.point(v)));
+    }
     moved += !same_bits(out.point(v), in.point(v));
   }
   EXPECT_GT(moved, 0u);
@@ -844,7 +846,9 @@ TEST(NeverWorse, GoodMeshesAreNotMadeWorse) {
     const double a0 = Renka::mesh_quality(in).alpha_min, a1 = Renka::mesh_quality(out).alpha_min;
     EXPECT_GE(a1, a0) << name;
     const double h = Renka::hausdorff_percent(in, out);
-    if (std::string(name) != "anchor.off") EXPECT_LT(h, 2.0) << name;  // anchor: 519 vertices, coarse CAD
+    if (std::string(name) != "anchor.off") {  // anchor: 519 vertices, coarse CAD
+      EXPECT_LT(h, 2.0) << name;
+    }
     std::printf("[ figures  ] %s: alpha %.1f -> %.1f, h %.2f%%\n", name, a0, a1, h);
   }
 }

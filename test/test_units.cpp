@@ -424,14 +424,14 @@ TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {
 }
 
 TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
-  // parse "- `name`: ...  type: ...; default: `value`" from the header
+  // parse CGAL's blocks, "\cgalParamNBegin{name} ... \cgalParamDefault{`value`", from the header
   std::ifstream in(std::string(RENKA_SOURCE_DIR) + "/include/Renka/smooth_mesh.h");
   ASSERT_TRUE(in);
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
   std::map<std::string, std::string> documented;
-  const std::regex item(R"(/// - `(\w+)`:[\s\S]*?default: `([^`]*)`)");
+  const std::regex item(R"(\\cgalParamNBegin\{(\w+)\}(?:(?!\\cgalParamNEnd)[\s\S])*?\\cgalParamDefault\{`([^`]*)`)");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), item); it != std::sregex_iterator(); ++it)
     documented[(*it)[1]] = (*it)[2];
   const Settings d = read_settings(Renka::parameters::default_values());
@@ -470,13 +470,13 @@ TEST(NamedParameters, DocumentedDefaultsAreTheOnesUsed) {
   }
   // angle_iterations: one default per kind of method
   std::smatch angle;
-  ASSERT_TRUE(std::regex_search(text, angle, std::regex(R"(default: `(\d+)` after hybrid, `(\d+)` after a density method)")));
+  ASSERT_TRUE(std::regex_search(text, angle, std::regex(R"(cgalParamDefault\{`(\d+)` after hybrid, `(\d+)` after a density method)")));
   EXPECT_EQ(angle[1].str(), num(default_angle_iterations(Renka::Method::hybrid)));
   EXPECT_EQ(angle[2].str(), num(default_angle_iterations(Renka::Method::curvature_density)));
   EXPECT_EQ(angle[2].str(), num(default_angle_iterations(Renka::Method::feature_size_density)));
   // lift_iterations: after the angle methods and after the others
   std::smatch lift;
-  ASSERT_TRUE(std::regex_search(text, lift, std::regex(R"(default: `(\d+)` after hybrid and angle-based, `(\d+)` after the other methods)")));
+  ASSERT_TRUE(std::regex_search(text, lift, std::regex(R"(cgalParamDefault\{`(\d+)` after hybrid and angle-based, `(\d+)` after the other methods)")));
   EXPECT_EQ(lift[1].str(), num(default_lift_iterations(Renka::Method::hybrid)));
   EXPECT_EQ(lift[1].str(), num(default_lift_iterations(Renka::Method::angle_based)));
   for (Renka::Method m : {Renka::Method::laplacian, Renka::Method::sodt, Renka::Method::uniform_area,

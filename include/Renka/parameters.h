@@ -42,21 +42,25 @@ RENKA_OWN_NAMED_PARAMETERS(RENKA_DECLARE_TAG)
 /// range first, as the mesh argument than as the pack: pass `np.cgal()` then.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
-  using cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;
-  using self = Named_parameters<T, Tag, Base>;
+  using cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;  ///< CGAL's pack this one is
+  using self = Named_parameters<T, Tag, Base>;                       ///< this pack's type
 
   Named_parameters() = default;
   /// This pack as CGAL's own type, for CGAL's functions (see above).
   cgal_base cgal() const { return *this; }
-  explicit Named_parameters(const T& v) : cgal_base(v) {}
-  Named_parameters(const T& v, const Base& b) : cgal_base(v, b) {}
+  /// A pack of one parameter.
+  explicit Named_parameters(const T& value) : cgal_base(value) {}
+  /// The parameter `value` in front of the pack `base_pack`.
+  Named_parameters(const T& value, const Base& base_pack) : cgal_base(value, base_pack) {}
 
 #define CGAL_add_named_parameter(X, Y, Z)                      \
   template <typename K>                                        \
   Named_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const { \
     return Named_parameters<K, CGAL::internal_np::X, self>(k, *this); \
   }
+#ifndef RENKA_DOXYGEN  // the documentation does not list CGAL's names
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
 #define RENKA_MEMBER(N)                                              \
@@ -92,7 +96,9 @@ inline Default_named_parameters default_values() { return Default_named_paramete
   Named_parameters<K, CGAL::internal_np::X> Z(const K& k) {    \
     return Named_parameters<K, CGAL::internal_np::X>(k);       \
   }
+#ifndef RENKA_DOXYGEN  // the documentation does not list CGAL's names
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
 #define RENKA_FREE(N)                                        \

@@ -32,7 +32,7 @@ struct Mesh_quality {
   double gamma_max = 0;  ///< largest angle, degrees
   double sigma = 0;      ///< 100 std(r) / mean(r), r = area times triangle weight (percent)
   double area = 0;       ///< total surface area
-  std::size_t triangles = 0;
+  std::size_t triangles = 0;   ///< triangles measured
   std::size_t degenerate = 0;  ///< triangles of zero area
 };
 

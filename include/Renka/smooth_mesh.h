@@ -13,12 +13,38 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/Kernel_traits.h>
 
 #include <chrono>
 #include <type_traits>
 
 namespace Renka {
 namespace internal {
+
+template <typename T, typename = void>
+struct has_floating_ft : std::false_type {};
+template <typename T>
+struct has_floating_ft<T, std::void_t<typename T::FT>> : std::is_floating_point<typename T::FT> {};
+
+/// What the run can serve, checked at compile time: it computes in double
+/// (its own exact predicate decides the flips), so a point type or a
+/// `geom_traits` whose number type is not a floating-point type (an exact
+/// kernel such as Epeck, whose points would be rounded, or no kernel at all)
+/// is refused rather than rounded silently.
+template <typename Point, typename NamedParameters>
+constexpr void check_number_types() {
+  using Point_kernel = typename CGAL::Kernel_traits<Point>::Kernel;
+  static_assert(has_floating_ft<Point_kernel>::value,
+                "Renka::smooth_mesh computes in double: the points' kernel must have a floating-point FT "
+                "(Epick or Simple_cartesian<double>, not an exact-constructions kernel such as Epeck)");
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::geom_traits_t>::value) {
+    using Traits = std::decay_t<decltype(CGAL::parameters::get_parameter(std::declval<const NamedParameters&>(),
+                                                                         CGAL::internal_np::geom_traits))>;
+    static_assert(has_floating_ft<Traits>::value,
+                  "Renka::smooth_mesh: geom_traits must be a kernel with a floating-point FT (the run computes in "
+                  "double with its own exact predicate)");
+  }
+}
 
 template <typename FaceRange, typename TriangleMesh, typename NamedParameters>
 Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, TriangleMesh& tmesh,
@@ -37,6 +63,7 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
   if (num_faces(tmesh) > 0) {
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                 get_property_map(CGAL::vertex_point, tmesh));
+    check_number_types<typename boost::property_traits<decltype(vpm)>::value_type, NamedParameters>();
     Smoother<TriangleMesh, decltype(vpm)> smoother(tmesh, vpm, st);
     smoother.read_densities(np);
     smoother.select(face_range, whole_mesh, np);
@@ -77,117 +104,223 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///      functions skip them; a vertex whose faces form several umbrellas stays in place
 /// @throws std::invalid_argument for an out-of-range option or bad density bounds
 ///
-/// Named parameters (name: description; type; default):
-/// - `method`: the smoothing method.
-///   type: `Renka::Method`; default: `Method::hybrid`
-/// - `number_of_iterations`: upper bound on outer iterations of the main phase (for hybrid:
-///   the area phase; `angle_iterations` and `lift_iterations` count the later phases). 0 runs
-///   nothing at all: the later phases start from the main phase's result.
-///   type: `int`; default: `30`
-/// - `lift_iterations`: outer iterations of the worst-triangle stage that ends the run, from
-///   the best iterate so far: the vertices of the triangles within 5 degrees of the
-///   smallest angle move, within their tangent planes or along their creases and projected
-///   as the sweeps' moves are, to maximise the smallest angle of their star (a compass
-///   search; a move is taken only when it raises that angle, so the mesh's smallest
-///   angle never drops), then Lawson flips. 0 turns the stage off (as `seed_settings()` does).
-///   type: `int`; default: `10` after hybrid and angle-based, `0` after the other methods
-/// - `stall_iterations`: a phase ends early after this many outer iterations in a row without
-///   progress: neither the smallest angle of the triangles that can change rose by more than
-///   0.01 degree over the phase's best, nor sigma (the area spread) fell by more than 0.1
-///   percentage point below it. These are what the returned iterate is chosen by and what
-///   the area methods aim at. 0: every phase runs its whole count (as `seed_settings()` does).
-///   `Smoothing_report::stop_reason` says why each phase ended.
-///   type: `int`; default: `8`
-/// - `sweeps_per_iteration`: Gauss-Seidel sweeps between two flip phases.
-///   type: `int`; default: `2`
-/// - `angle_iterations`: angle-based iterations that follow the main phase of `Method::hybrid`
-///   and of the density methods (after a density method, 5 gives the seed's "Var. density",
-///   Table 5); the other methods ignore it.
-///   type: `int`; default: `5` after hybrid, `0` after a density method
-/// - `max_step`: largest move of a vertex in one sweep, as a fraction of the mean triangle
-///   diameter (longest side); with `local_step_cap` of the input's mean and of the star's own.
-///   type: `double`; default: `0.05`
-/// - `convergence_tolerance`: stop when an iteration flips nothing and moves no vertex farther
-///   than this fraction of the mean triangle diameter.
-///   type: `double`; default: `0.005`
-/// - `feature_epsilon`: the seed's eps: weight of the crease saliency.
-///   type: `double`; default: `2`
-/// - `feature_eta`: the seed's eta: extra weight of the corner saliency.
-///   type: `double`; default: `2`
-/// - `feature_detection`: how the vertices without a constrained edge are categorized.
-///   `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, whose
-///   two faces each have another edge flat (within 5 degrees) or only sharp ones (noise on a
-///   scan is a sharp edge among bent ones), and that are not on a loose chain of fewer than 4
-///   edges (the dangling fragments that noise makes on scans), are taken as constrained edges (see `edge_is_constrained_map`), found on the input and kept for the
-///   run; every other vertex is smooth. `shape_weighted` (the structure tensor discounting badly
-///   shaped triangles) and `structure_tensor` (the seed's) categorize every vertex at every
-///   sweep, with no feature edges. Ignored for the edges when `edge_is_constrained_map` is given.
-///   type: `Renka::Feature_detection`; default: `Feature_detection::sharp_edges`
-/// - `sharp_angle`: with `Feature_detection::sharp_edges`, the angle in degrees between the
-///   normals of an edge's faces above which it is a feature edge; a feature line turning by
-///   more than it at a vertex makes that vertex a corner.
-///   type: `double`; default: `60`
-/// - `do_project`: keep the input surface for the run and project every move back onto it,
-///   near where the vertex was: a crease vertex onto its feature polyline, any other onto the
-///   triangles; a move that takes a triangle's centroid, or a flip that takes the new edge's
-///   midpoint, farther than 0.1% of the bounding-box diagonal from the input (and farther than
-///   it was) is refused. `preserve_volume(true)` wins: no projection, the volume is kept.
-///   type: `bool`; default: `true`
-/// - `preserve_volume`: no flips and crease moves projected into the tangent plane,
-///   so the enclosed volume changes only by rounding (seed Theorem 1).
-///   type: `bool`; default: `false`
-/// - `use_Delaunay_flips`: run Lawson's flips after the sweeps.
-///   type: `bool`; default: `true`
-/// - `use_safety_constraints`: refuse a move that folds a triangle of the star (its normal
-///   turns against its normal before the move, or against the vertex normal it agreed
-///   with); the move is halved up to three times first.
-///   type: `bool`; default: `true`
-/// - `protect_smallest_angle`: return the iterate (the input included) with the largest
-///   smallest angle over the triangles that can change (those of the faces smoothed with a
-///   vertex that may move) rather than the last one, so that the result is never worse than
-///   the input there; later flips are undone and positions restored.
-///   type: `bool`; default: `true`
-/// - `local_step_cap`: cap a move also by `max_step` times the star's mean diameter, and
-///   measure the global cap on the input rather than the current mesh.
-///   type: `bool`; default: `true`
-/// - `flip_guard`: which edges Lawson's loop leaves alone (see Renka::Flip_guard).
-///   type: `Renka::Flip_guard`; default: `Flip_guard::dihedral`
-/// - `flip_dihedral_bound`: with `Flip_guard::dihedral`, the largest fold of a pair, before
-///   and after the flip, in degrees between the normals of a square folded along its
-///   diagonal that has the same fold height (see Renka::Flip_guard).
-///   type: `double`; default: `28`
-/// - `number_of_threads`: 1 sweeps in storage order (the seed's Gauss-Seidel); N > 1 (0: all
-///   cores) sweeps multicolour, a greedy colouring of the vertices in storage order, the
-///   vertices of one colour moving concurrently with TBB. The result depends on the order
-///   (1 or more than 1) but not on N. Needs CGAL_LINKED_WITH_TBB when not 1.
-///   type: `int`; default: `1`
-/// - `check_validity`: debug mode: after every outer iteration check the halfedge structure
-///   (`CGAL::is_valid_polygon_mesh`) and the absence of NaN, and throw std::logic_error if broken.
-///   type: `bool`; default: `false`
-/// - `vertex_is_constrained_map`: vertices that never move.
-///   type: readable map vertex -> `bool`; default: none
-/// - `edge_is_constrained_map`: feature edges, with CGAL's `relax_constraints` meaning: a
-///   constrained edge never flips; a vertex on two of them is a crease and slides along their
-///   polyline (unless it turns by more than `sharp_angle` there); a vertex on one, or on three
-///   or more, is a corner and stays.
-///   type: readable map edge -> `bool`; default: none (see `feature_detection`)
-/// - `vertex_category_map`: receives each vertex's category in the returned iterate: from
-///   the last sweep of its iteration, or, when the input is returned, from categorizing it.
-///   type: writable map vertex -> `Renka::Vertex_category`; default: none
-/// - `vertex_density_map`: fixed per-vertex densities (positive, finite); triangle weight =
-///   mean of its three vertex densities. Without it the density methods compute their
-///   densities (Renka::curvature_density, Renka::feature_size_density) at the start of each
-///   outer iteration, as the seed does.
-///   type: readable map vertex -> `double`; default: none
-/// - `density_bounds`: (min, max) clamp of computed densities; refused unless 0 < min <= max,
-///   whatever the method.
-///   type: `std::pair<double, double>`; default: none (density.h: (1e-5 / D, inf) for
-///   curvature, (1 / D^2, inf) for feature size, D the bounding-box diagonal)
-/// - `iteration_visitor`: called after each outer iteration with its Iteration_figures;
-///   returning `false` stops the run.
-///   type: callable; default: none
-/// - `vertex_point_map`: the positions.
-///   type: read-write map vertex -> `Point_3`; default: `get(CGAL::vertex_point, tmesh)`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{method}
+///     \cgalParamDescription{the smoothing method.}
+///     \cgalParamType{`Renka::Method`}
+///     \cgalParamDefault{`Method::hybrid`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{upper bound on outer iterations of the main phase (for hybrid: the
+///       area phase; `angle_iterations` and `lift_iterations` count the later phases). 0 runs
+///       nothing at all: the later phases start from the main phase's result.}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`30`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{lift_iterations}
+///     \cgalParamDescription{outer iterations of the worst-triangle stage that ends the run, from
+///       the best iterate so far: the vertices of the triangles within 5 degrees of the smallest
+///       angle move, within their tangent planes or along their creases and projected as the
+///       sweeps' moves are, to maximise the smallest angle of their star (a compass search; a move
+///       is taken only when it raises that angle, so the mesh's smallest angle never drops), then
+///       Lawson flips. 0 turns the stage off (as `seed_settings()` does).}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`10` after hybrid and angle-based, `0` after the other methods}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{stall_iterations}
+///     \cgalParamDescription{a phase ends early after this many outer iterations in a row without
+///       progress: neither the smallest angle of the triangles that can change rose by more than
+///       0.01 degree over the phase's best, nor sigma (the area spread) fell by more than 0.1
+///       percentage point below it. These are what the returned iterate is chosen by and what the
+///       area methods aim at. 0: every phase runs its whole count (as `seed_settings()` does).
+///       `Smoothing_report::stop_reason` says why each phase ended.}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`8`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{sweeps_per_iteration}
+///     \cgalParamDescription{Gauss-Seidel sweeps between two flip phases.}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`2`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{angle_iterations}
+///     \cgalParamDescription{angle-based iterations that follow the main phase of `Method::hybrid`
+///       and of the density methods (after a density method, 5 gives the seed's "Var. density",
+///       Table 5); the other methods ignore it.}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`5` after hybrid, `0` after a density method}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_step}
+///     \cgalParamDescription{largest move of a vertex in one sweep, as a fraction of the mean
+///       triangle diameter (longest side); with `local_step_cap` of the input's mean and of the
+///       star's own.}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`0.05`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{convergence_tolerance}
+///     \cgalParamDescription{stop when an iteration flips nothing and moves no vertex farther than
+///       this fraction of the mean triangle diameter.}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`0.005`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_epsilon}
+///     \cgalParamDescription{the seed's eps: weight of the crease saliency.}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`2`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_eta}
+///     \cgalParamDescription{the seed's eta: extra weight of the corner saliency.}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`2`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{feature_detection}
+///     \cgalParamDescription{how the vertices without a constrained edge are categorized.
+///       `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, whose two
+///       faces each have another edge flat (within 5 degrees) or only sharp ones (noise on a scan
+///       is a sharp edge among bent ones), and that are not on a loose chain of fewer than 4 edges
+///       (the dangling fragments that noise makes on scans), are taken as constrained edges (see
+///       `edge_is_constrained_map`), found on the input and kept for the run; every other vertex is
+///       smooth. `shape_weighted` (the structure tensor discounting badly shaped triangles) and
+///       `structure_tensor` (the seed's) categorize every vertex at every sweep, with no feature
+///       edges. Ignored for the edges when `edge_is_constrained_map` is given.}
+///     \cgalParamType{`Renka::Feature_detection`}
+///     \cgalParamDefault{`Feature_detection::sharp_edges`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{sharp_angle}
+///     \cgalParamDescription{with `Feature_detection::sharp_edges`, the angle in degrees between
+///       the normals of an edge's faces above which it is a feature edge; a feature line turning by
+///       more than it at a vertex makes that vertex a corner.}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`60`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{do_project}
+///     \cgalParamDescription{keep the input surface for the run and project every move back onto
+///       it, near where the vertex was: a crease vertex onto its feature polyline, any other onto
+///       the triangles; a move that takes a triangle's centroid, or a flip that takes the new
+///       edge's midpoint, farther than 0.1% of the bounding-box diagonal from the input (and
+///       farther than it was) is refused. `preserve_volume(true)` wins: no projection, the volume
+///       is kept.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{preserve_volume}
+///     \cgalParamDescription{no flips and crease moves projected into the tangent plane, so the
+///       enclosed volume changes only by rounding (seed Theorem 1).}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_Delaunay_flips}
+///     \cgalParamDescription{run Lawson's flips after the sweeps.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{use_safety_constraints}
+///     \cgalParamDescription{refuse a move that folds a triangle of the star (its normal turns
+///       against its normal before the move, or against the vertex normal it agreed with); the move
+///       is halved up to three times first.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{protect_smallest_angle}
+///     \cgalParamDescription{return the iterate (the input included) with the largest smallest
+///       angle over the triangles that can change (those of the faces smoothed with a vertex that
+///       may move) rather than the last one, so that the result is never worse than the input
+///       there; later flips are undone and positions restored.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{local_step_cap}
+///     \cgalParamDescription{cap a move also by `max_step` times the star's mean diameter, and
+///       measure the global cap on the input rather than the current mesh.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{flip_guard}
+///     \cgalParamDescription{which edges Lawson's loop leaves alone (see Renka::Flip_guard).}
+///     \cgalParamType{`Renka::Flip_guard`}
+///     \cgalParamDefault{`Flip_guard::dihedral`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{flip_dihedral_bound}
+///     \cgalParamDescription{with `Flip_guard::dihedral`, the largest fold of a pair, before and
+///       after the flip, in degrees between the normals of a square folded along its diagonal that
+///       has the same fold height (see Renka::Flip_guard).}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{`28`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{1 sweeps in storage order (the seed's Gauss-Seidel); N > 1 (0: all
+///       cores) sweeps multicolour, a greedy colouring of the vertices in storage order, the
+///       vertices of one colour moving concurrently with TBB. The result depends on the order (1 or
+///       more than 1) but not on N. Needs CGAL_LINKED_WITH_TBB when not 1.}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{`1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{check_validity}
+///     \cgalParamDescription{debug mode: after every outer iteration check the halfedge structure
+///       (`CGAL::is_valid_polygon_mesh`) and the absence of NaN, and throw std::logic_error if
+///       broken.}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_is_constrained_map}
+///     \cgalParamDescription{vertices that never move.}
+///     \cgalParamType{readable map vertex -> `bool`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{feature edges, with CGAL's `relax_constraints` meaning: a constrained
+///       edge never flips; a vertex on two of them is a crease and slides along their polyline
+///       (unless it turns by more than `sharp_angle` there); a vertex on one, or on three or more,
+///       is a corner and stays.}
+///     \cgalParamType{readable map edge -> `bool`}
+///     \cgalParamDefault{none (see `feature_detection`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_category_map}
+///     \cgalParamDescription{receives each vertex's category in the returned iterate: from the last
+///       sweep of its iteration, or, when the input is returned, from categorizing it.}
+///     \cgalParamType{writable map vertex -> `Renka::Vertex_category`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_density_map}
+///     \cgalParamDescription{fixed per-vertex densities (positive, finite); triangle weight = mean
+///       of its three vertex densities. Without it the density methods compute their densities
+///       (Renka::curvature_density, Renka::feature_size_density) at the start of each outer
+///       iteration, as the seed does.}
+///     \cgalParamType{readable map vertex -> `double`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{density_bounds}
+///     \cgalParamDescription{(min, max) clamp of computed densities; refused unless 0 < min <= max,
+///       whatever the method.}
+///     \cgalParamType{`std::pair<double, double>`}
+///     \cgalParamDefault{none (density.h: (1e-5 / D, inf) for curvature, (1 / D^2, inf) for feature
+///       size, D the bounding-box diagonal)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{iteration_visitor}
+///     \cgalParamDescription{called after each outer iteration with its Iteration_figures;
+///       returning `false` stops the run.}
+///     \cgalParamType{callable}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the positions.}
+///     \cgalParamType{read-write map vertex -> `Point_3`}
+///     \cgalParamDefault{`get(CGAL::vertex_point, tmesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{accepted for CGAL pipelines and checked, not used: the run computes in
+///       double with its own exact predicate, so it must be a kernel with a floating-point `FT` (a
+///       compile-time error otherwise); the points' kernel must be one too (Epeck is refused at
+///       compile time rather than rounded).}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{the kernel of the points}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// Of CGAL's parameter names, `number_of_iterations`, `use_Delaunay_flips`,
+/// `use_safety_constraints`, `do_project`, `vertex_point_map`, `vertex_is_constrained_map`,
+/// `edge_is_constrained_map` and `geom_traits` are read as above; any other CGAL name
+/// (`use_area_smoothing`, `allow_move_functor`, ...) is ignored, as CGAL's own functions ignore
+/// the names they do not take, so that one pack can serve both.
 template <typename FaceRange, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&

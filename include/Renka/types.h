@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+/// The library: Renka::smooth_mesh and the measures, densities and categories it uses.
 namespace Renka {
 
 /// The smoothing methods (seed sections 2.4 and 3).
@@ -93,7 +94,7 @@ struct Smoothing_report {
   double seconds_density = 0;     ///< computing densities / triangle weights
   double seconds_smoothing = 0;   ///< sweeps, including categorization
   double seconds_flips = 0;       ///< Lawson flips and rebuilding the 1-rings
-  double seconds_total = 0;
+  double seconds_total = 0;       ///< the whole call
   std::vector<Iteration_figures> history;  ///< one entry per outer iteration
 };
 
