@@ -1,6 +1,7 @@
 // renka-smooth: command-line front end of Renka::smooth_mesh.
 #include "mesh_io.h"
 
+#include <Renka/density.h>  // also makes Method::feature_size_density available
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 #include <Renka/version.h>

@@ -40,9 +40,10 @@ foreach(case epeck_points geom_traits_not_a_kernel)
   set_tests_properties(compile_refuses_${case} PROPERTIES
                        PASS_REGULAR_EXPRESSION "static assertion failed: Renka::smooth_mesh")
 endforeach()
-add_test(NAME compile_accepts_geom_traits
-         COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/geom_traits_epick.cpp
-         COMMAND_EXPAND_LISTS)
+foreach(case geom_traits_epick smooth_mesh_without_triangulation)
+  add_test(NAME compile_accepts_${case}
+           COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/${case}.cpp COMMAND_EXPAND_LISTS)
+endforeach()
 
 # -Wall -Wextra -Wshadow clean, with and without TBB (test/warnings.sh)
 add_test(NAME no_warnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/warnings.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include "support/generators.h"
 
 #include <Renka/categorize_vertices.h>
+#include <Renka/density.h>
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 
@@ -945,6 +946,18 @@ double ellipsoid_curvature(const K::Point_3& p, double a, double b, double c) {
   return l1;
 }
 }  // namespace
+
+TEST(Density, FeatureSizeWithoutThePoleCodeSaysWhatToInclude) {
+  // smooth_mesh.h leaves the 3D triangulation out; density.h registers it
+  EXPECT_NE(Renka::internal::registered_feature_size(), nullptr);  // this program includes density.h
+  const std::vector<Renka::internal::Vec3> pos = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  try {
+    Renka::internal::feature_size_densities(pos, {1e-3, 1e3}, Renka::internal::Unit_frame(), nullptr);
+    FAIL() << "no error without a feature-size function";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("<Renka/density.h>"), std::string::npos) << e.what();
+  }
+}
 
 TEST(Density, SpheresOfSeveralRadii) {
   for (double R : {0.5, 1.0, 3.0}) {

@@ -106,7 +106,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{method}
-///     \cgalParamDescription{the smoothing method.}
+///     \cgalParamDescription{the smoothing method. `Method::feature_size_density` needs
+///       `<Renka/density.h>` included in the program: it brings CGAL's 3D triangulation for the
+///       poles, which this header leaves out to compile faster (std::invalid_argument otherwise).}
 ///     \cgalParamType{`Renka::Method`}
 ///     \cgalParamDefault{`Method::hybrid`}
 ///   \cgalParamNEnd

@@ -5,7 +5,7 @@
 #ifndef RENKA_INTERNAL_SMOOTHER_H
 #define RENKA_INTERNAL_SMOOTHER_H
 
-#include <Renka/density.h>
+#include <Renka/internal/densities.h>
 #include <Renka/internal/delaunay_flips.h>
 #include <Renka/internal/features.h>
 #include <Renka/internal/lift.h>
@@ -417,7 +417,7 @@ class Smoother {
           : curvature        ? default_curvature_bounds(diagonal)
                              : default_feature_size_bounds(diagonal);
       density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds, frame_)
-                           : feature_size_densities(m_.pos, bounds, frame_);
+                           : feature_size_densities(m_.pos, bounds, frame_, registered_feature_size());
     }
     fig_ = compute_figures(m_, density());  // sigma and the sweep's figures with the new weights
   }

@@ -1,0 +1,159 @@
+// The densities' arithmetic that needs no 3D triangulation: the curvature
+// density of seed 2.4, the bounds of both densities, and the feature-size
+// density from a local feature size computed elsewhere (Renka/density.h).
+#ifndef RENKA_INTERNAL_DENSITIES_H
+#define RENKA_INTERNAL_DENSITIES_H
+
+#include <Renka/internal/mesh_arrays.h>
+#include <Renka/internal/vec3.h>
+#include <Renka/parameters.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace Renka {
+namespace internal {
+
+/// Area-weighted vertex normals (seed eq. 1), unnormalised, from the triangles.
+inline std::vector<Vec3> vertex_normal_sums(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri) {
+  std::vector<Vec3> n(pos.size());
+  for (const auto& t : tri) {
+    const Vec3 a = area_vector(pos[t[0]], pos[t[1]], pos[t[2]]);
+    n[t[0]] += a;
+    n[t[1]] += a;
+    n[t[2]] += a;
+  }
+  return n;
+}
+
+/// seed 2.4: at each vertex the largest over its edges of turning angle over
+/// edge length, the turning angle measured between the vertex normal and the
+/// neighbour's normal projected onto the plane of the normal and the edge.
+/// Vertices without a defined normal or edge get 0.
+inline std::vector<double> largest_normal_curvature(const std::vector<Vec3>& pos,
+                                                    const std::vector<std::array<Index, 3>>& tri) {
+  std::vector<Vec3> n = vertex_normal_sums(pos, tri);
+  for (Vec3& v : n) {
+    const double l = norm(v);
+    v = l > 0 && std::isfinite(l) ? (1.0 / l) * v : Vec3();
+  }
+  std::vector<double> kappa(pos.size(), 0.0);
+  auto edge = [&](Index v, Index w) {
+    const Vec3 e = pos[w] - pos[v];
+    const double len = norm(e);
+    if (!(len > 0) || norm2(n[v]) == 0 || norm2(n[w]) == 0) return;
+    Vec3 m = cross(n[v], e);  // normal of the plane spanned by n_v and e
+    const double lm = norm(m);
+    if (!(lm > 0)) return;  // the edge runs along the normal: no plane
+    m *= 1.0 / lm;
+    const Vec3 nw = n[w] - dot(n[w], m) * m;
+    const double turn = std::atan2(norm(cross(n[v], nw)), dot(n[v], nw));
+    kappa[v] = std::max(kappa[v], turn / len);
+  };
+  for (const auto& t : tri)
+    for (int k = 0; k < 3; ++k) {  // both directions of every edge, once per incident face
+      edge(t[k], t[(k + 1) % 3]);
+      edge(t[(k + 1) % 3], t[k]);
+    }
+  return kappa;
+}
+
+/// The documented default bounds of each density. Curvature: the seed's lower
+/// bound 1e-5 for a mesh of unit diagonal, relative to the diagonal so that it
+/// means the same at any scale.
+inline std::pair<double, double> default_curvature_bounds(double diagonal) {
+  return {diagonal > 0 ? 1e-5 / diagonal : 1e-5, std::numeric_limits<double>::infinity()};
+}
+inline std::pair<double, double> default_feature_size_bounds(double diagonal) {
+  // an LFS beyond the bounding-box diagonal (or infinite) counts as the diagonal
+  const double lo = diagonal > 0 ? 1.0 / (diagonal * diagonal) : 1.0;
+  return {lo, std::numeric_limits<double>::infinity()};
+}
+
+inline void check_bounds(const std::pair<double, double>& b) {
+  if (!(b.first > 0) || !(b.second >= b.first) || std::isnan(b.second))
+    throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
+}
+
+/// Curvature densities of positions in `frame` (Unit_frame), in user units
+/// (1 / length), clamped to `bounds` (user units too).
+inline std::vector<double> curvature_densities(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
+                                               std::pair<double, double> bounds, const Unit_frame& frame) {
+  check_bounds(bounds);
+  std::vector<double> d = largest_normal_curvature(pos, tri);
+  for (double& x : d) x = std::clamp(std::isfinite(x) ? x * frame.scale : bounds.second, bounds.first, bounds.second);
+  return d;
+}
+
+/// The local feature size at each of the positions (Renka/density.h: local_feature_size).
+using Feature_size_function = std::vector<double> (*)(const std::vector<Vec3>&);
+
+/// The feature-size function for smooth_mesh's Method::feature_size_density:
+/// set when a translation unit of the program includes <Renka/density.h>, so
+/// that <Renka/smooth_mesh.h> alone does not pull in the 3D triangulation.
+inline Feature_size_function& registered_feature_size() {
+  static Feature_size_function f = nullptr;
+  return f;
+}
+
+/// 1 / LFS^2 of positions in `frame`, in user units (1 / length^2), clamped to
+/// `bounds`, with the local feature size from `feature_size`.
+inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, std::pair<double, double> bounds,
+                                                  const Unit_frame& frame, Feature_size_function feature_size) {
+  check_bounds(bounds);
+  if (!feature_size)
+    throw std::invalid_argument(
+        "Renka::smooth_mesh: Method::feature_size_density needs #include <Renka/density.h> in the program "
+        "(the poles come from CGAL's Delaunay_triangulation_3, which <Renka/smooth_mesh.h> leaves out)");
+  std::vector<double> d = feature_size(pos);
+  for (double& x : d) {
+    const double lfs = frame.user_length(x);
+    const double rho = lfs > 0 ? 1.0 / lfs / lfs : std::numeric_limits<double>::infinity();
+    x = std::clamp(std::isnan(rho) ? bounds.first : rho, bounds.first, bounds.second);
+  }
+  return d;
+}
+
+/// Copies positions (in their Unit_frame) and triangles of `tmesh` into
+/// arrays, lets `compute(pos, tri, frame)` return one density per vertex, and
+/// writes them into `density`.
+template <typename TriangleMesh, typename VertexDensityMap, typename NP, typename Compute>
+void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const NP& np, const Compute& compute) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              get_const_property_map(CGAL::vertex_point, tmesh));
+  auto vindex = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> verts;
+  std::vector<Vec3> pos;
+  for (auto v : vertices(tmesh)) {
+    put(vindex, v, verts.size());
+    verts.push_back(v);
+    const auto& p = get(vpm, v);
+    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  std::vector<std::array<Index, 3>> tri;
+  for (auto f : faces(tmesh)) {
+    const auto h = halfedge(f, tmesh);
+    tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
+                   Index(get(vindex, target(next(h, tmesh), tmesh)))});
+  }
+  const Unit_frame frame = Unit_frame::of(pos);
+  for (Vec3& p : pos) p = frame.to_unit(p);
+  const std::vector<double> d = compute(pos, tri, frame);
+  for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);
+}
+
+}  // namespace internal
+}  // namespace Renka
+
+#endif
