@@ -98,14 +98,19 @@ std::string legend(const Options& o, double top, double log_dmin, double log_dma
   }
   // a colour bar of 20 steps with its two ends labelled
   const bool quality = o.color == "quality";
-  text(x0, quality ? "smallest angle 0" : "density (log) " + std::to_string(log_dmin).substr(0, 6));
+  auto number = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", x);
+    return std::string(b);
+  };
+  text(x0, quality ? "smallest angle 0" : "curvature density " + number(std::exp(log_dmin)));
   const double bar0 = x0 + (quality ? 0.22 : 0.34) * o.size, w = 0.4 * o.size / 20, h = 0.6 * font;
   for (int k = 0; k < 20; ++k) {
     const double t = (k + 0.5) / 20;
     s << "<rect x=\"" << bar0 + k * w << "\" y=\"" << y - h << "\" width=\"" << w + 0.5 << "\" height=\"" << h
       << "\" fill=\"" << hex(quality ? ramp(t) : heat(t), 1.0) << "\"/>\n";
   }
-  text(bar0 + 20 * w + 0.3 * font, quality ? "60 degrees" : std::to_string(log_dmax).substr(0, 6));
+  text(bar0 + 20 * w + 0.3 * font, quality ? "60 degrees" : number(std::exp(log_dmax)) + " (log scale)");
   return s.str();
 }
 
