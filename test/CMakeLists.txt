@@ -32,6 +32,7 @@ endif()
 
 # What the library refuses at compile time (static_assert with a message), and
 # the control that the same call with a kernel it serves compiles.
+# CGAL's include folders, with the generator expressions CGAL's target carries
 set(RENKA_COMPILE_CHECK ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
     "-I$<JOIN:$<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
 foreach(case epeck_points geom_traits_not_a_kernel)
