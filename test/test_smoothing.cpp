@@ -184,10 +184,13 @@ TEST(Shape, CoarsePolyhedraAreLeftAlone) {
 }
 
 TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
-  // h in percent of the diagonal: at most 0.5 on CAD parts, 1.5 on scans; the
-  // smallest angle never lower, and no more triangles under 30 degrees
+  // h in percent of the diagonal: at most 0.5 on CAD parts, 1.5 on scans; on
+  // CAD parts the sharp edges (60 degrees) of the output within 0.5% of the
+  // input's, and back; the smallest angle never lower, and no more triangles
+  // under 30 degrees
   const std::vector<std::pair<const char*, double>> meshes = {
       {"fandisk.off", 0.5}, {"anchor.off", 0.5}, {"mech-holes-shark.off", 0.5}, {"joint.off", 0.5},
+      {"couplingdown.off", 0.5}, {"rotor.off", 0.5}, {"part.off", 0.5},
       {"cow.off", 1.5}, {"bones.off", 1.5}, {"hand.off", 1.5}};
   for (const auto& [name, bound] : meshes) {
     const Mesh in = load_cgal_mesh(name);
@@ -195,6 +198,9 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
     Renka::smooth_mesh(out);
     const double h = Renka::hausdorff_percent(in, out);
     EXPECT_LE(h, bound) << name;
+    if (bound == 0.5) {
+      EXPECT_LE(Renka::feature_distance_percent(in, out), 0.5) << name;
+    }
     EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << name;
     EXPECT_LE(fraction_under_30(out), fraction_under_30(in)) << name;
     std::printf("[ figures  ] %s: h %.2f%%, alpha %.1f -> %.1f, under 30 degrees %.2f -> %.2f\n", name, h,
@@ -206,7 +212,7 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
 TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {
   // every sharp edge (60 degrees) of the input is a feature edge: it holds two
   // crease or corner vertices after the run, and it is still an edge
-  for (const char* name : {"fandisk.off", "joint.off"}) {
+  for (const char* name : {"fandisk.off", "joint.off", "anchor.off", "mech-holes-shark.off"}) {
     const Mesh in = load_cgal_mesh(name);
     Mesh out = in;
     auto cat = out.add_property_map<V, Renka::Vertex_category>("v:cat").first;
@@ -248,7 +254,7 @@ Mesh rotated_and_scaled(const Mesh& in, double scale) {
 }
 
 TEST(Shape, RotatedAndScaledCadPartsKeepShapeAndFeatures) {
-  for (const char* name : {"fandisk.off", "joint.off"})
+  for (const char* name : {"fandisk.off", "joint.off", "anchor.off", "rotor.off"})
     for (double scale : {1e-3, 1e4}) {
       const Mesh in = rotated_and_scaled(load_cgal_mesh(name), scale);
       Mesh out = in;

@@ -308,6 +308,25 @@ TEST(Features, LooseShortChainsAreDropped) {
   EXPECT_EQ(keep, expected);
 }
 
+TEST(Features, SharpSideKeepsEachEdgeOnItsSide) {
+  // cosines between an edge's two face normals, before and after a move
+  auto c = [](double degrees) { return std::cos(degrees * 3.14159265358979323846 / 180.0); };
+  const Sharp_side side = Sharp_side::of_degrees(60, 1);
+  ASSERT_TRUE(side.active());
+  EXPECT_TRUE(side.keeps(c(90), c(61.5)));   // sharp, and stays 1 degree clear of the angle
+  EXPECT_FALSE(side.keeps(c(90), c(60.5)));  // sharp, but into the margin
+  EXPECT_FALSE(side.keeps(c(90), c(45)));    // a crease made a soft bend
+  EXPECT_TRUE(side.keeps(c(60.5), c(60.7)));  // within the margin, away from the angle
+  EXPECT_FALSE(side.keeps(c(60.5), c(60.3)));  // within the margin, towards it
+  EXPECT_TRUE(side.keeps(c(30), c(58.5)));
+  EXPECT_FALSE(side.keeps(c(45), c(62)));    // a chamfer made a fold
+  EXPECT_FALSE(side.keeps(c(45), c(59.5)));  // into the margin
+  EXPECT_TRUE(side.keeps(c(59.5), c(59.3)));
+  EXPECT_FALSE(side.keeps(c(59.5), c(59.8)));
+  EXPECT_FALSE(Sharp_side::of_degrees(180, 1).active());
+  EXPECT_FALSE(Sharp_side().active());
+}
+
 // --- exact predicate --------------------------------------------------------
 
 namespace {

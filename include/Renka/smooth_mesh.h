@@ -176,12 +176,14 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{feature_detection}
 ///     \cgalParamDescription{how the vertices without a constrained edge are categorized.
-///       `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle`, whose two
-///       faces each have another edge flat (within 5 degrees) or only sharp ones (noise on a scan
-///       is a sharp edge among bent ones), and that are not on a loose chain of fewer than 4 edges
-///       (the dangling fragments that noise makes on scans), are taken as constrained edges (see
-///       `edge_is_constrained_map`), found on the input and kept for the run; every other vertex is
-///       smooth. `shape_weighted` (the structure tensor discounting badly shaped triangles) and
+///       `sharp_edges`: the edges whose faces' normals differ by more than `sharp_angle` are taken
+///       as constrained edges (see `edge_is_constrained_map`), found on the input and kept for the
+///       run; every other vertex is smooth. On a CAD part (at least 12% of the edges flat within
+///       half a degree) that is every such edge, and, with `do_project` and the safety constraints,
+///       no move or flip takes an edge across `sharp_angle` either way (within 1 degree of it an
+///       edge may only move away from it). Elsewhere (a scan) an edge is dropped unless both its
+///       faces have another edge flat within 5 degrees, or only sharp ones, and it is dropped on a
+///       loose chain of fewer than 4 edges (the dangling fragments that noise makes). `shape_weighted` (the structure tensor discounting badly shaped triangles) and
 ///       `structure_tensor` (the seed's) categorize every vertex at every sweep, with no feature
 ///       edges. Ignored for the edges when `edge_is_constrained_map` is given.}
 ///     \cgalParamType{`Renka::Feature_detection`}
@@ -226,7 +228,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDescription{return the iterate (the input included) with the largest smallest
 ///       angle over the triangles that can change (those of the faces smoothed with a vertex that
 ///       may move) rather than the last one, so that the result is never worse than the input
-///       there; later flips are undone and positions restored.}
+///       there (a tie goes to the iterate with fewer of those triangles under 30 degrees); later
+///       flips are undone and positions restored.}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace Renka {
@@ -25,6 +26,7 @@ struct Flip_options {
   Flip_guard guard = Flip_guard::dihedral;
   double fold_bound = std::sin(14.0 * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);  // 28 degrees
   double cos_bend_bound = std::cos(28.0 * 3.14159265358979323846 / 180.0);  // the new pair's normals
+  Sharp_side sharp;  // the quad's four sides keep their side of the sharp angle (inactive: no rule)
 };
 
 /// Fold of the quad a c b d: distance between the lines ab and cd over the
@@ -56,7 +58,6 @@ struct Any_new_edge {
   template <typename Vertex>
   bool operator()(Vertex, Vertex) const { return true; }
 };
-
 template <typename TriangleMesh, typename Position, typename Movable, typename EdgeConstrained,
           typename EdgeFlag, typename NewEdgeAllowed = Any_new_edge>
 std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable& movable,
@@ -97,6 +98,23 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
       const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
       const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
       if (after > before) return;  // the pair's smallest angle would shrink
+      // nor make a sharp edge of one of the quad's four sides with the triangle beyond
+      if (opt.sharp.active()) {
+        const double l1 = norm(n1), l2 = norm(n2), k1 = norm(m1), k2 = norm(m2);
+        const std::pair<halfedge_descriptor, int> sides[] = {{next(h, tmesh), 0}, {prev(h, tmesh), 1},
+                                                             {next(o, tmesh), 2}, {prev(o, tmesh), 3}};
+        for (const auto& [g, k] : sides) {
+          const halfedge_descriptor out = opposite(g, tmesh);
+          if (is_border(out, tmesh)) continue;
+          const Vec3 &p = pos(source(out, tmesh)), &q = pos(target(out, tmesh)), &x = pos(target(next(out, tmesh), tmesh));
+          const Vec3 beyond = cross(q - p, x - p);
+          const double lb = norm(beyond);
+          if (!(lb > 0)) continue;
+          const double was = dot(k < 2 ? m1 : m2, beyond) / ((k < 2 ? k1 : k2) * lb);
+          const double will = dot(k == 0 || k == 3 ? n1 : n2, beyond) / ((k == 0 || k == 3 ? l1 : l2) * lb);
+          if (!opt.sharp.keeps(was, will)) return;
+        }
+      }
     }
     if (vc == vd || halfedge(vc, vd, tmesh).second) return;  // unflippable
     if (!new_edge_allowed(vc, vd)) return;

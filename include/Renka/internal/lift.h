@@ -52,12 +52,11 @@ inline bool keeps_bends(const Star& s, const Vec3& v, double cos_turn, double co
 /// star would leave the input.
 inline double star_quality(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
   static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
-  if (!keeps_orientation(s, v) || !keeps_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0))
+  if (!keeps_orientation(s, v) || !keeps_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0) ||
+      (ctx.model && !keeps_sides(s, v, ctx.sharp)))
     return -1.0;
   if (ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx)) return -1.0;
-  double q = 1.0;
-  for (int k = 0; k < s.ring.n; ++k) q = std::min(q, sin_smallest_angle(v, s.ring(k), s.ring(s.ring.next(k))));
-  return q;
+  return star_min_sine(s, v);
 }
 
 /// Moves vertex i of the flat arrays to a maximiser of its star's smallest

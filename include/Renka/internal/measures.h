@@ -70,6 +70,29 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
   return t;
 }
 
+/// The side of the sharp angle an edge is on, kept through a change of its
+/// bend (cosines between the normals of its two faces). A sharp edge stays
+/// sharp and a soft one soft; within `margin` of the angle an edge may move
+/// away from it only, so that rounding cannot carry a 60.1-degree edge to 60.
+struct Sharp_side {
+  double cos_sharp = -1;                 // -1: no rule
+  double cos_above = -1, cos_below = 1;  // cosines of the angle plus and minus the margin
+  static Sharp_side of_degrees(double degrees, double margin) {
+    const double r = 3.14159265358979323846 / 180.0;
+    Sharp_side s;
+    if (!(degrees < 180)) return s;
+    s.cos_sharp = std::cos(degrees * r);
+    s.cos_above = std::cos(std::min(180.0, degrees + margin) * r);
+    s.cos_below = std::cos(std::max(0.0, degrees - margin) * r);
+    return s;
+  }
+  bool active() const { return cos_sharp > -1; }
+  bool keeps(double was, double will) const {
+    return was < cos_sharp ? will <= std::max(was, cos_above) : will >= std::min(was, cos_below);
+  }
+};
+
+
 /// measure_triangle(a, b, c).cos_smallest, with only the square roots it needs.
 inline double cos_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, bc = c - b, ca = a - c;

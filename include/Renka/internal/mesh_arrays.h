@@ -22,11 +22,13 @@ struct Mesh_arrays {
   std::vector<Vec3> pos;                  // by vertex index
   std::vector<Index> ring_begin;          // CSR offsets, size n + 1
   std::vector<Index> ring;                // cyclic 1-rings, outward (CCW) order
+  std::vector<Index> outer;               // with `with_outer`, by ring entry k: the apex across (v_k, v_k+1), or no_index
   std::vector<std::array<Index, 3>> tri;  // triangles of the mesh
   std::size_t max_ring = 0;               // largest 1-ring
+  bool with_outer = false;                // build `outer` too
 };
 
-/// Rebuilds `ring_begin`, `ring` and `tri` from the mesh: a ring for each
+/// Rebuilds `ring_begin`, `ring`, `tri` (and `outer`) from the mesh: a ring for each
 /// vertex the region lets move, a triangle for each face it selects (the
 /// figures are those of the part smoothed). `vindex(v)` maps a vertex to its
 /// index i, and `verts[i]` is that vertex.
@@ -40,6 +42,8 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
   m.max_ring = 0;
   m.ring.clear();
   m.ring.reserve(2 * num_edges(tmesh));
+  m.outer.clear();
+  if (m.with_outer) m.outer.reserve(2 * num_edges(tmesh));
   m.tri.clear();
   m.tri.reserve(num_faces(tmesh));
   for (typename GT::face_descriptor f : faces(tmesh)) {
@@ -55,6 +59,10 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
       // faces around v: (v, v_k, v_{k+1}) counter-clockwise, v_k = target(next(h))
       do {
         m.ring.push_back(Index(vindex(target(next(h, tmesh), tmesh))));
+        if (m.with_outer) {
+          const typename GT::halfedge_descriptor across = opposite(prev(h, tmesh), tmesh);
+          m.outer.push_back(is_border(across, tmesh) ? no_index : Index(vindex(target(next(across, tmesh), tmesh))));
+        }
         h = prev(opposite(h, tmesh), tmesh);
       } while (h != h0);
     }

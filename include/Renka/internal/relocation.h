@@ -8,6 +8,7 @@
 #ifndef RENKA_INTERNAL_RELOCATION_H
 #define RENKA_INTERNAL_RELOCATION_H
 
+#include <Renka/internal/measures.h>
 #include <Renka/internal/surface_model.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/internal/vertex_categorization.h>
@@ -163,6 +164,7 @@ struct Star {
   Vec3 normal;              // unit normal of eq. (1)
   double diameter_sum = 0;  // sum of the triangles' longest sides
   const Star_entry* tri = nullptr;
+  const Index* outer = nullptr;  // by triangle k: the apex across its outer edge, or no_index
 };
 
 /// Measures the star of vertex i in one pass; false when it has no normal
@@ -247,6 +249,7 @@ struct Sweep_context {
   bool local_cap = true;
   bool preserve_volume = false;
   bool safety = true;
+  Sharp_side sharp;  // with the model: every edge of the star keeps its side (keeps_sides)
   const double* density = nullptr;
 };
 
@@ -354,6 +357,40 @@ inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
   return on_feature_line(ctx, i) ? ctx.model->face_at(i) : home;
 }
 
+/// Every edge of the star (spoke, or outer edge with the triangle beyond it)
+/// stays on its side of the sharp angle with the centre at v (Sharp_side): a
+/// move turns no 45-degree chamfer of a CAD part into a fold, and no crease
+/// that the feature graph left out into a soft bend.
+inline bool keeps_sides(const Star& s, const Vec3& v, const Sharp_side& sharp) {
+  if (!sharp.active()) return true;
+  auto unit = [](const Vec3& a) {
+    const double l = norm(a);
+    return l > 0 ? (1.0 / l) * a : Vec3();
+  };
+  Vec3 prev_new = unit(cross(s.ring(s.ring.n - 1) - v, s.ring(0) - v));
+  Vec3 prev_old = s.tri[s.ring.n - 1].unit_normal;
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
+    const Vec3 n = unit(cross(a - v, b - v));
+    const Vec3& old = s.tri[k].unit_normal;
+    if (!sharp.keeps(dot(old, prev_old), dot(n, prev_new))) return false;
+    if (s.outer && s.outer[k] != no_index) {
+      const Vec3 beyond = unit(cross(a - b, s.ring.pos[s.outer[k]] - b));
+      if (!sharp.keeps(dot(old, beyond), dot(n, beyond))) return false;
+    }
+    prev_new = n;
+    prev_old = old;
+  }
+  return true;
+}
+
+/// The smallest angle's sine over the star with its centre at v.
+inline double star_min_sine(const Star& s, const Vec3& v) {
+  double q = 1.0;
+  for (int k = 0; k < s.ring.n; ++k) q = std::min(q, sin_smallest_angle(v, s.ring(k), s.ring(s.ring.next(k))));
+  return q;
+}
+
 /// With the model: the star around v stays as close to the input as it was
 /// around p0, or within its tolerance: no triangle's centroid moves off
 /// the input surface (a vertex sliding off a tip would cut it).
@@ -387,7 +424,8 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
     if (ctx.model) v = project(ctx, i, v, out.home);
     const bool check_surface = ctx.model && ctx.curved[i];
     if ((!ctx.safety || keeps_orientation(s, v)) &&
-        (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx))) {
+        (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
+        (!ctx.model || !ctx.safety || keeps_sides(s, v, ctx.sharp))) {
       out.position = v;
       out.displacement = ctx.model ? norm(v - s.p0) : t * norm(d);
       return out;
@@ -410,6 +448,7 @@ RENKA_HOT_INLINE bool movable_star(const Arrays& m, Index i, const Sweep_context
                                    Star_category& sc, Move_result& out) {
   const Index b = m.ring_begin[i];
   if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return false;
+  s.outer = m.outer.empty() ? nullptr : m.outer.data() + b;
   sc = star_category(s, i, ctx);
   out.category = sc.category;
   return s.ring.n <= max_moving_valence;

@@ -120,6 +120,7 @@ class Smoother {
     std::vector<Vec3> pos;
     std::vector<Vertex_category> category;
     std::size_t corners = 0, creases = 0;
+    std::size_t under_30 = 0;    // its triangles that can change with a smallest angle under 30 degrees
     std::size_t path_flips = 0;  // flips that led to it
     std::vector<halfedge_descriptor> flips_since;
   };
@@ -175,6 +176,11 @@ class Smoother {
   /// the input's figures.
   template <typename FaceRange, typename NamedParameters>
   void select(const FaceRange& faces, bool whole, const NamedParameters& np) {
+    cad_part_ = looks_like_cad_part();
+    if (cad_part_ && st_.use_safety_constraints) {
+      fopt_.sharp = Sharp_side::of_degrees(st_.sharp_angle, sharp_margin_degrees);
+      m_.with_outer = fopt_.sharp.active();
+    }
     const Edge_flag_map features = find_features(np);
     auto is_feature = [&](edge_descriptor e) { return get(features, e) != 0; };
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
@@ -186,7 +192,7 @@ class Smoother {
     if (st_.projects()) keep_input_surface();
     if (st_.protect_smallest_angle) {
       best_.pos = m_.pos;
-      best_.max_cos_min_angle = changeable_max_cos();
+      best_.max_cos_min_angle = changeable_max_cos(&best_.under_30);
     }
   }
 
@@ -277,11 +283,17 @@ class Smoother {
   /// Cosine of the smallest angle of the triangles a run can change, those with
   /// a vertex that may move: what "better" compares (a triangle of three
   /// corners would otherwise hold the whole run back to the input).
-  double changeable_max_cos() const {
+  double changeable_max_cos(std::size_t* under_30 = nullptr) const {
+    static const double cos_30 = std::sqrt(0.75);
     double c = -1;
+    std::size_t n = 0;
     for (const auto& t : m_.tri)
-      if (region_->movable(t[0]) || region_->movable(t[1]) || region_->movable(t[2]))
-        c = std::max(c, cos_smallest_angle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]));
+      if (region_->movable(t[0]) || region_->movable(t[1]) || region_->movable(t[2])) {
+        const double ct = cos_smallest_angle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
+        c = std::max(c, ct);
+        n += ct > cos_30;
+      }
+    if (under_30) *under_30 = n;
     return c;
   }
 
@@ -309,15 +321,37 @@ class Smoother {
       std::vector<edge_descriptor> sharp;
       std::vector<std::array<Index, 2>> ends;
       for (edge_descriptor e : edges(tmesh_))
-        if (is_sharp(e, cos_sharp()) && has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))) {
+        if (is_sharp(e, cos_sharp()) && (cad_part_ || (has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))))) {
           sharp.push_back(e);
           ends.push_back({Index(index(source(e, tmesh_))), Index(index(target(e, tmesh_)))});
         }
-      const std::vector<std::uint8_t> keep = prune_loose_features(ends, verts_.size(), min_feature_edges);
+      const std::vector<std::uint8_t> keep =
+          prune_loose_features(ends, verts_.size(), cad_part_ ? 0 : min_feature_edges);
       for (std::size_t k = 0; k < sharp.size(); ++k) put(features, sharp[k], keep[k]);
     }
     return features;
   }
+
+  /// A CAD part, made of planar faces: at least `cad_flat_fraction` of the
+  /// interior edges bend by under half a degree (CGAL's scans have 2-7%, its CAD
+  /// parts 16-78%). Its moves and flips keep every edge on its side of the sharp
+  /// angle (Sharp_side), and its feature graph is not pruned. Only with the
+  /// input kept (projection) and the sharp edges found by the run.
+  bool looks_like_cad_part() const {
+    if (!st_.projects() || st_.feature_detection != Feature_detection::sharp_edges) return false;
+    const double cos_half = std::cos(0.5 * 3.14159265358979323846 / 180.0);
+    std::size_t interior = 0, flat = 0;
+    for (edge_descriptor e : edges(tmesh_)) {
+      Vec3 n1, n2;
+      if (!face_normals(e, n1, n2)) continue;
+      ++interior;
+      flat += dot(n1, n2) >= cos_half * norm(n1) * norm(n2);
+    }
+    return interior > 0 && double(flat) >= cad_flat_fraction * double(interior);
+  }
+  static constexpr double cad_flat_fraction = 0.12;
+  /// Within this of the sharp angle an edge of a CAD part may only move away from it (Sharp_side).
+  static constexpr double sharp_margin_degrees = 1.0;
 
   double cos_sharp() const { return std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0); }
 
@@ -330,15 +364,23 @@ class Smoother {
   /// joint, couplingdown, cube-meshed) it keeps every sharp edge, on rotor and part 98%.
   static constexpr int min_feature_edges = 4;
 
-  /// The edge's faces' normals differ by more than the sharp angle (cosine given).
-  bool is_sharp(edge_descriptor e, double cos_limit) const {
+  /// The area vectors of the edge's two faces: false on the border or when one is zero.
+  bool face_normals(edge_descriptor e, Vec3& n1, Vec3& n2) const {
     const halfedge_descriptor h = halfedge(e, tmesh_), o = opposite(h, tmesh_);
     if (is_border(h, tmesh_) || is_border(o, tmesh_)) return false;
     auto normal = [this](halfedge_descriptor g) {
       return area_vector(m_.pos[index(target(g, tmesh_))], m_.pos[index(target(next(g, tmesh_), tmesh_))],
                          m_.pos[index(source(g, tmesh_))]);
     };
-    const Vec3 n1 = normal(h), n2 = normal(o);
+    n1 = normal(h);
+    n2 = normal(o);
+    return norm(n1) * norm(n2) > 0;
+  }
+
+  /// The edge's faces' normals differ by more than the sharp angle (cosine given).
+  bool is_sharp(edge_descriptor e, double cos_limit) const {
+    Vec3 n1, n2;
+    if (!face_normals(e, n1, n2)) return false;
     const double l = norm(n1) * norm(n2);
     return l > 0 && dot(n1, n2) < cos_limit * l;
   }
@@ -440,6 +482,7 @@ class Smoother {
     ctx.cat.inv_mean_edge = fig_.mean_edge > 0 ? 1.0 / fig_.mean_edge : 0.0;
     ctx.max_step = st_.max_step;
     ctx.cos_bend = fopt_.cos_bend_bound;
+    ctx.sharp = fopt_.sharp;
     ctx.step_cap_global = st_.max_step * (st_.local_step_cap ? input_mean_diameter_ : fig_.mean_diameter);
     ctx.local_cap = st_.local_step_cap;
     ctx.preserve_volume = st_.preserve_volume;
@@ -567,10 +610,14 @@ class Smoother {
     report_.creases = itf.creases;
     report_.rejected_moves += itf.rejected_moves;
     report_.history.push_back(itf);
-    const double max_cos = st_.protect_smallest_angle || st_.stall_iterations > 0 ? changeable_max_cos() : 1.0;
+    std::size_t under_30 = 0;
+    const double max_cos = st_.protect_smallest_angle || st_.stall_iterations > 0 ? changeable_max_cos(&under_30) : 1.0;
     changeable_angle_deg_ = std::acos(std::clamp(max_cos, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-    if (st_.protect_smallest_angle && max_cos < best_.max_cos_min_angle) {
+    // a tie in the smallest angle goes to the iterate with fewer triangles under 30 degrees
+    if (st_.protect_smallest_angle && (max_cos < best_.max_cos_min_angle ||
+                                       (max_cos == best_.max_cos_min_angle && under_30 < best_.under_30))) {
       best_.max_cos_min_angle = max_cos;
+      best_.under_30 = under_30;
       best_.pos = m_.pos;
       best_.category = category_;
       best_.corners = itf.corners;
@@ -624,6 +671,7 @@ class Smoother {
   double input_diagonal_ = 0;
   Unit_frame frame_;        // the run computes in it (m_.pos)
   std::vector<Vec3> start_;  // the input positions in the frame
+  bool cad_part_ = false;                 // looks_like_cad_part()
   std::vector<std::uint8_t> curved_;     // by vertex: mark_curved()
   std::vector<double> tolerance_;        // by vertex: mark_curved()
   std::vector<Vertex_category> category_;
