@@ -73,6 +73,48 @@ if(RENKA_BUILD_TOOLS)
   install(TARGETS renka-smooth renka-render RUNTIME DESTINATION bin)
 endif()
 
+# The Python module renka (src/python): when pybind11, Python's development
+# files and nlohmann-json are found. The system interpreter by default, for
+# which Debian's python3-numpy and python3-pytest are built (set
+# Python3_EXECUTABLE to choose another).
+option(RENKA_BUILD_PYTHON "Build the Python module renka" ${RENKA_TOP_LEVEL})
+set(RENKA_PYTHON_MODULE OFF)
+if(RENKA_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  find_package(nlohmann_json 3 QUIET)
+  if(Python3_FOUND AND pybind11_FOUND AND nlohmann_json_FOUND)
+    set(RENKA_PYTHON_MODULE ON)
+    # NO_EXTRAS: no link-time optimization (a minute of serial linking for nothing measurable)
+    pybind11_add_module(renka_python NO_EXTRAS src/python/renka_module.cpp)
+    # importable from the build tree: build/python/renka
+    set_target_properties(renka_python PROPERTIES OUTPUT_NAME _renka
+      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/renka)
+    target_link_libraries(renka_python PRIVATE Renka::Renka nlohmann_json::nlohmann_json)
+    target_compile_options(renka_python PRIVATE ${RENKA_WARNING_FLAGS})
+    set(RENKA_PYTHON_FILES __init__.py __init__.pyi py.typed)
+    foreach(f ${RENKA_PYTHON_FILES})
+      configure_file(src/python/renka/${f} ${CMAKE_BINARY_DIR}/python/renka/${f} COPYONLY)
+    endforeach()
+    # the interpreter's own folder for packages, relative to the prefix
+    # (lib/python3.11/dist-packages on Debian, which /usr/local holds on sys.path)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c
+      "import sysconfig; p = sysconfig.get_path('platlib', vars={'base': '', 'platbase': ''}); print(p[p.find('lib/'):])"
+      OUTPUT_VARIABLE RENKA_PYTHON_PACKAGES OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(RENKA_PYTHON_INSTALL_DIR "${RENKA_PYTHON_PACKAGES}" CACHE STRING
+      "Where cmake --install puts the package renka, relative to the prefix")
+    install(TARGETS renka_python LIBRARY DESTINATION ${RENKA_PYTHON_INSTALL_DIR}/renka)
+    list(TRANSFORM RENKA_PYTHON_FILES PREPEND src/python/renka/)
+    install(FILES ${RENKA_PYTHON_FILES} DESTINATION ${RENKA_PYTHON_INSTALL_DIR}/renka)
+  else()
+    message(STATUS "Renka: no Python module (it needs pybind11, Python 3's development files and nlohmann-json)")
+  endif()
+endif()
+
 if(RENKA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)

@@ -142,17 +142,9 @@ inline void build_mesh(const std::vector<Point>& points, const std::vector<std::
     }
 }
 
-/// Reads `path` into `mesh` with the tool's own readers (src/mesh_readers.h);
-/// throws Bad_input naming the fault.
-inline void read_mesh(const std::string& path, Mesh& mesh) {
-  const std::string ext = lower_extension(path);
-  if (!supported_extension(ext))
-    throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
-  renka_io::Soup soup;
-  {
-    const std::string bytes = renka_io::read_bytes(path);
-    soup = renka_io::parse(ext, bytes);
-  }
+/// Builds `mesh` from `soup` (emptied) once check_soup accepts it; throws
+/// Bad_input naming the fault.
+inline void mesh_from_soup(renka_io::Soup& soup, Mesh& mesh) {
   renka_io::check_soup(soup);
   std::vector<Point> points;
   points.reserve(soup.points.size());
@@ -164,6 +156,20 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
   for (auto v : mesh.vertices()) isolated = isolated || mesh.is_isolated(v);
   if (!isolated && !CGAL::is_valid_polygon_mesh(mesh))
     throw Bad_input("the faces do not form a valid halfedge mesh");
+}
+
+/// Reads `path` into `mesh` with the tool's own readers (src/mesh_readers.h);
+/// throws Bad_input naming the fault.
+inline void read_mesh(const std::string& path, Mesh& mesh) {
+  const std::string ext = lower_extension(path);
+  if (!supported_extension(ext))
+    throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
+  renka_io::Soup soup;
+  {
+    const std::string bytes = renka_io::read_bytes(path);
+    soup = renka_io::parse(ext, bytes);
+  }
+  mesh_from_soup(soup, mesh);
 }
 
 /// The temporaries being written, for the signal handler to remove (fixed

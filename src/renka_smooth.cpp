@@ -1,12 +1,7 @@
 // renka-smooth: command-line front end of Renka::smooth_mesh.
-#include "mesh_io.h"
+#include "smooth_run.h"
 
-#include <Renka/density.h>  // also makes Method::feature_size_density available
-#include <Renka/quality.h>
-#include <Renka/smooth_mesh.h>
 #include <Renka/version.h>
-
-#include <nlohmann/json.hpp>
 
 #include <climits>
 #include <csignal>
@@ -128,11 +123,7 @@ Options parse(int argc, char** argv) {
     if (args[i] == "--density-bounds") throw Usage_error("--density-bounds takes two values: --density-bounds MIN MAX");
   }
   std::vector<std::string> positional;
-  const std::map<std::string, Renka::Method> methods = {
-      {"laplacian", Renka::Method::laplacian},       {"sodt", Renka::Method::sodt},
-      {"angle", Renka::Method::angle_based},         {"area", Renka::Method::uniform_area},
-      {"hybrid", Renka::Method::hybrid},             {"curvature", Renka::Method::curvature_density},
-      {"feature-size", Renka::Method::feature_size_density}};
+  const std::map<std::string, Renka::Method>& methods = renka_cli::methods_by_name();
   for (int i = 0; i < n; ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const char* {
@@ -193,11 +184,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-nlohmann::json quality_json(const Renka::Mesh_quality& q) {
-  return {{"q_min", q.q_min}, {"q_mean", q.q_mean},   {"alpha_min", q.alpha_min}, {"gamma_max", q.gamma_max},
-          {"sigma", q.sigma}, {"triangles", q.triangles}, {"degenerate", q.degenerate}};
-}
-
 void print_quality(const char* label, const Renka::Mesh_quality& q) {
   std::fprintf(stderr, "%-7s q_min %.3f  alpha_min %6.2f  gamma_max %6.2f  sigma %6.2f%%\n", label, q.q_min,
                q.alpha_min, q.gamma_max, q.sigma);
@@ -237,36 +223,8 @@ void check_paths(const Options& o) {
 
 nlohmann::json report_json(const Options& o, const Renka::Smoothing_report& rep, const Renka::Mesh_quality& before,
                            const Renka::Mesh_quality& after, double h) {
-  const Renka::internal::Settings& st = o.s;
-  nlohmann::json j;
-  j["input_file"] = o.input;
-  j["output_file"] = o.output;
-  j["method"] = o.method_name;
-  j["seed_settings"] = o.seed_settings;
-  j["threads"] = st.number_of_threads;
-  j["input"] = quality_json(before);
-  j["output"] = quality_json(after);
-  j["output"]["hausdorff_percent"] = h;
-  j["iterations"] = rep.iterations;
-  j["converged"] = rep.converged;
-  j["stop_reason"] = rep.stop_reason;
-  j["flips"] = rep.flips;
-  j["kept_flips"] = rep.kept_flips;
-  j["corners"] = rep.corners;
-  j["creases"] = rep.creases;
-  j["rejected_moves"] = rep.rejected_moves;
-  j["returned_iteration"] = rep.returned_iteration;
-  j["seconds"] = {{"total", rep.seconds_total},
-                  {"smoothing", rep.seconds_smoothing},
-                  {"flips", rep.seconds_flips},
-                  {"density", rep.seconds_density}};
-  nlohmann::json hist = nlohmann::json::array();
-  for (const auto& f : rep.history)
-    hist.push_back({{"iteration", f.iteration}, {"alpha_min", f.alpha_min}, {"gamma_max", f.gamma_max},
-                    {"sigma", f.sigma}, {"corners", f.corners}, {"creases", f.creases}, {"flips", f.flips},
-                    {"max_displacement", f.max_displacement}, {"rejected_moves", f.rejected_moves}});
-  j["history"] = hist;
-  return j;
+  const renka_cli::Run_description d{o.input, o.output, o.method_name, o.seed_settings, o.s.number_of_threads};
+  return renka_cli::report_json(d, rep, before, after, h);
 }
 
 }  // namespace
@@ -301,42 +259,18 @@ int main(int argc, char** argv) {
   const Renka::internal::Settings& st = o.s;
   auto category = mesh.add_property_map<renka_cli::Mesh::Vertex_index, Renka::Vertex_category>(
                           "renka:category", Renka::Vertex_category::fixed).first;
-  auto np = Renka::parameters::method(st.method)
-                .number_of_iterations(st.number_of_iterations)
-                .angle_iterations(st.angle_iterations.value_or(Renka::internal::default_angle_iterations(st.method)))
-                .sweeps_per_iteration(st.sweeps_per_iteration)
-                .stall_iterations(st.stall_iterations)
-                .lift_iterations(st.lift_iterations.value_or(Renka::internal::default_lift_iterations(st.method)))
-                .feature_epsilon(st.feature_epsilon)
-                .feature_eta(st.feature_eta)
-                .max_step(st.max_step)
-                .convergence_tolerance(st.convergence_tolerance)
-                .use_Delaunay_flips(st.use_Delaunay_flips)
-                .preserve_volume(st.preserve_volume)
-                .do_project(st.do_project)
-                .feature_detection(st.feature_detection)
-                .sharp_angle(st.sharp_angle)
-                .number_of_threads(st.number_of_threads)
-                .vertex_category_map(category)
-                .iteration_visitor([progress](const Renka::Iteration_figures& f) {
-                  if (progress)
-                    std::fprintf(stderr, "\riteration %3d  alpha_min %6.2f  flips %6zu", f.iteration, f.alpha_min,
-                                 f.flips);
-                });
-  const bool density_method = st.density_method();
+  const auto visitor = [progress](const Renka::Iteration_figures& f) {
+    if (progress) std::fprintf(stderr, "\riteration %3d  alpha_min %6.2f  flips %6zu", f.iteration, f.alpha_min, f.flips);
+  };
   Renka::Smoothing_report rep;
   try {
-    auto run_with_bounds = [&](const auto& params) {
-      if (st.density_bounds) return Renka::smooth_mesh(mesh, params.density_bounds(*st.density_bounds));
-      return Renka::smooth_mesh(mesh, params);
-    };
-    auto run = [&](const auto& params) {
-      if (o.features.empty()) return run_with_bounds(params);
-      auto constrained = mesh.add_property_map<renka_cli::Mesh::Edge_index, bool>("e:renka-feature", false).first;
-      renka_cli::read_feature_edges(o.features, mesh, constrained);
-      return run_with_bounds(params.edge_is_constrained_map(constrained));
-    };
-    rep = o.seed_settings ? run(np.seed_settings()) : run(np);
+    renka_cli::Run_options ro;
+    ro.seed_settings = o.seed_settings;
+    if (!o.features.empty()) {
+      ro.constrained_edges = mesh.add_property_map<renka_cli::Mesh::Edge_index, bool>("e:renka-feature", false).first;
+      renka_cli::read_feature_edges(o.features, mesh, *ro.constrained_edges);
+    }
+    rep = renka_cli::smooth_with_settings(mesh, st, ro, category, visitor);
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
     return 2;
@@ -350,15 +284,7 @@ int main(int argc, char** argv) {
   if (progress) std::fprintf(stderr, "\n");
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
-  if (density_method) {
-    const bool curv = st.method == Renka::Method::curvature_density;
-    if (st.density_bounds && curv) Renka::curvature_density(mesh, density, Renka::parameters::density_bounds(*st.density_bounds));
-    else if (curv) Renka::curvature_density(mesh, density);
-    else if (st.density_bounds) Renka::feature_size_density(mesh, density, Renka::parameters::density_bounds(*st.density_bounds));
-    else Renka::feature_size_density(mesh, density);
-  }
-  const Renka::Mesh_quality after =
-      density_method ? Renka::mesh_quality(mesh, Renka::parameters::vertex_density_map(density)) : Renka::mesh_quality(mesh);
+  const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density);
   // the Hausdorff figure can cost more than the smoothing (a vertex of high valence): only with --report
   const bool with_h = !o.report.empty();
   const double h = with_h ? Renka::hausdorff_percent(original, mesh) : 0.0;

@@ -26,7 +26,10 @@ if(RENKA_BUILD_TOOLS)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/examples_downstream
                    -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/sphere162.off
-                   -DCAD_MESH=${RENKA_DATA_DIR}/fandisk.off -P ${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
+                   -DCAD_MESH=${RENKA_DATA_DIR}/fandisk.off
+                   -DPYTHON=$<$<BOOL:${RENKA_PYTHON_MODULE}>:${Python3_EXECUTABLE}>
+                   -DPYTHON_DIR=${RENKA_PYTHON_INSTALL_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)
   set_tests_properties(examples_downstream PROPERTIES TIMEOUT 900)
 endif()
 
@@ -57,4 +60,18 @@ if(RENKA_DOXYGEN)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 else()
   message(STATUS "doxygen not found: the reference_docs test is left out")
+endif()
+
+# The Python module: pytest on build/python, compared with the tool when it is built.
+if(RENKA_PYTHON_MODULE)
+  set(RENKA_TOOL_FOR_PYTHON "")
+  if(RENKA_BUILD_TOOLS)
+    set(RENKA_TOOL_FOR_PYTHON $<TARGET_FILE:renka-smooth>)
+  endif()
+  add_test(NAME python
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+                   RENKA_SOURCE_DIR=${PROJECT_SOURCE_DIR} RENKA_DATA_DIR=${RENKA_DATA_DIR}
+                   RENKA_SMOOTH=${RENKA_TOOL_FOR_PYTHON}
+                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES TIMEOUT 600)
 endif()

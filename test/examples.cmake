@@ -1,6 +1,9 @@
 # CTest: installs this build into a fresh prefix, builds examples/ against it
-# with find_package(Renka 0.1 REQUIRED), and runs each example on a mesh.
-#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DMESH=... -DCAD_MESH=... -P test/examples.cmake
+# with find_package(Renka 0.1 REQUIRED), and runs each example on a mesh; with
+# PYTHON (the interpreter) set, imports the installed package renka from
+# PREFIX/PYTHON_DIR and smooths a mesh with it.
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DMESH=... -DCAD_MESH=...
+#         [-DPYTHON=... -DPYTHON_DIR=...] -P test/examples.cmake
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR MESH CAD_MESH)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "examples.cmake: ${var} is not set")
@@ -28,3 +31,13 @@ foreach(out basic pipeline curvature feature_size)
     message(FATAL_ERROR "no output ${out}.off")
   endif()
 endforeach()
+if(PYTHON)
+  set(site "${WORK_DIR}/prefix/${PYTHON_DIR}")
+  foreach(f __init__.py __init__.pyi py.typed)
+    if(NOT EXISTS "${site}/renka/${f}")
+      message(FATAL_ERROR "cmake --install did not put renka/${f} in ${site}")
+    endif()
+  endforeach()
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${site} PYTHONDONTWRITEBYTECODE=1 ${PYTHON}
+      "${SOURCE_DIR}/test/python/installed_check.py" "${site}")
+endif()
