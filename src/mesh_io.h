@@ -24,7 +24,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
 #include <climits>
 #include <csignal>
@@ -102,37 +101,53 @@ inline void build_mesh(const std::vector<Point>& points, const std::vector<std::
   using V = Mesh::Vertex_index;
   using H = Mesh::Halfedge_index;
   mesh.clear();
-  mesh.reserve(Mesh::size_type(points.size()), Mesh::size_type(3 * tris.size() / 2 + 3),
-               Mesh::size_type(tris.size()));
+  const std::size_t nv = points.size(), nc = 3 * tris.size();
+  mesh.reserve(Mesh::size_type(nv), Mesh::size_type(nc / 2 + 3), Mesh::size_type(tris.size()));
   for (const Point& p : points) mesh.add_vertex(p);
-  std::unordered_map<unsigned long long, H> edge;  // directed edge a -> b: its halfedge
-  edge.reserve(3 * tris.size());
-  auto key = [](std::size_t a, std::size_t b) { return (static_cast<unsigned long long>(a) << 32) | b; };
-  for (const auto& t : tris) {
-    const auto f = mesh.add_face();
-    H hs[3];
+  // corner c = 3 f + k is the directed edge tris[f][k] -> tris[f][k + 1]; by
+  // source vertex, sorted by target, so that a twin is found by binary search
+  auto source_of = [&](std::size_t c) { return tris[c / 3][c % 3]; };
+  auto target_of = [&](std::size_t c) { return tris[c / 3][(c % 3 + 1) % 3]; };
+  std::vector<std::size_t> begin(nv + 1, 0), out(nc);
+  for (std::size_t c = 0; c < nc; ++c) ++begin[source_of(c) + 1];
+  for (std::size_t i = 0; i < nv; ++i) begin[i + 1] += begin[i];
+  {
+    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+    for (std::size_t c = 0; c < nc; ++c) out[fill[source_of(c)]++] = c;
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    std::sort(out.begin() + std::ptrdiff_t(begin[v]), out.begin() + std::ptrdiff_t(begin[v + 1]),
+              [&](std::size_t x, std::size_t y) { return target_of(x) < target_of(y); });
+  auto twin_of = [&](std::size_t c) {  // the corner b -> a of corner c = a -> b, or nc
+    const std::size_t a = source_of(c), b = target_of(c);
+    const auto first = out.begin() + std::ptrdiff_t(begin[b]), last = out.begin() + std::ptrdiff_t(begin[b + 1]);
+    const auto it = std::lower_bound(first, last, a, [&](std::size_t x, std::size_t w) { return target_of(x) < w; });
+    return it != last && target_of(*it) == a ? *it : nc;
+  };
+  std::vector<H> half(nc, Mesh::null_halfedge());
+  for (std::size_t f = 0; f < tris.size(); ++f) {
+    const auto face = mesh.add_face();
     for (int k = 0; k < 3; ++k) {
-      const std::size_t a = t[k], b = t[(k + 1) % 3];
-      const auto twin = edge.find(key(b, a));
+      const std::size_t c = 3 * f + std::size_t(k), t = twin_of(c);
       H h;
-      if (twin != edge.end()) {
-        h = mesh.opposite(twin->second);
+      if (t != nc && half[t] != Mesh::null_halfedge()) {
+        h = mesh.opposite(half[t]);
       } else {
-        h = mesh.add_edge(V(Mesh::size_type(a)), V(Mesh::size_type(b)));  // h: a -> b, opposite(h): b -> a
+        h = mesh.add_edge(V(Mesh::size_type(source_of(c))), V(Mesh::size_type(target_of(c))));  // h: a -> b
         mesh.set_face(mesh.opposite(h), Mesh::null_face());
       }
-      edge.emplace(key(a, b), h);
-      mesh.set_face(h, f);
-      hs[k] = h;
+      half[c] = h;
+      mesh.set_face(h, face);
     }
     for (int k = 0; k < 3; ++k) {
-      mesh.set_next(hs[k], hs[(k + 1) % 3]);
-      mesh.set_halfedge(mesh.target(hs[k]), hs[k]);
+      const H h = half[3 * f + std::size_t(k)];
+      mesh.set_next(h, half[3 * f + std::size_t((k + 1) % 3)]);
+      mesh.set_halfedge(mesh.target(h), h);
     }
-    mesh.set_halfedge(f, hs[0]);
+    mesh.set_halfedge(face, half[3 * f]);
   }
   // border halfedges: each border vertex has one incoming and one outgoing
-  std::vector<H> out_border(points.size(), Mesh::null_halfedge());
+  std::vector<H> out_border(nv, Mesh::null_halfedge());
   for (auto h : mesh.halfedges())
     if (mesh.is_border(h)) out_border[std::size_t(mesh.source(h))] = h;
   for (auto h : mesh.halfedges())

@@ -670,50 +670,59 @@ inline void check_soup(const Soup& soup) {
       throw Bad_input("face " + std::to_string(f) + " repeats a vertex");
   }
   if (np > std::size_t(std::numeric_limits<std::uint32_t>::max())) throw Bad_input("the mesh has more than 2^32 vertices");
-  // directed edges: each at most once; an undirected edge at most twice
-  std::unordered_map<unsigned long long, std::size_t> directed;
-  directed.reserve(polys.size() * 3);
-  auto key = [](std::size_t a, std::size_t b) { return (static_cast<unsigned long long>(a) << 32) | b; };
-  for (std::size_t f = 0; f < polys.size(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t a = polys[f][k], b = polys[f][(k + 1) % 3];
-      auto ins = directed.emplace(key(a, b), f);
-      if (!ins.second) {
-        throw Bad_input("faces " + std::to_string(ins.first->second) + " and " + std::to_string(f) +
-                        " both run along edge " + std::to_string(a) + "-" + std::to_string(b) +
-                        " in the same direction (inconsistent orientation, a duplicate face, or a "
-                        "non-manifold edge)");
-      }
-    }
-  // each vertex: its link (b -> c for every face (v, b, c)) must be one path or one cycle
+  // the corners around each vertex v, in CSR: for each face (v, b, c), its
+  // directed edge v -> b and the link edge b -> c. Each vertex's corners are
+  // sorted by b, so that a directed edge twice is two neighbours, and the link
+  // is walked by binary search: linear in the soup for bounded valence, and
+  // k log k at a vertex of valence k (a cone's apex), with no hash table.
+  struct Corner {
+    std::uint32_t from, to;  // the link edge b -> c
+    std::size_t face;
+  };
   std::vector<std::size_t> begin(np + 1, 0);
   for (const auto& p : polys)
     for (std::size_t v : p) ++begin[v + 1];
   for (std::size_t i = 0; i < np; ++i) begin[i + 1] += begin[i];
-  std::vector<std::pair<std::size_t, std::size_t>> link(begin[np]);
-  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
-  for (const auto& p : polys)
-    for (int k = 0; k < 3; ++k) link[fill[p[k]]++] = {p[(k + 1) % 3], p[(k + 2) % 3]};
-  std::unordered_map<std::size_t, std::size_t> next;
-  std::unordered_map<std::size_t, int> indeg;
+  std::vector<Corner> corner(begin[np]);
+  {
+    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+    for (std::size_t f = 0; f < polys.size(); ++f)
+      for (int k = 0; k < 3; ++k)
+        corner[fill[polys[f][k]]++] = {std::uint32_t(polys[f][(k + 1) % 3]), std::uint32_t(polys[f][(k + 2) % 3]), f};
+  }
+  std::vector<std::uint32_t> tos;
   for (std::size_t v = 0; v < np; ++v) {
-    const std::size_t n = begin[v + 1] - begin[v];
+    Corner* const first = corner.data() + begin[v];
+    Corner* const last = corner.data() + begin[v + 1];
+    const std::size_t n = std::size_t(last - first);
     if (n == 0) continue;  // isolated vertex: kept, never moved
-    next.clear();
-    indeg.clear();
-    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j) {
-      next[link[j].first] = link[j].second;
-      ++indeg[link[j].second];
-    }
+    std::sort(first, last, [](const Corner& x, const Corner& y) { return x.from != y.from ? x.from < y.from : x.face < y.face; });
+    for (const Corner* c = first; c + 1 < last; ++c)
+      if (c->from == c[1].from)
+        throw Bad_input("faces " + std::to_string(c->face) + " and " + std::to_string(c[1].face) +
+                        " both run along edge " + std::to_string(v) + "-" + std::to_string(c->from) +
+                        " in the same direction (inconsistent orientation, a duplicate face, or a "
+                        "non-manifold edge)");
+    auto link_from = [&](std::uint32_t u) -> const Corner* {
+      const Corner* c = std::lower_bound(first, last, u, [](const Corner& x, std::uint32_t w) { return x.from < w; });
+      return c != last && c->from == u ? c : nullptr;
+    };
     // start at the link vertex without predecessor (open fan), else anywhere
-    std::size_t start = link[begin[v]].first;
-    for (std::size_t j = begin[v]; j < begin[v + 1]; ++j)
-      if (!indeg.count(link[j].first)) { start = link[j].first; break; }
-    std::size_t walked = 0, cur = start;
+    tos.clear();
+    for (const Corner* c = first; c != last; ++c) tos.push_back(c->to);
+    std::sort(tos.begin(), tos.end());
+    std::uint32_t start = first->from;
+    for (const Corner* c = first; c != last; ++c)
+      if (!std::binary_search(tos.begin(), tos.end(), c->from)) {
+        start = c->from;
+        break;
+      }
+    std::size_t walked = 0;
+    std::uint32_t cur = start;
     while (walked <= n) {
-      auto it = next.find(cur);
-      if (it == next.end()) break;
-      cur = it->second;
+      const Corner* c = link_from(cur);
+      if (!c) break;
+      cur = c->to;
       ++walked;
       if (cur == start) break;
     }
