@@ -22,6 +22,7 @@ using Settings = Renka::internal::Settings;
 using Category_map = Mesh::Property_map<Mesh::Vertex_index, Renka::Vertex_category>;
 using Edge_flags = Mesh::Property_map<Mesh::Edge_index, bool>;
 using Vertex_flags = Mesh::Property_map<Mesh::Vertex_index, bool>;
+using Vertex_values = Mesh::Property_map<Mesh::Vertex_index, double>;
 
 /// The methods by the names the tool and the Python module give them.
 inline const std::map<std::string, Renka::Method>& methods_by_name() {
@@ -38,6 +39,7 @@ struct Run_options {
   bool seed_settings = false;                // Renka::parameters::seed_settings() on top
   std::optional<Edge_flags> constrained_edges;
   std::optional<Vertex_flags> constrained_vertices;
+  std::optional<Vertex_values> densities;  // fixed densities (vertex_density_map)
 };
 
 /// Smooths `mesh` with every option of `st` (and of `ro`), writing the
@@ -71,9 +73,13 @@ Renka::Smoothing_report smooth_with_settings(Mesh& mesh, const Settings& st, con
                 .vertex_category_map(category)
                 .iteration_visitor(visitor);
   // the optional parameters, each given only when set (their defaults depend on the method)
-  auto with_vertices = [&](const auto& p) {
-    if (ro.constrained_vertices) return Renka::smooth_mesh(mesh, p.vertex_is_constrained_map(*ro.constrained_vertices));
+  auto with_densities = [&](const auto& p) {
+    if (ro.densities) return Renka::smooth_mesh(mesh, p.vertex_density_map(*ro.densities));
     return Renka::smooth_mesh(mesh, p);
+  };
+  auto with_vertices = [&](const auto& p) {
+    if (ro.constrained_vertices) return with_densities(p.vertex_is_constrained_map(*ro.constrained_vertices));
+    return with_densities(p);
   };
   auto with_edges = [&](const auto& p) {
     if (ro.constrained_edges) return with_vertices(p.edge_is_constrained_map(*ro.constrained_edges));

@@ -194,6 +194,22 @@ void mark_edges(const py::object& pairs, Mesh& mesh, renka_cli::Edge_flags flags
   }
 }
 
+/// `values` (one positive, finite float per vertex) into `density`; ValueError otherwise.
+void read_densities(const py::object& values, Mesh& mesh, renka_cli::Vertex_values density) {
+  const py::array a = as_array(values);
+  const std::size_t n = mesh.number_of_vertices();
+  if (a.ndim() != 1 || std::size_t(a.shape(0)) != n || a.dtype().kind() != 'f')
+    throw Bad_argument("vertex_density must be a 1-D float array of one entry per vertex (" + std::to_string(n) +
+                       "), got shape " + shape_of(a) + " and dtype " + std::string(py::str(a.dtype())));
+  const auto r = py::array_t<double, py::array::forcecast>::ensure(a).unchecked<1>();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = r(py::ssize_t(i));
+    if (!(x > 0) || !std::isfinite(x))
+      throw Bad_argument("vertex_density[" + std::to_string(i) + "] is not positive and finite");
+    density[Mesh::Vertex_index(Mesh::size_type(i))] = x;
+  }
+}
+
 py::tuple smooth(const py::object& vertices, const py::object& faces, const std::string& method,
                  std::optional<int> iterations, std::optional<int> angle_iterations, std::optional<int> lift_iterations,
                  int stall_iterations, int sweeps_per_iteration, double max_step, double convergence_tolerance,
@@ -202,7 +218,8 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
                  bool local_step_cap, bool use_safety_constraints, const std::string& flip_guard,
                  double flip_dihedral_bound, std::optional<std::pair<double, double>> density_bounds,
                  bool seed_settings, std::optional<py::object> constrained_vertices,
-                 std::optional<py::object> constrained_edges, int threads, bool hausdorff) {
+                 std::optional<py::object> constrained_edges, std::optional<py::object> vertex_density, int threads,
+                 bool hausdorff) {
   renka_cli::Settings st;
   st.method = method_of(method);
   if (iterations) st.number_of_iterations = *iterations;
@@ -239,6 +256,10 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
   if (constrained_edges) {
     ro.constrained_edges = mesh.add_property_map<Mesh::Edge_index, bool>("e:renka-constrained", false).first;
     mark_edges(*constrained_edges, mesh, *ro.constrained_edges);
+  }
+  if (vertex_density) {
+    ro.densities = mesh.add_property_map<Mesh::Vertex_index, double>("v:renka-given-density", 1.0).first;
+    read_densities(*vertex_density, mesh, *ro.densities);
   }
   nlohmann::json report;
   {
@@ -359,7 +380,7 @@ PYBIND11_MODULE(_renka, m) {
         arg("use_safety_constraints") = d.use_safety_constraints, arg("flip_guard") = "dihedral",
         arg("flip_dihedral_bound") = d.flip_dihedral_bound, arg("density_bounds") = py::none(),
         arg("seed_settings") = false, arg("constrained_vertices") = py::none(), arg("constrained_edges") = py::none(),
-        arg("threads") = d.number_of_threads, arg("hausdorff") = false,
+        arg("vertex_density") = py::none(), arg("threads") = d.number_of_threads, arg("hausdorff") = false,
         "Smooths the mesh; returns (vertices, faces, report). See renka/__init__.pyi.");
   m.def("quality", &quality, arg("vertices"), arg("faces"), "q, alpha, gamma and sigma of the mesh, as a dict.");
   m.def("hausdorff", &hausdorff, arg("vertices1"), arg("faces1"), arg("vertices2"), arg("faces2"),

@@ -214,6 +214,21 @@ def test_constraints():
         renka.smooth(v, f, constrained_edges=[[0, 0]])
 
 
+def test_given_densities_are_the_ones_used():
+    v, f = torus(30, 15, 0.8)
+    one = {"method": "curvature", "iterations": 1, "angle_iterations": 0, "lift_iterations": 0}
+    # one iteration of the curvature method weighs by the input's curvature densities
+    # (computed in the run's unit frame: the same to rounding)
+    own_v, _, _ = renka.smooth(v, f, **one)
+    given_v, _, _ = renka.smooth(v, f, vertex_density=renka.curvature_density(v, f), **one)
+    assert np.abs(given_v - own_v).max() < 1e-12
+    other_v, _, _ = renka.smooth(v, f, vertex_density=np.exp(2 * v[:, 0]), **one)
+    assert np.abs(other_v - own_v).max() > 1e-4
+    for bad in (v[:-1, 0] + 2, -np.ones(len(v)), np.full(len(v), np.nan), np.ones((len(v), 1))):
+        with pytest.raises(ValueError, match="vertex_density"):
+            renka.smooth(v, f, vertex_density=bad)
+
+
 def test_categories_and_densities():
     v, f = read_off(SPHERE)
     assert (renka.categorize(v, f) == 0).all()

@@ -42,6 +42,7 @@ def smooth(
     seed_settings: bool = False,
     constrained_vertices: Optional[npt.ArrayLike] = None,
     constrained_edges: Optional[npt.ArrayLike] = None,
+    vertex_density: Optional[npt.ArrayLike] = None,
     threads: int = 1,
     hausdorff: bool = False,
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int64], dict[str, Any]]:
@@ -61,8 +62,10 @@ def smooth(
     ``constrained_vertices`` (indices, or a boolean mask of one entry per vertex) stay put;
     ``constrained_edges`` ((k, 2) vertex index pairs, each an edge of the mesh) are features:
     they never flip, a vertex on two of them slides along their polyline, one on one or on
-    three or more stays. ``threads``: 1 sweeps in storage order, N > 1 or 0 (all cores) runs
-    multicolour sweeps.
+    three or more stays. ``vertex_density`` (one positive float per vertex) gives fixed
+    densities for the density methods (``curvature``, ``feature-size``), which then grade the
+    mesh by them instead of their own: a triangle's weight is the mean of its vertices'. ``threads``: 1 sweeps in storage order, N > 1 or 0 (all
+    cores) runs multicolour sweeps.
     """
 
 def quality(vertices: npt.ArrayLike, faces: npt.ArrayLike) -> dict[str, Any]:
