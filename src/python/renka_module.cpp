@@ -381,7 +381,11 @@ PYBIND11_MODULE(_renka, m) {
         arg("flip_dihedral_bound") = d.flip_dihedral_bound, arg("density_bounds") = py::none(),
         arg("seed_settings") = false, arg("constrained_vertices") = py::none(), arg("constrained_edges") = py::none(),
         arg("vertex_density") = py::none(), arg("threads") = d.number_of_threads, arg("hausdorff") = false,
-        "Smooths the mesh; returns (vertices, faces, report). See renka/__init__.pyi.");
+        "Improves the triangles of the mesh without changing its shape (Renka::smooth_mesh).\n\n"
+        "Returns (vertices, faces, report): new float64 (n, 3) positions in the input's vertex order, int64\n"
+        "(m, 3) faces after the flips in the input's face order, and the report of renka-smooth --report as a\n"
+        "dict. The keywords are the library's named parameters with its defaults (None: chosen by method).\n"
+        "ValueError for a bad array or option, renka.InvalidInput for a bad mesh. renka/__init__.pyi says more.");
   m.def("quality", &quality, arg("vertices"), arg("faces"), "q, alpha, gamma and sigma of the mesh, as a dict.");
   m.def("hausdorff", &hausdorff, arg("vertices1"), arg("faces1"), arg("vertices2"), arg("faces2"),
         "Symmetric Hausdorff distance between two meshes, in percent of the second one's bounding-box diagonal.");
