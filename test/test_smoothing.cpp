@@ -965,6 +965,19 @@ TEST(Density, FeatureSizeWithoutThePoleCodeSaysWhatToInclude) {
   }
 }
 
+TEST(Density, FeatureSizeIsTheSameEveryTime) {
+  // the cospherical points of a CAD part: a parallel triangulation differed
+  // from run to run in the last bits, and the run made a different mesh of it
+  const Mesh in = load_cgal_mesh("fandisk.off");
+  const std::vector<double> first = densities(in, false);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(densities(in, false), first) << k;
+  Mesh a = in, b = in;
+  const auto np = Renka::parameters::method(Method::feature_size_density).number_of_iterations(5);
+  Renka::smooth_mesh(a, np);
+  Renka::smooth_mesh(b, np);
+  for (auto v : a.vertices()) ASSERT_EQ(a.point(v), b.point(v));
+}
+
 TEST(Density, SpheresOfSeveralRadii) {
   for (double R : {0.5, 1.0, 3.0}) {
     // the densities are computed on the meshes being smoothed: a random sphere

@@ -29,17 +29,16 @@
 namespace Renka {
 namespace internal {
 /// The triangulation behind local_feature_size(): vertices carry their input
-/// index, cells cache their circumcentre; parallel insertion with TBB.
+/// index, cells cache their circumcentre. Built sequentially: CGAL's parallel
+/// insertion makes a different triangulation of the cospherical points of a CAD
+/// part from run to run, whose circumcentres differ in the last bits, and the
+/// run amplifies that into a different mesh; the spatial sort behind insert()
+/// is seeded, so the sequential build is the same every time.
 struct Pole_triangulation {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-#ifdef CGAL_LINKED_WITH_TBB
-  using Concurrency = CGAL::Parallel_tag;
-#else
-  using Concurrency = CGAL::Sequential_tag;
-#endif
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K>;
   using Cb = CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<K>;
-  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb, Concurrency>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using DT = CGAL::Delaunay_triangulation_3<K, Tds>;
   using Input = std::vector<std::pair<K::Point_3, std::size_t>>;
 
@@ -49,19 +48,8 @@ struct Pole_triangulation {
     for (std::size_t i = 0; i < pos.size(); ++i) pts.emplace_back(K::Point_3(pos[i].x, pos[i].y, pos[i].z), i);
     return pts;
   }
-  /// Spatially sorted insertion (in parallel with TBB: a lock grid over the bounding box).
-  static void build(DT& dt, const Input& pts) {
-#ifdef CGAL_LINKED_WITH_TBB
-    CGAL::Bbox_3 box;
-    for (const auto& p : pts) box += p.first.bbox();
-    typename DT::Lock_data_structure locks(box, 50);
-    dt.set_lock_data_structure(&locks);
-    dt.insert(pts.begin(), pts.end());
-    dt.set_lock_data_structure(nullptr);
-#else
-    dt.insert(pts.begin(), pts.end());
-#endif
-  }
+  /// Spatially sorted insertion.
+  static void build(DT& dt, const Input& pts) { dt.insert(pts.begin(), pts.end()); }
 };
 
 /// What the passes over the Voronoi vertices gather per input point.
