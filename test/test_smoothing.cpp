@@ -845,6 +845,31 @@ TEST(Driver, DegenerateStarsStayPut) {
   EXPECT_TRUE(same_bits(m.point(v0), in.point(v0)));
 }
 
+TEST(Shape, FlatSliverOfACadPartIsRepaired) {
+  // a planar grid (a CAD part: every edge flat) with one triangle exactly flat:
+  // its vertex on the midpoint of the opposite side. Its normal is zero or
+  // noise, so the rule that keeps each edge on its side of the sharp angle
+  // has no bend to keep there; before, it froze the sliver (alpha stayed 0).
+  const int n = 8;
+  Mesh m;
+  std::vector<V> g;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) g.push_back(m.add_vertex(K::Point_3(i, j, 0)));
+  auto at = [&](int i, int j) { return g[std::size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  m.point(at(4, 5)) = K::Point_3(4.5, 4.5, 0);  // onto the diagonal (4, 4)-(5, 5)
+  ASSERT_EQ(Renka::mesh_quality(m).degenerate, 1u);
+  const Mesh in = m;
+  Renka::smooth_mesh(m);
+  EXPECT_GT(Renka::mesh_quality(m).alpha_min, 30.0);
+  EXPECT_EQ(Renka::mesh_quality(m).degenerate, 0u);
+  EXPECT_LE(Renka::hausdorff_percent(in, m), 1e-6);
+}
+
 TEST(NeverWorse, GoodMeshesAreNotMadeWorse) {
   for (const char* name : {"elephant.off", "cow.off", "fandisk.off", "anchor.off"}) {
     const Mesh in = load_cgal_mesh(name);

@@ -98,7 +98,8 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
       const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
       const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
       if (after > before) return;  // the pair's smallest angle would shrink
-      // nor make a sharp edge of one of the quad's four sides with the triangle beyond
+      // nor carry one of the quad's four sides across the sharp angle with the
+      // triangle beyond (a side of a flat triangle has no bend to keep)
       if (opt.sharp.active()) {
         const double l1 = norm(n1), l2 = norm(n2), k1 = norm(m1), k2 = norm(m2);
         const std::pair<halfedge_descriptor, int> sides[] = {{next(h, tmesh), 0}, {prev(h, tmesh), 1},
@@ -109,7 +110,10 @@ std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable
           const Vec3 &p = pos(source(out, tmesh)), &q = pos(target(out, tmesh)), &x = pos(target(next(out, tmesh), tmesh));
           const Vec3 beyond = cross(q - p, x - p);
           const double lb = norm(beyond);
-          if (!(lb > 0)) continue;
+          const Vec3& y = pos(target(next(g, tmesh), tmesh));  // the quad's apex beside this side
+          if (!Sharp_side::has_normal(lb, norm2(q - p) + norm2(x - p) + norm2(x - q)) ||
+              !Sharp_side::has_normal(k < 2 ? k1 : k2, norm2(q - p) + norm2(y - p) + norm2(y - q)))
+            continue;
           const double was = dot(k < 2 ? m1 : m2, beyond) / ((k < 2 ? k1 : k2) * lb);
           const double will = dot(k == 0 || k == 3 ? n1 : n2, beyond) / ((k == 0 || k == 3 ? l1 : l2) * lb);
           if (!opt.sharp.keeps(was, will)) return;

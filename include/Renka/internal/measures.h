@@ -87,6 +87,9 @@ struct Sharp_side {
     return s;
   }
   bool active() const { return cos_sharp > -1; }
+  /// A triangle of `twice_area` and `sum_sq_sides` (the sum of its squared
+  /// sides) has a normal to measure a bend by: not flat to rounding.
+  static bool has_normal(double twice_area, double sum_sq_sides) { return twice_area > 1e-12 * sum_sq_sides; }
   bool keeps(double was, double will) const {
     return was < cos_sharp ? will <= std::max(was, cos_above) : will >= std::min(was, cos_below);
   }

@@ -360,26 +360,33 @@ inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
 /// Every edge of the star (spoke, or outer edge with the triangle beyond it)
 /// stays on its side of the sharp angle with the centre at v (Sharp_side): a
 /// move turns no 45-degree chamfer of a CAD part into a fold, and no crease
-/// that the feature graph left out into a soft bend.
+/// that the feature graph left out into a soft bend. An edge of a triangle
+/// flat to rounding has no bend to keep (Sharp_side::has_normal): a move may
+/// repair the triangle.
 inline bool keeps_sides(const Star& s, const Vec3& v, const Sharp_side& sharp) {
   if (!sharp.active()) return true;
   auto unit = [](const Vec3& a) {
     const double l = norm(a);
     return l > 0 ? (1.0 / l) * a : Vec3();
   };
+  auto has_normal = [&](int k) { return Sharp_side::has_normal(s.tri[k].twice_area, s.tri[k].sum_sq_sides); };
   Vec3 prev_new = unit(cross(s.ring(s.ring.n - 1) - v, s.ring(0) - v));
-  Vec3 prev_old = s.tri[s.ring.n - 1].unit_normal;
+  int prev = s.ring.n - 1;
   for (int k = 0; k < s.ring.n; ++k) {
     const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
     const Vec3 n = unit(cross(a - v, b - v));
     const Vec3& old = s.tri[k].unit_normal;
-    if (!sharp.keeps(dot(old, prev_old), dot(n, prev_new))) return false;
-    if (s.outer && s.outer[k] != no_index) {
-      const Vec3 beyond = unit(cross(a - b, s.ring.pos[s.outer[k]] - b));
-      if (!sharp.keeps(dot(old, beyond), dot(n, beyond))) return false;
+    if (has_normal(k) && has_normal(prev) && !sharp.keeps(dot(old, s.tri[prev].unit_normal), dot(n, prev_new)))
+      return false;
+    if (s.outer && s.outer[k] != no_index && has_normal(k)) {
+      const Vec3& x = s.ring.pos[s.outer[k]];
+      const Vec3 area = cross(a - b, x - b);
+      if (Sharp_side::has_normal(norm(area), norm2(a - b) + norm2(x - b) + norm2(x - a)) &&
+          !sharp.keeps(dot(old, unit(area)), dot(n, unit(area))))
+        return false;
     }
     prev_new = n;
-    prev_old = old;
+    prev = k;
   }
   return true;
 }
