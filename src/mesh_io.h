@@ -92,9 +92,10 @@ using renka_io::supported_extension;
 using renka_io::check_soup;
 
 /// Builds `mesh` from a triangle soup that check_soup accepted (oriented,
-/// manifold), in time linear in its size: CGAL's add_face searches the
-/// halfedges around a vertex, which costs O(valence) per face (a cone's apex
-/// of 40 000 triangles: seconds). The vertices keep the soup's order; the
+/// manifold), in time linear in its size for bounded valence (k log k at a
+/// vertex of valence k): CGAL's add_face searches the halfedges around a
+/// vertex, which costs O(valence) per face (a cone's apex of 40 000
+/// triangles: seconds). The vertices keep the soup's order; the
 /// halfedge of a border vertex is its incoming border halfedge, as add_face
 /// leaves it.
 inline void build_mesh(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& tris, Mesh& mesh) {

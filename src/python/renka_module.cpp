@@ -138,12 +138,9 @@ E choice(const std::string& name, const std::string& what, const std::vector<std
 }
 
 Renka::Method method_of(const std::string& name) {
-  const auto& m = renka_cli::methods_by_name();
-  const auto it = m.find(name);
-  if (it != m.end()) return it->second;
-  std::string known;
-  for (const auto& [n, e] : m) known += std::string(known.empty() ? "" : ", ") + "'" + n + "'";
-  throw Bad_argument("unknown method '" + name + "' (one of " + known + ")");
+  std::vector<std::pair<const char*, Renka::Method>> options;
+  for (const auto& [n, e] : renka_cli::methods_by_name()) options.emplace_back(n.c_str(), e);
+  return choice<Renka::Method>(name, "method", options);
 }
 
 Renka::Feature_detection detection_of(const std::string& name) {
