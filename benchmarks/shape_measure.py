@@ -1,6 +1,7 @@
 # shape_measure.py INPUT.off OUTPUT.off REPORT.json: one row of benchmarks/shape_table.sh:
 # smallest angle, fraction of triangles under 30 degrees, h (from the report), feature
-# distance (sharp edges at 60 degrees, sampled, both ways, % of the output's diagonal).
+# distance (sharp edges at 60 degrees, sampled, both ways, % of the output's diagonal), and the
+# input's feature wedge: the smallest angle a face makes between two of its sharp edges.
 import json, sys, numpy as np
 def read_off(p):
     t = open(p).read().split('\n')
@@ -44,6 +45,15 @@ def samples(V, E, per=4):
     t = (np.arange(per) + 0.5) / per
     A, B = V[E[:,0]], V[E[:,1]]
     return (A[:,None,:] + t[None,:,None]*(B-A)[:,None,:]).reshape(-1, 3)
+def wedge(V, F, E):  # the smallest angle of a face at a vertex between two of its sharp edges
+    S = {(min(a, b), max(a, b)) for a, b in E}; w = 180.0
+    for f in F:
+        for k in range(3):
+            a, b, c = f[k], f[(k+1)%3], f[(k+2)%3]
+            if (min(a,b), max(a,b)) in S and (min(a,c), max(a,c)) in S:
+                u, v = V[b] - V[a], V[c] - V[a]
+                w = min(w, np.degrees(np.arctan2(np.linalg.norm(np.cross(u, v)), np.dot(u, v))))
+    return w
 Vi, Fi = read_off(sys.argv[1]); Vo, Fo = read_off(sys.argv[2]); r = json.load(open(sys.argv[3]))
 diag = np.linalg.norm(Vo.max(0) - Vo.min(0))
 ai, ao = angles(Vi, Fi), angles(Vo, Fo)
@@ -52,5 +62,5 @@ fd = 0.0
 if len(Ei) and len(Eo):
     fd = max(seg_dist(samples(Vo, Eo), Vi[Ei[:,0]], Vi[Ei[:,1]]).max(), seg_dist(samples(Vi, Ei), Vo[Eo[:,0]], Vo[Eo[:,1]]).max()) * 100 / diag
 elif len(Ei) != len(Eo): fd = float('inf')
-print("%6.1f %6.1f %5.2f %5.2f %6.2f %7.2f %5d %5d %4d %5d" % (ai.min(), ao.min(), (ai < 30).mean(), (ao < 30).mean(),
-      r['output']['hausdorff_percent'], fd, len(Ei), len(Eo), r['corners'], r['creases']))
+print("%6.1f %6.1f %5.2f %5.2f %6.2f %7.2f %5d %5d %4d %5d %6.1f" % (ai.min(), ao.min(), (ai < 30).mean(), (ao < 30).mean(),
+      r['output']['hausdorff_percent'], fd, len(Ei), len(Eo), r['corners'], r['creases'], wedge(Vi, Fi, Ei)))

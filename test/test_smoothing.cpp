@@ -187,12 +187,19 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
   // h in percent of the diagonal: at most 0.5 on CAD parts, 1.5 on scans; on
   // CAD parts the sharp edges (60 degrees) of the output within 0.5% of the
   // input's, and back; the smallest angle never lower, and no more triangles
-  // under 30 degrees
-  const std::vector<std::pair<const char*, double>> meshes = {
-      {"fandisk.off", 0.5}, {"anchor.off", 0.5}, {"mech-holes-shark.off", 0.5}, {"joint.off", 0.5},
-      {"couplingdown.off", 0.5}, {"rotor.off", 0.5}, {"part.off", 0.5},
-      {"cow.off", 1.5}, {"bones.off", 1.5}, {"hand.off", 1.5}};
-  for (const auto& [name, bound] : meshes) {
+  // under 30 degrees; on scans the smallest angle at least 5 degrees above the
+  // best of CGAL's four smoothers (doc/results.md: cow 2.8, bones 3.5, hand 2.4,
+  // camel 0.2) but cow, whose worst triangle lies between two corners
+  struct Case {
+    const char* name;
+    double bound;  // h
+    double alpha;  // smallest angle at least
+  };
+  const std::vector<Case> meshes = {
+      {"fandisk.off", 0.5, 0}, {"anchor.off", 0.5, 0}, {"mech-holes-shark.off", 0.5, 0}, {"joint.off", 0.5, 0},
+      {"couplingdown.off", 0.5, 0}, {"rotor.off", 0.5, 0}, {"part.off", 0.5, 0},
+      {"cow.off", 1.5, 6.0}, {"bones.off", 1.5, 8.5}, {"hand.off", 1.5, 7.4}, {"camel.off", 1.5, 5.2}};
+  for (const auto& [name, bound, alpha] : meshes) {
     const Mesh in = load_cgal_mesh(name);
     Mesh out = in;
     Renka::smooth_mesh(out);
@@ -202,6 +209,7 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
       EXPECT_LE(Renka::feature_distance_percent(in, out), 0.5) << name;
     }
     EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << name;
+    EXPECT_GE(Renka::mesh_quality(out).alpha_min, alpha) << name;
     EXPECT_LE(fraction_under_30(out), fraction_under_30(in)) << name;
     std::printf("[ figures  ] %s: h %.2f%%, alpha %.1f -> %.1f, under 30 degrees %.2f -> %.2f\n", name, h,
                 Renka::mesh_quality(in).alpha_min, Renka::mesh_quality(out).alpha_min, fraction_under_30(in),

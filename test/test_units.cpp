@@ -338,6 +338,25 @@ CGAL::Sign double_sign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 }
 }  // namespace
 
+TEST(NeverWorse, ReturnedIterateIsNotDecidedByOneTriangle) {
+  using Renka::internal::replaces_best;
+  const double slack = 0.02, input = 1.0;
+  // bull.off's case: 4.47 degrees and 2 triangles under 30 replace 4.51 and 3000
+  EXPECT_TRUE(replaces_best({4.47, 2}, {4.51, 3000}, input, 4.51, slack));
+  // not when the angle falls more than 2% below the largest so far
+  EXPECT_FALSE(replaces_best({4.40, 2}, {4.51, 3000}, input, 4.51, slack));
+  // never below the input's angle, however few triangles are under 30
+  EXPECT_FALSE(replaces_best({0.99, 0}, {1.0, 50}, input, 1.0, slack));
+  // among candidates, equal counts: the larger angle; no change on a full tie
+  EXPECT_TRUE(replaces_best({4.50, 10}, {4.45, 10}, input, 4.51, slack));
+  EXPECT_FALSE(replaces_best({4.45, 10}, {4.50, 10}, input, 4.51, slack));
+  EXPECT_FALSE(replaces_best({4.50, 10}, {4.50, 10}, input, 4.51, slack));
+  // a best left behind by a larger angle gives way to any candidate
+  EXPECT_TRUE(replaces_best({6.0, 500}, {4.5, 0}, input, 6.0, slack));
+  // more triangles under 30 do not win on a slightly larger angle
+  EXPECT_FALSE(replaces_best({4.51, 11}, {4.45, 10}, input, 4.51, slack));
+}
+
 TEST(Predicate, ExactWhereDoubleFails) {
   // nearly cocircular planar quads: four points on a circle, rounded to double
   Rng rng(23);

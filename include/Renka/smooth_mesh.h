@@ -200,8 +200,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDescription{keep the input surface for the run and project every move back onto
 ///       it, near where the vertex was: a crease vertex onto its feature polyline, any other onto
 ///       the triangles; a move that takes a triangle's centroid, or a flip that takes the new
-///       edge's midpoint, farther than 0.1% of the bounding-box diagonal from the input (and
-///       farther than it was) is refused. `preserve_volume(true)` wins: no projection, the volume
+///       edge's midpoint, farther from the input than 0.1% of the bounding-box diagonal on a CAD
+///       part (at least 12% of its edges flat), 0.2% on any other mesh (and farther than it was) is
+///       refused. `preserve_volume(true)` wins: no projection, the volume
 ///       is kept.}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
@@ -225,11 +226,12 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{protect_smallest_angle}
-///     \cgalParamDescription{return the iterate (the input included) with the largest smallest
-///       angle over the triangles that can change (those of the faces smoothed with a vertex that
-///       may move) rather than the last one, so that the result is never worse than the input
-///       there (a tie goes to the iterate with fewer of those triangles under 30 degrees); later
-///       flips are undone and positions restored.}
+///     \cgalParamDescription{return the best iterate (the input included) rather than the last
+///       one, judged on the triangles that can change (those of the faces smoothed with a vertex
+///       that may move): of the iterates whose smallest angle there is at least the input's and
+///       within 2% of the largest of any iterate, the one with the fewest of those triangles under
+///       30 degrees (then the larger angle), so that the result is never worse than the input
+///       there; later flips are undone and positions restored.}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd

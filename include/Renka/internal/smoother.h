@@ -38,6 +38,29 @@
 namespace Renka {
 namespace internal {
 
+/// An iterate as "never worse" compares it: the smallest angle (degrees) of
+/// its triangles that can change, and how many of them are under 30 degrees.
+struct Iterate_score {
+  double angle = 0;
+  std::size_t under_30 = 0;
+};
+
+/// Whether iterate `cand` replaces `best` (protect_smallest_angle). An iterate
+/// is a candidate when its angle is at least the input's and within `slack`
+/// (a fraction) of the largest angle of any iterate so far, `largest` (which
+/// counts `cand`); among candidates the fewest triangles under 30 degrees win,
+/// then the larger angle, and a best that is no longer a candidate gives way.
+/// A strict max-min rule lets one triangle decide: on bull.off it returned the
+/// second iterate (4.51 degrees, 26% of the triangles under 30) over the last
+/// ones (4.47, 0.4%).
+inline bool replaces_best(const Iterate_score& cand, const Iterate_score& best, double input_angle, double largest,
+                          double slack) {
+  auto candidate = [&](double a) { return a >= input_angle && a >= (1 - slack) * largest; };
+  if (!candidate(cand.angle)) return false;
+  if (!candidate(best.angle)) return true;
+  return cand.under_30 < best.under_30 || (cand.under_30 == best.under_30 && cand.angle > best.angle);
+}
+
 /// Adds the seconds of its lifetime to a total.
 class Stopwatch {
  public:
@@ -116,7 +139,9 @@ class Smoother {
   /// The iterate a run returns with protect_smallest_angle: the one with the
   /// largest smallest angle so far, and the flips made since, to undo.
   struct Best_iterate {
-    double max_cos_min_angle = -1;
+    double angle = 0;            // degrees: the smallest angle of its triangles that can change
+    double input_angle = 0;      // the same of the input: never returned below it
+    double largest_angle = 0;    // the largest such angle of any iterate so far
     std::vector<Vec3> pos;
     std::vector<Vertex_category> category;
     std::size_t corners = 0, creases = 0;
@@ -192,7 +217,7 @@ class Smoother {
     if (st_.projects()) keep_input_surface();
     if (st_.protect_smallest_angle) {
       best_.pos = m_.pos;
-      best_.max_cos_min_angle = changeable_max_cos(&best_.under_30);
+      best_.angle = best_.input_angle = best_.largest_angle = degrees_of_cos(changeable_max_cos(&best_.under_30));
     }
   }
 
@@ -386,8 +411,15 @@ class Smoother {
   }
 
   /// A flip may put its new edge, and a move a triangle's centroid, this far
-  /// from the input, in bounding-box diagonals (or no farther than it was).
-  static constexpr double flip_surface_tolerance = 1e-3;
+  /// from the input, in bounding-box diagonals (or no farther than it was): on
+  /// a CAD part 0.1%, on any other mesh 0.2%. Over the 86 meshes of libcgal-demo
+  /// with 100 to 60 000 vertices, 0.2% on scans raised the sum of their smallest
+  /// angles by 119 degrees (bones 6.1 -> 15.6, camel 30.8 -> 36.8, head 10.4 ->
+  /// 27.8) with h at most 1.37% (cow); on CAD parts it took anchor's h from 0.27
+  /// to 0.53%, and 0.15% gained about a quarter as much on scans.
+  static constexpr double cad_surface_tolerance = 1e-3;
+  static constexpr double scan_surface_tolerance = 2e-3;
+  double surface_tolerance() const { return cad_part_ ? cad_surface_tolerance : scan_surface_tolerance; }
 
   /// The input surface for the projections, and each mover's place on it.
   void keep_input_surface() {
@@ -400,7 +432,7 @@ class Smoother {
   }
 
   /// How far from the input a star's triangles may go around each mover
-  /// (flip_surface_tolerance diagonals), and the movers near which the input
+  /// (surface_tolerance() diagonals), and the movers near which the input
   /// bends enough for that to matter: the turn of a triangle's normal from its
   /// vertices' normals times its longest side bounds four times the sagitta of
   /// a chord, over the vertex's star and its neighbours' stars.
@@ -425,7 +457,7 @@ class Smoother {
     curved_.assign(nv, 0);
     tolerance_.assign(nv, 0.0);
     for (Index i : region_->movers()) {
-      tolerance_[i] = flip_surface_tolerance * input_diagonal_;
+      tolerance_[i] = surface_tolerance() * input_diagonal_;
       bool c = bend[i] > 4 * tolerance_[i];
       for (Index k = m_.ring_begin[i]; k < m_.ring_begin[i + 1] && !c; ++k) c = bend[m_.ring[k]] > 4 * tolerance_[i];
       curved_[i] = c ? 1 : 0;
@@ -569,13 +601,13 @@ class Smoother {
     auto pos_of = [this](vertex_descriptor v) -> const Vec3& { return m_.pos[index(v)]; };
     auto movable = [this](vertex_descriptor v) { return category_[index(v)] == Vertex_category::smooth; };
     auto frozen = [this](edge_descriptor e) { return !region_->flippable(e); };
-    // the new edge's midpoint stays within flip_surface_tolerance of the input
+    // the new edge's midpoint stays within surface_tolerance() of the input
     auto near_input = [this](vertex_descriptor c, vertex_descriptor d) {
       if (!model_) return true;
       const Vec3 mid = 0.5 * (m_.pos[index(c)] + m_.pos[index(d)]);
       Index face = model_->face_at(Index(index(c)));
       if (face == no_index) return true;
-      return norm(model_->project_to_surface(mid, face) - mid) <= flip_surface_tolerance * input_diagonal_;
+      return norm(model_->project_to_surface(mid, face) - mid) <= surface_tolerance() * input_diagonal_;
     };
     const std::size_t flips = lawson_flips(tmesh_, pos_of, movable, frozen, queued_, fopt_,
                                            st_.protect_smallest_angle ? &best_.flips_since : nullptr, near_input);
@@ -612,11 +644,9 @@ class Smoother {
     report_.history.push_back(itf);
     std::size_t under_30 = 0;
     const double max_cos = st_.protect_smallest_angle || st_.stall_iterations > 0 ? changeable_max_cos(&under_30) : 1.0;
-    changeable_angle_deg_ = std::acos(std::clamp(max_cos, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-    // a tie in the smallest angle goes to the iterate with fewer triangles under 30 degrees
-    if (st_.protect_smallest_angle && (max_cos < best_.max_cos_min_angle ||
-                                       (max_cos == best_.max_cos_min_angle && under_30 < best_.under_30))) {
-      best_.max_cos_min_angle = max_cos;
+    changeable_angle_deg_ = degrees_of_cos(max_cos);
+    if (st_.protect_smallest_angle && prefer_iterate(changeable_angle_deg_, under_30)) {
+      best_.angle = changeable_angle_deg_;
       best_.under_30 = under_30;
       best_.pos = m_.pos;
       best_.category = category_;
@@ -627,6 +657,21 @@ class Smoother {
       report_.returned_iteration = report_.iterations;
     }
     report_.converged = itf.flips == 0 && itf.max_displacement <= st_.convergence_tolerance;
+  }
+
+  /// Within this fraction of the largest smallest angle of any iterate, the
+  /// smallest angles of two iterates count as equal (prefer_iterate).
+  static constexpr double angle_slack = 0.02;
+
+  /// Whether the iterate just recorded replaces the best one (replaces_best).
+  bool prefer_iterate(double angle, std::size_t under_30) {
+    best_.largest_angle = std::max(best_.largest_angle, angle);
+    return replaces_best({angle, under_30}, {best_.angle, best_.under_30}, best_.input_angle, best_.largest_angle,
+                         angle_slack);
+  }
+
+  static double degrees_of_cos(double c) {
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
   }
 
   /// Back to the best iterate: later flips undone, positions and categories
