@@ -357,7 +357,7 @@ TEST(Quality, RandomSphereReachesTheBounds) {
   Renka::smooth_mesh(hybrid, Renka::parameters::method(Method::hybrid).number_of_iterations(60).do_project(false));
   Renka::smooth_mesh(area, Renka::parameters::method(Method::uniform_area).number_of_iterations(60).do_project(false));
   const auto qh = Renka::mesh_quality(hybrid), qa = Renka::mesh_quality(area);
-  EXPECT_GE(qh.alpha_min, 35.0);
+  EXPECT_GE(qh.alpha_min, 45.0);  // the worst-triangle issue's bound (seed Table 2: 40.5)
   EXPECT_GE(qh.q_min, 0.75);
   EXPECT_LE(qa.sigma, 5.0);
   std::printf("[ figures  ] sphere 422: hybrid alpha %.1f q %.3f, area sigma %.2f%%\n", qh.alpha_min, qh.q_min, qa.sigma);
@@ -369,7 +369,7 @@ TEST(Quality, RandomSquareReachesTheBounds) {
   Renka::smooth_mesh(hybrid, Renka::parameters::method(Method::hybrid).number_of_iterations(30).angle_iterations(1));
   Renka::smooth_mesh(area, Renka::parameters::method(Method::uniform_area).number_of_iterations(30));
   const auto qh = Renka::mesh_quality(hybrid), qa = Renka::mesh_quality(area);
-  EXPECT_GE(qh.alpha_min, 30.0);
+  EXPECT_GE(qh.alpha_min, 38.0);  // the worst-triangle issue's bound (seed Table 1: 36.1)
   EXPECT_LE(qa.sigma, 10.0);
   std::printf("[ figures  ] square 580: hybrid alpha %.1f, area sigma %.2f%%\n", qh.alpha_min, qa.sigma);
   check_invariants(in, hybrid, [&](V v) { return in.is_border(v); }, "square hybrid");
