@@ -431,6 +431,35 @@ TEST(Scale, SameResultAtAnyScale) {
   }
 }
 
+TEST(Scale, LargeMeshesRunInSpatialOrderAndKeepTheirNumbers) {
+  // from 65 536 vertices on the run numbers the vertices along a Morton curve:
+  // constraints, densities and messages must still name the mesh's own vertices
+  const Mesh in = Renka_test::random_sphere(70000, 3);
+  ASSERT_GE(in.number_of_vertices(), 65536u);
+  auto fixed = [](V v) { return v.idx() % 7 == 3; };
+  Mesh out = in;
+  auto vcm = out.add_property_map<V, bool>("v:fixed", false).first;
+  for (V v : out.vertices()) vcm[v] = fixed(v);
+  const auto r = Renka::smooth_mesh(out, Renka::parameters::method(Method::uniform_area)
+                                             .number_of_iterations(2)
+                                             .vertex_is_constrained_map(vcm));
+  EXPECT_EQ(r.iterations, 2);
+  check_invariants(in, out, fixed, "sphere 70000");
+  std::size_t moved = 0;
+  for (V v : out.vertices()) moved += !fixed(v) && !same_bits(in.point(v), out.point(v));
+  EXPECT_GT(moved, in.number_of_vertices() / 2);
+  // a bad density names the mesh's vertex, not the run's number for it
+  Mesh bad = in;
+  auto dm = bad.add_property_map<V, double>("v:density", 1.0).first;
+  dm[V(12345)] = -1.0;
+  try {
+    Renka::smooth_mesh(bad, Renka::parameters::method(Method::curvature_density).vertex_density_map(dm));
+    ADD_FAILURE() << "a negative density was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 12345 "), std::string::npos) << e.what();
+  }
+}
+
 TEST(Quality, FiguresOfDegenerateMeshesAreFiniteAndQuick) {
   // zero area with a non-zero box, and a vertex of high valence: the figures end, finite
   Mesh line;

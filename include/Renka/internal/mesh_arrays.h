@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace Renka {
@@ -27,6 +28,40 @@ struct Mesh_arrays {
   std::size_t max_ring = 0;               // largest 1-ring
   bool with_outer = false;                // build `outer` too
 };
+
+/// Spreads the low 21 bits of x to every third bit (for morton_order).
+inline std::uint64_t spread_bits_3(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+/// The points' indices along a Morton (Z-order) curve over their bounding box,
+/// 21 bits per axis, ties by index: neighbours in space become neighbours in
+/// memory. Deterministic, and the same after a translation or a uniform scale.
+inline std::vector<Index> morton_order(const std::vector<Vec3>& pos) {
+  Vec3 lo = pos.empty() ? Vec3() : pos[0], hi = lo;
+  for (const Vec3& p : pos) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const double scale = extent > 0 ? double((1 << 21) - 1) / extent : 0.0;
+  auto cell = [scale](double t) { return spread_bits_3(std::uint64_t(t * scale)); };
+  std::vector<std::pair<std::uint64_t, Index>> key(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const Vec3 d = pos[i] - lo;
+    key[i] = {cell(d.x) | cell(d.y) << 1 | cell(d.z) << 2, Index(i)};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<Index> order(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) order[i] = key[i].second;
+  return order;
+}
 
 /// Rebuilds `ring_begin`, `ring`, `tri` (and `outer`) from the mesh: a ring for each
 /// vertex the region lets move, a triangle for each face it selects (the

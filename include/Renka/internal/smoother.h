@@ -157,12 +157,13 @@ class Smoother {
         queued_(get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh)) {
     for (vertex_descriptor v : vertices(tmesh)) {
       if (verts_.size() >= std::size_t(no_index)) throw Invalid_input("more than 2^32 - 1 vertices");
-      put(vindex_, v, Index(verts_.size()));
       verts_.push_back(v);
     }
     const std::size_t nv = verts_.size();
     m_.pos.resize(nv);
     for (std::size_t i = 0; i < nv; ++i) m_.pos[i] = read_position(i);
+    if (nv >= spatial_order_min_vertices) order_in_space();
+    for (std::size_t i = 0; i < nv; ++i) put(vindex_, verts_[i], Index(i));
     frame_ = Unit_frame::of(m_.pos);
     for (Vec3& p : m_.pos) p = frame_.to_unit(p);
     start_ = m_.pos;
@@ -186,7 +187,7 @@ class Smoother {
       for (std::size_t i = 0; i < verts_.size(); ++i) {
         density_[i] = double(get(dm, verts_[i]));
         if (!(density_[i] > 0) || !std::isfinite(density_[i]))
-          throw std::invalid_argument("Renka::smooth_mesh: vertex_density_map value at vertex " + std::to_string(i) +
+          throw std::invalid_argument("Renka::smooth_mesh: vertex_density_map value at vertex " + std::to_string(input_number(i)) +
                                       " is not positive and finite");
       }
     } else if (st_.density_method()) {
@@ -292,6 +293,32 @@ class Smoother {
 
  private:
   std::size_t index(vertex_descriptor v) const { return std::size_t(get(vindex_, v)); }
+
+  /// From this many vertices on, the run numbers them along a Morton curve
+  /// (morton_order) rather than in the mesh's order, and sweeps them in that
+  /// order: on a random sphere of 200 000 vertices, whose vertex order is
+  /// random, the moves and the flips cost a third to a fifth as much then (a
+  /// cache miss for every neighbour otherwise). Smaller meshes fit in the
+  /// caches and keep their order, and so their results.
+  static constexpr std::size_t spatial_order_min_vertices = std::size_t(1) << 16;
+
+  /// Renumbers verts_ and m_.pos along the Morton curve; input_number_ keeps
+  /// each vertex's place in the mesh's order, for messages.
+  void order_in_space() {
+    const std::vector<Index> order = morton_order(m_.pos);
+    std::vector<vertex_descriptor> verts(order.size());
+    std::vector<Vec3> pos(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      verts[i] = verts_[order[i]];
+      pos[i] = m_.pos[order[i]];
+    }
+    verts_.swap(verts);
+    m_.pos.swap(pos);
+    input_number_ = order;
+  }
+
+  /// Vertex i's place in the order of vertices(tmesh), the number messages give.
+  std::size_t input_number(std::size_t i) const { return input_number_.empty() ? i : input_number_[i]; }
 
   Vec3 read_position(std::size_t i) const {
     const Point& p = get(vpm_, verts_[i]);
@@ -424,7 +451,7 @@ class Smoother {
   /// The input surface for the projections, and each mover's place on it.
   void keep_input_surface() {
     input_diagonal_ = bbox_diagonal(m_.pos);
-    model_.emplace(m_.pos, m_.tri, region_->feature_segments());
+    model_.emplace(m_.pos, m_.tri, region_->feature_segments(), !input_number_.empty());
     home_.assign(verts_.size(), no_index);
     for (Index i : region_->movers())
       home_[i] = region_->role(i) == Vertex_category::crease ? model_->segment_at(i) : model_->face_at(i);
@@ -709,6 +736,7 @@ class Smoother {
   Flip_options fopt_;
   int threads_ = 1;
   std::vector<vertex_descriptor> verts_;  // by index
+  std::vector<Index> input_number_;       // by index: its place in vertices(tmesh), when renumbered
   Mesh_arrays m_;
   std::optional<Region<TriangleMesh>> region_;
   std::optional<Surface_model> model_;  // the input surface, when projecting

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace Renka {
@@ -74,10 +75,15 @@ void incident_elements(const std::vector<std::array<Index, N>>& elems, std::size
 class Surface_model {
  public:
   /// The input: positions by vertex index, the triangles smoothed and the
-  /// feature segments (vertex index pairs).
+  /// feature segments (vertex index pairs). With `by_vertex` the triangles are
+  /// stored by their smallest vertex, so that a walk reads triangles near in
+  /// space near in memory when the vertices are numbered so (the run numbers
+  /// large meshes along a Morton curve), whatever the face order.
   Surface_model(std::vector<Vec3> pos, std::vector<std::array<Index, 3>> tri,
-                std::vector<std::array<Index, 2>> segments)
+                std::vector<std::array<Index, 2>> segments, bool by_vertex = false)
       : pos_(std::move(pos)), tri_(std::move(tri)), seg_(std::move(segments)) {
+    auto key = [](const std::array<Index, 3>& t) { return std::make_tuple(std::min({t[0], t[1], t[2]}), t[0], t[1], t[2]); };
+    if (by_vertex) std::sort(tri_.begin(), tri_.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
     incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
     incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
   }

@@ -1,0 +1,142 @@
+// The library at scale, one configuration per process (peak memory is per
+// process): a random sphere of N vertices, then one run of ours with the
+// given method, iterations and threads, or one of CGAL's smoothers. Prints one
+// JSON line: seconds by phase (set-up is the total less the others), peak
+// resident memory and its growth over the mesh alone, in bytes per vertex.
+//
+//   scale_benchmark N WHAT [iterations=3] [threads=1] [order=random]
+//     WHAT: defaults | area (uniform area, no angle or worst-triangle stage) |
+//           cgal-relax (tangential_relaxation) | cgal-angle (angle_and_area_smoothing, angle only)
+//     order: random (the sphere's points in the order drawn) or hilbert (the
+//            vertices renumbered along a Hilbert curve, faces by first vertex)
+//
+// benchmarks/scale.sh runs the configurations of issue "speed at scale" and
+// sets the ratios side by side.
+#include "support/generators.h"
+
+#include <Renka/smooth_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <malloc.h>
+#include <string>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Renka_test::Mesh;
+
+namespace {
+
+/// A field of /proc/self/status in bytes (VmRSS, VmHWM), 0 when unknown.
+double status_bytes(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == field + ":") {
+      double kib = 0;
+      in >> kib;
+      return kib * 1024.0;
+    }
+    std::getline(in, key);
+  }
+  return 0;
+}
+
+/// Resets the peak resident size to the current one (Linux 4.0 and later).
+void reset_peak() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The mesh with its vertices in Hilbert order and its faces sorted by their vertices.
+Mesh hilbert_ordered(const Mesh& in) {
+  std::vector<Renka_test::Point> pts;
+  for (auto v : in.vertices()) pts.push_back(in.point(v));
+  std::vector<std::size_t> order(pts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  using Pmap = CGAL::Pointer_property_map<Renka_test::Point>::type;
+  CGAL::hilbert_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<Renka_test::K, Pmap>(CGAL::make_property_map(pts)));
+  std::vector<std::size_t> rank(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
+  std::vector<std::array<std::size_t, 3>> tris;
+  for (auto f : in.faces()) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for (auto v : vertices_around_face(in.halfedge(f), in)) t[k++] = rank[v.idx()];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    tris.push_back(t);
+  }
+  std::sort(tris.begin(), tris.end());
+  Mesh out;
+  std::vector<Renka_test::Vertex> vs;
+  for (std::size_t i : order) vs.push_back(out.add_vertex(pts[i]));
+  for (const auto& t : tris) out.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: scale_benchmark N defaults|area|cgal-relax|cgal-angle [iterations] [threads]\n");
+    return 1;
+  }
+  const std::size_t n = std::strtoul(argv[1], nullptr, 10);
+  const std::string what = argv[2];
+  const int iterations = argc > 3 ? std::atoi(argv[3]) : 3;
+  const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
+  const std::string order = argc > 5 ? argv[5] : "random";
+
+  auto t0 = std::chrono::steady_clock::now();
+  Mesh m = Renka_test::random_sphere(n, 42);
+  if (order == "hilbert") m = hilbert_ordered(m);
+  const double generate = seconds_since(t0);
+  malloc_trim(0);  // the hull's memory back to the system: the baseline is the mesh
+  reset_peak();
+  const double rss_mesh = status_bytes("VmRSS");
+
+  Renka::Smoothing_report r;
+  t0 = std::chrono::steady_clock::now();
+  if (what == "defaults") {
+    r = Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(iterations).number_of_threads(threads));
+  } else if (what == "area") {
+    r = Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area)
+                                  .number_of_iterations(iterations)
+                                  .lift_iterations(0)
+                                  .convergence_tolerance(0.0)
+                                  .stall_iterations(0)
+                                  .number_of_threads(threads));
+  } else if (what == "cgal-relax") {
+    PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(iterations));
+  } else if (what == "cgal-angle") {
+    PMP::angle_and_area_smoothing(m, CGAL::parameters::number_of_iterations(iterations).use_area_smoothing(false));
+  } else {
+    std::fprintf(stderr, "scale_benchmark: unknown configuration %s\n", what.c_str());
+    return 1;
+  }
+  const double total = seconds_since(t0);
+  const double peak = status_bytes("VmHWM");
+  const double setup = r.seconds_total - r.seconds_density - r.seconds_smoothing - r.seconds_flips;
+  // ours: the sweeps, flips and densities of one outer iteration, set-up apart; CGAL's: the whole call
+  const bool ours = what == "defaults" || what == "area";
+  const double per_iteration =
+      ours ? (r.seconds_smoothing + r.seconds_flips + r.seconds_density) / std::max(1, r.iterations) : total / iterations;
+  std::printf(
+      "{\"vertices\": %zu, \"what\": \"%s\", \"iterations\": %d, \"ran\": %d, \"threads\": %d, \"seconds\": %.4f, "
+      "\"per_iteration\": %.4f, \"sweeps\": %.4f, \"flips\": %.4f, \"density\": %.4f, \"setup\": %.4f, "
+      "\"order\": \"%s\", \"generate\": %.2f, \"peak_bytes\": %.0f, \"bytes_per_vertex_beyond_mesh\": %.1f}\n",
+      m.number_of_vertices(), what.c_str(), iterations, ours ? r.iterations : iterations, threads, total,
+      per_iteration, r.seconds_smoothing, r.seconds_flips,
+      r.seconds_density, setup, order.c_str(), generate, peak, (peak - rss_mesh) / double(n));
+  return 0;
+}
