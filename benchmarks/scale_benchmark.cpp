@@ -9,6 +9,7 @@
 //           cgal-relax (tangential_relaxation) | cgal-angle (angle_and_area_smoothing, angle only)
 //     order: random (the sphere's points in the order drawn) or hilbert (the
 //            vertices renumbered along a Hilbert curve, faces by first vertex)
+//   scale_benchmark N write FILE.off [order=random]: writes the sphere (17 digits), for the tool
 //
 // benchmarks/scale.sh runs the configurations of issue "speed at scale" and
 // sets the ratios side by side.
@@ -18,6 +19,7 @@
 
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
@@ -93,6 +95,12 @@ int main(int argc, char** argv) {
   }
   const std::size_t n = std::strtoul(argv[1], nullptr, 10);
   const std::string what = argv[2];
+  if (what == "write") {
+    if (argc < 4) return 1;
+    Mesh m = Renka_test::random_sphere(n, 42);
+    if (argc > 4 && std::string(argv[4]) == "hilbert") m = hilbert_ordered(m);
+    return CGAL::IO::write_polygon_mesh(argv[3], m, CGAL::parameters::stream_precision(17)) ? 0 : 1;
+  }
   const int iterations = argc > 3 ? std::atoi(argv[3]) : 3;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
   const std::string order = argc > 5 ? argv[5] : "random";
