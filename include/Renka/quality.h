@@ -154,15 +154,24 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
         const double u = double(i) / n, v = double(j) / n;
         const K::Point_3 q = point(p0 + u * (p1 - p0) + v * (p2 - p0));
         double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
+        std::size_t hint = last;  // the nearest triangle known: the tree's query starts from it
         if (shared) {  // the fan of the corner of fewest triangles, at most 32 of them
           Index c = t[0];
           for (Index x : t)
             if (first[x + 1] - first[x] < first[c + 1] - first[c]) c = x;
-          for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k)
-            bound = std::min(bound, CGAL::squared_distance(q, triangles[around[k]]));
+          for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {
+            const double d = CGAL::squared_distance(q, triangles[around[k]]);
+            if (d < bound) {
+              bound = d;
+              hint = around[k];
+            }
+          }
         }
         if (bound <= worst2) continue;
-        const auto near = triangles.cbegin() + std::ptrdiff_t(last);
+        // a hint far from q (the last sample's triangle, when the faces come in
+        // random order) made each query visit much of the tree: on a 1M-vertex
+        // random sphere the report's h did not end in 20 minutes
+        const auto near = triangles.cbegin() + std::ptrdiff_t(hint);
         const auto hit = tree.closest_point_and_primitive(q, {near->vertex(0), near});
         last = std::size_t(hit.second - triangles.cbegin());
         // the distance to the triangle found, by CGAL::squared_distance, which takes a
