@@ -297,9 +297,9 @@ class Smoother {
   /// From this many vertices on, the run numbers them along a Morton curve
   /// (morton_order) rather than in the mesh's order, and sweeps them in that
   /// order: on a random sphere of 200 000 vertices, whose vertex order is
-  /// random, the moves and the flips cost a third to a fifth as much then (a
-  /// cache miss for every neighbour otherwise). Smaller meshes fit in the
-  /// caches and keep their order, and so their results.
+  /// random (a cache miss for every neighbour), the sweeps cost half as much
+  /// then; the flips, which walk CGAL's halfedges in the mesh's order, do not
+  /// gain. Smaller meshes fit in the caches and keep their order, and so their results.
   static constexpr std::size_t spatial_order_min_vertices = std::size_t(1) << 16;
 
   /// Renumbers verts_ and m_.pos along the Morton curve; input_number_ keeps
