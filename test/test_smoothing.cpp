@@ -189,7 +189,8 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
   // input's, and back; the smallest angle never lower, and no more triangles
   // under 30 degrees; on scans the smallest angle at least 5 degrees above the
   // best of CGAL's four smoothers (doc/results.md: cow 2.8, bones 3.5, hand 2.4,
-  // camel 0.2) but cow, whose worst triangle lies between two corners
+  // camel 0.2); cow's worst triangle is a flap folded over, whose three sharp
+  // edges must not be taken for a feature (it stayed at 6.4 degrees when they were)
   struct Case {
     const char* name;
     double bound;  // h
@@ -198,7 +199,7 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
   const std::vector<Case> meshes = {
       {"fandisk.off", 0.5, 0}, {"anchor.off", 0.5, 0}, {"mech-holes-shark.off", 0.5, 0}, {"joint.off", 0.5, 0},
       {"couplingdown.off", 0.5, 0}, {"rotor.off", 0.5, 0}, {"part.off", 0.5, 0},
-      {"cow.off", 1.5, 6.0}, {"bones.off", 1.5, 8.5}, {"hand.off", 1.5, 7.4}, {"camel.off", 1.5, 5.2}};
+      {"cow.off", 1.5, 7.8}, {"bones.off", 1.5, 8.5}, {"hand.off", 1.5, 7.4}, {"camel.off", 1.5, 5.2}};
   for (const auto& [name, bound, alpha] : meshes) {
     const Mesh in = load_cgal_mesh(name);
     Mesh out = in;

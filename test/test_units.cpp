@@ -14,6 +14,7 @@
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -306,6 +307,12 @@ TEST(Features, LooseShortChainsAreDropped) {
   const std::vector<std::uint8_t> keep = prune_loose_features(edges, 10, 2);
   const std::vector<std::uint8_t> expected = {1, 1, 1, 1, 0, 0, 1, 1, 1};
   EXPECT_EQ(keep, expected);
+  // a loop of three edges 0-1-2 alone (a folded flap): fewer than 4 edges, dropped;
+  // the square 3-4-5-6 with it has 4 and stays
+  const std::vector<std::array<Index, 2>> loops = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 6}, {6, 3}};
+  const std::vector<std::uint8_t> loops_kept = prune_loose_features(loops, 7, 4);
+  const std::vector<std::uint8_t> loops_expected = {0, 0, 0, 1, 1, 1, 1};
+  EXPECT_EQ(loops_kept, loops_expected);
 }
 
 TEST(Features, SharpSideKeepsEachEdgeOnItsSide) {
@@ -437,12 +444,19 @@ TEST(NamedParameters, ChainInAnyOrderAndPassToCgal) {
   const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(
       *m.faces().begin(), m, Renka::parameters::method(Renka::Method::sodt).vertex_point_map(m.points()));
   EXPECT_NEAR(n.squared_length(), 1.0, 1e-12);
-  // held in a variable: CGAL's overloads with a range first would take the pack
-  // as the mesh (an exact match, where the pack overload needs a conversion to
-  // CGAL's base type), so it goes as np.cgal()
+  // held in a variable, const or not: our pack is CGAL's own type, so CGAL's
+  // overloads that take a range first do not take it for the mesh
   const auto held = Renka::parameters::method(Renka::Method::sodt).vertex_point_map(m.points());
-  EXPECT_DOUBLE_EQ(CGAL::Polygon_mesh_processing::area(m, held.cgal()), CGAL::Polygon_mesh_processing::area(m));
-  EXPECT_EQ(read_settings(held.cgal()).method, Renka::Method::sodt);  // our names survive the conversion
+  static_assert(std::is_same_v<std::decay_t<decltype(held.cgal())>, std::decay_t<decltype(held)>>);
+  EXPECT_DOUBLE_EQ(CGAL::Polygon_mesh_processing::area(m, held), CGAL::Polygon_mesh_processing::area(m));
+  EXPECT_EQ(read_settings(held).method, Renka::Method::sodt);
+  const auto relax = Renka::parameters::number_of_iterations(2).max_step(0.01).use_safety_constraints(false);
+  const Mesh before = m;
+  CGAL::Polygon_mesh_processing::tangential_relaxation(m, relax);
+  EXPECT_EQ(m.number_of_vertices(), before.number_of_vertices());
+  bool moved = false;
+  for (auto v : m.vertices()) moved = moved || m.point(v) != before.point(v);
+  EXPECT_TRUE(moved);  // two iterations were run, as asked
 }
 
 TEST(NamedParameters, ConstAndNonConstVariablesWithBothOverloads) {

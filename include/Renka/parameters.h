@@ -33,78 +33,97 @@ namespace internal_np {
 #define RENKA_DECLARE_TAG(N) enum N##_t { N##_tag };
 RENKA_OWN_NAMED_PARAMETERS(RENKA_DECLARE_TAG)
 #undef RENKA_DECLARE_TAG
+/// The tag and the (empty) value of the link that heads every pack of ours.
+enum renka_pack_t { renka_pack_tag };
+struct Pack_head {};
 }  // namespace internal_np
+}  // namespace Renka
 
-/// A CGAL named-parameter pack whose members also start our parameters, so
-/// that chains mix CGAL's names and ours in any order. It is a
-/// CGAL::Named_function_parameters, so a CGAL function takes it as a temporary;
-/// a pack held in a variable is a better match, for CGAL's overloads that take a
-/// range first, as the mesh argument than as the pack: pass `np.cgal()` then.
-template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
-struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
-  using cgal_base = CGAL::Named_function_parameters<T, Tag, Base>;  ///< CGAL's pack this one is
-  using self = Named_parameters<T, Tag, Base>;                       ///< this pack's type
+namespace CGAL {
+/// A pack of ours is CGAL's own type, `CGAL::Named_function_parameters`, with
+/// a link of our tag at its head. That link's type, this specialisation, has a
+/// member for each of CGAL's names and ours, and each of them returns the
+/// pack with the new parameter behind a new head: chains mix CGAL's names
+/// and ours in any order, and a CGAL function takes the pack as it takes its
+/// own, as a temporary or held in a variable. CGAL's lookup passes over the
+/// heads (their tag is asked for by nobody).
+template <typename Base>
+struct Named_function_parameters<Renka::internal_np::Pack_head, Renka::internal_np::renka_pack_t, Base>
+    : internal_np::Named_params_impl<Renka::internal_np::Pack_head, Renka::internal_np::renka_pack_t, Base> {
+  typedef internal_np::Named_params_impl<Renka::internal_np::Pack_head, Renka::internal_np::renka_pack_t, Base>
+      base;                                  ///< CGAL's link type
+  typedef Named_function_parameters self;  ///< this pack's type
+  /// This pack with the parameter `k` of tag `Tag` added, headed anew.
+  template <typename K, typename Tag>
+  using with = Named_function_parameters<Renka::internal_np::Pack_head, Renka::internal_np::renka_pack_t,
+                                         Named_function_parameters<K, Tag, self>>;
 
-  Named_parameters() = default;
-  /// This pack as CGAL's own type, for CGAL's functions (see above).
-  cgal_base cgal() const { return *this; }
-  /// A pack of one parameter.
-  explicit Named_parameters(const T& value) : cgal_base(value) {}
-  /// The parameter `value` in front of the pack `base_pack`.
-  Named_parameters(const T& value, const Base& base_pack) : cgal_base(value, base_pack) {}
+  /// The empty pack (only as the end of a chain).
+  Named_function_parameters() : base(Renka::internal_np::Pack_head()) {}
+  /// The pack `rest` headed.
+  explicit Named_function_parameters(const Base& rest) : base(Renka::internal_np::Pack_head(), rest) {}
+  /// The same pack (it is CGAL's type already; kept for code that called it).
+  const self& cgal() const { return *this; }
 
-#define CGAL_add_named_parameter(X, Y, Z)                      \
-  template <typename K>                                        \
-  Named_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const { \
-    return Named_parameters<K, CGAL::internal_np::X, self>(k, *this); \
+#define CGAL_add_named_parameter(X, Y, Z)                                           \
+  template <typename K>                                                             \
+  with<K, internal_np::X> Z(const K& k) const {                                    \
+    return with<K, internal_np::X>(Named_function_parameters<K, internal_np::X, self>(k, *this)); \
   }
 #ifndef RENKA_DOXYGEN  // the documentation does not list CGAL's names
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #endif
 #undef CGAL_add_named_parameter
 
-#define RENKA_MEMBER(N)                                              \
-  template <typename K>                                              \
-  Named_parameters<K, internal_np::N##_t, self> N(const K& k) const { \
-    return Named_parameters<K, internal_np::N##_t, self>(k, *this);   \
+#define RENKA_MEMBER(N)                                                                  \
+  template <typename K>                                                                  \
+  with<K, Renka::internal_np::N##_t> N(const K& k) const {                               \
+    return with<K, Renka::internal_np::N##_t>(Named_function_parameters<K, Renka::internal_np::N##_t, self>(k, *this)); \
   }
   RENKA_OWN_NAMED_PARAMETERS(RENKA_MEMBER)
 #undef RENKA_MEMBER
 
-  /// This pack with the seed paper's exact rules added (see parameters::seed_settings()).
+  /// This pack with the seed paper's exact rules added (see Renka::parameters::seed_settings()).
   auto seed_settings() const {
-    return feature_detection(Feature_detection::structure_tensor)
+    return feature_detection(Renka::Feature_detection::structure_tensor)
         .do_project(false)
         .use_safety_constraints(false)
         .protect_smallest_angle(false)
         .local_step_cap(false)
-        .flip_guard(Flip_guard::seed)
+        .flip_guard(Renka::Flip_guard::seed)
         .lift_iterations(0)
         .stall_iterations(0);
   }
 };
+}  // namespace CGAL
+
+namespace Renka {
+
+/// A pack of ours whose links behind the head are `Base` (see the specialisation above).
+template <typename Base = CGAL::internal_np::No_property>
+using Named_parameters = CGAL::Named_function_parameters<internal_np::Pack_head, internal_np::renka_pack_t, Base>;
 
 namespace parameters {
 
-using Default_named_parameters = Named_parameters<bool, CGAL::internal_np::all_default_t>;
+using Default_named_parameters = Named_parameters<>;
 
 /// The empty pack: every parameter takes its default.
 inline Default_named_parameters default_values() { return Default_named_parameters(); }
 
-#define CGAL_add_named_parameter(X, Y, Z)                      \
-  template <typename K>                                        \
-  Named_parameters<K, CGAL::internal_np::X> Z(const K& k) {    \
-    return Named_parameters<K, CGAL::internal_np::X>(k);       \
+#define CGAL_add_named_parameter(X, Y, Z) \
+  template <typename K>                   \
+  auto Z(const K& k) {                    \
+    return default_values().Z(k);         \
   }
 #ifndef RENKA_DOXYGEN  // the documentation does not list CGAL's names
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #endif
 #undef CGAL_add_named_parameter
 
-#define RENKA_FREE(N)                                        \
-  template <typename K>                                      \
-  Named_parameters<K, internal_np::N##_t> N(const K& k) {    \
-    return Named_parameters<K, internal_np::N##_t>(k);       \
+#define RENKA_FREE(N)             \
+  template <typename K>           \
+  auto N(const K& k) {            \
+    return default_values().N(k); \
   }
 RENKA_OWN_NAMED_PARAMETERS(RENKA_FREE)
 #undef RENKA_FREE

@@ -35,11 +35,33 @@ inline std::vector<Index> loose_chain(Index v, const std::vector<std::array<Inde
   return chain;
 }
 
+/// Clears `keep` on the kept edges of every connected piece of kept edges
+/// that has fewer than `min_edges` of them.
+inline void drop_small_pieces(const std::vector<std::array<Index, 2>>& edges, std::size_t nv, int min_edges,
+                              std::vector<std::uint8_t>& keep) {
+  std::vector<Index> root(nv);
+  for (Index v = 0; v < nv; ++v) root[v] = v;
+  auto find = [&](Index v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  for (std::size_t k = 0; k < edges.size(); ++k)
+    if (keep[k]) root[find(edges[k][0])] = find(edges[k][1]);
+  std::vector<Index> count(nv, 0);
+  for (std::size_t k = 0; k < edges.size(); ++k)
+    if (keep[k]) ++count[find(edges[k][0])];
+  for (std::size_t k = 0; k < edges.size(); ++k)
+    if (keep[k] && int(count[find(edges[k][0])]) < min_edges) keep[k] = 0;
+}
+
 /// Which of the feature `edges` (vertex index pairs, vertices below `nv`) to
 /// keep: a chain of fewer than `min_edges` edges, through vertices on two
 /// feature edges, that ends at a vertex on no other feature edge is dropped,
-/// and so on until none is left. Feature lines of CAD parts are long or end
-/// at corners; a sharp edge that noise or a needle makes on a scan is loose.
+/// and so on until none is left; then so is every connected piece of fewer
+/// than `min_edges` edges (what is left of those is a small closed loop, such
+/// as the three sharp edges of a flap folded over on a scan). Feature lines of
+/// CAD parts are long or end at corners; a sharp edge that noise or a needle
+/// makes on a scan is loose.
 inline std::vector<std::uint8_t> prune_loose_features(const std::vector<std::array<Index, 2>>& edges, std::size_t nv,
                                                       int min_edges) {
   std::vector<std::uint8_t> keep(edges.size(), 1);
@@ -60,6 +82,7 @@ inline std::vector<std::uint8_t> prune_loose_features(const std::vector<std::arr
       changed = true;
     }
   }
+  drop_small_pieces(edges, nv, min_edges, keep);
   return keep;
 }
 
