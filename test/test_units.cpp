@@ -20,6 +20,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 using namespace Renka::internal;
@@ -402,25 +403,68 @@ TEST(Predicate, ExactTiesDoNotFlip) {
 }
 
 TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
+  // the flips run on the corner table and are made on the mesh as they go:
+  // both end the same, every edge locally Delaunay or unflippable, and the
+  // rings from the table are the mesh's, as cycles
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    Mesh m = Renka_test::jittered_torus(24, 12, 0.9, seed);
-    auto pos = [&](Mesh::Vertex_index v) {
-      const auto& p = m.point(v);
-      return Vec3(p.x(), p.y(), p.z());
-    };
-    auto queued = m.add_property_map<Mesh::Edge_index, bool>("e:q", false).first;
-    Flip_options opt;
-    opt.guard = Renka::Flip_guard::seed;
-    std::vector<Vec3> cache;
-    auto pos_ref = [&](Mesh::Vertex_index v) -> Vec3 { return pos(v); };
-    const std::size_t flips = lawson_flips(m, pos_ref, [](auto) { return true; }, [](auto) { return false; }, queued, opt);
-    EXPECT_GT(flips, 0u);
-    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
-    for (auto e : m.edges()) {
-      const auto h = m.halfedge(e), o = m.opposite(h);
-      const auto c = m.target(m.next(h)), d = m.target(m.next(o));
-      const bool unflippable = CGAL::halfedge(c, d, m).second;
-      EXPECT_TRUE(!should_flip(pos(m.source(h)), pos(m.target(h)), pos(c), pos(d)) || unflippable);
+    for (bool by_vertex : {false, true}) {
+      Mesh m = Renka_test::jittered_torus(24, 12, 0.9, seed);
+      std::vector<Vec3> pos;
+      for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+      auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+      Corner_table ct;
+      std::vector<std::array<Index, 3>> tri;
+      build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, by_vertex, tri, ct);
+      Flip_options opt;
+      opt.guard = Renka::Flip_guard::seed;
+      auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+      const std::size_t flips = lawson_flips(
+          ct, pos, opt, [](Index) { return true; }, [](Index, Index) { return true; },
+          [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
+          [&](Index a, Index b) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); });
+      EXPECT_GT(flips, 0u);
+      ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
+      for (auto e : m.edges()) {
+        const auto h = m.halfedge(e), o = m.opposite(h);
+        const auto c = m.target(m.next(h)), d = m.target(m.next(o));
+        const bool unflippable = CGAL::halfedge(c, d, m).second;
+        EXPECT_TRUE(!should_flip(pos[vi(m.source(h))], pos[vi(m.target(h))], pos[vi(c)], pos[vi(d)]) || unflippable);
+      }
+      // the table's triangles are the mesh's faces, its rings the mesh's
+      std::set<std::array<Index, 3>> faces_of_mesh, faces_of_table;
+      auto canonical = [](std::array<Index, 3> t) {
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        return t;
+      };
+      for (auto f : m.faces()) {
+        const auto h = m.halfedge(f);
+        faces_of_mesh.insert(canonical({vi(m.target(h)), vi(m.target(m.next(h))), vi(m.source(h))}));
+      }
+      for (const auto& t : tri) faces_of_table.insert(canonical(t));
+      EXPECT_EQ(faces_of_mesh, faces_of_table);
+      Mesh_arrays from_mesh, from_table;
+      from_mesh.pos = from_table.pos = pos;
+      from_mesh.with_outer = from_table.with_outer = true;
+      struct All {
+        bool selected(Mesh::Face_index) const { return true; }
+        bool movable(std::size_t) const { return true; }
+      };
+      std::vector<Mesh::Vertex_index> verts(m.vertices().begin(), m.vertices().end());
+      build_connectivity(m, vi, verts, All(), from_mesh);
+      rings_from_corners(ct, [](std::size_t) { return true; }, from_table);
+      for (std::size_t i = 0; i < pos.size(); ++i) {
+        auto cycle = [i](const Mesh_arrays& a, const std::vector<Index>& what) {
+          std::vector<Index> r(a.ring.begin() + a.ring_begin[i], a.ring.begin() + a.ring_begin[i + 1]);
+          std::vector<Index> w(what.begin() + a.ring_begin[i], what.begin() + a.ring_begin[i + 1]);
+          const auto k = std::min_element(r.begin(), r.end()) - r.begin();
+          std::rotate(r.begin(), r.begin() + k, r.end());
+          std::rotate(w.begin(), w.begin() + k, w.end());
+          r.insert(r.end(), w.begin(), w.end());
+          return r;
+        };
+        ASSERT_EQ(cycle(from_mesh, from_mesh.ring), cycle(from_table, from_table.ring)) << "vertex " << i;
+        EXPECT_EQ(cycle(from_mesh, from_mesh.outer), cycle(from_table, from_table.outer)) << "vertex " << i;
+      }
     }
   }
 }

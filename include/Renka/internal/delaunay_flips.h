@@ -3,20 +3,29 @@
 #define RENKA_INTERNAL_DELAUNAY_FLIPS_H
 
 #include <Renka/internal/measures.h>
+#include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/predicates.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/types.h>
 
-#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
 
 namespace Renka {
 
@@ -45,105 +54,262 @@ inline double fold_bound_from_degrees(double degrees) {
   return std::sin(0.5 * std::min(degrees, 180.0) * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);
 }
 
-/// Runs Lawson's loop on `tmesh`: every edge tested with the exact
-/// predicate and flipped with CGAL::Euler::flip_edge when not locally Delaunay,
-/// the four edges of the new pair requeued. `pos(v)` gives a vertex position,
-/// `movable(v)` whether a vertex is free (not corner, crease or fixed),
-/// `edge_constrained(e)` whether the user froze an edge. Appends each flipped
-/// halfedge to `log` when given (flipping them again in reverse order undoes
-/// the phase); `new_edge_allowed(c, d)` may refuse the new edge cd (one that
-/// leaves the input surface). Returns the number of flips.
-/// Accepts every new edge (no input surface to stay close to).
-struct Any_new_edge {
-  template <typename Vertex>
-  bool operator()(Vertex, Vertex) const { return true; }
+/// The triangles of the part smoothed as a corner table: corner 3t + k is
+/// vertex k of triangle t of `*tri` (counter-clockwise, the flat arrays'
+/// triangles); `opp` gives the corner across the edge opposite it inside the
+/// part, or, flagged with `outside`, the vertex across it in a face not
+/// smoothed, or no_index on the border; `fixed` whether the edge may not flip.
+/// Lawson's flips run on it, in the order of the flat arrays, and CGAL's
+/// halfedges are touched only for the flips made.
+struct Corner_table {
+  static constexpr Index outside = Index(1) << 31;
+  std::vector<std::array<Index, 3>>* tri = nullptr;
+  std::vector<Index> opp;
+  std::vector<std::uint8_t> fixed;
+  std::vector<Index> corner_of;  // by vertex: a corner at it, or no_index
+  Index vertex(Index c) const { return (*tri)[c / 3][c % 3]; }
+  static Index next(Index c) { return c % 3 == 2 ? c - 2 : c + 1; }
+  static Index prev(Index c) { return c % 3 == 0 ? c + 2 : c - 1; }
+  /// An entry of `opp` that is a corner (not the border, not a face outside).
+  static bool is_corner(Index o) { return o < outside; }
+  /// The vertex across the edge opposite corner c, in any face; no_index on the border.
+  Index across(Index c) const {
+    const Index o = opp[c];
+    return o == no_index ? no_index : is_corner(o) ? vertex(o) : o & ~outside;
+  }
 };
-template <typename TriangleMesh, typename Position, typename Movable, typename EdgeConstrained,
-          typename EdgeFlag, typename NewEdgeAllowed = Any_new_edge>
-std::size_t lawson_flips(TriangleMesh& tmesh, const Position& pos, const Movable& movable,
-                         const EdgeConstrained& edge_constrained, EdgeFlag& queued,
-                         const Flip_options& opt,
-                         std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor>* log = nullptr,
-                         const NewEdgeAllowed& new_edge_allowed = NewEdgeAllowed()) {
-  using GT = boost::graph_traits<TriangleMesh>;
-  using edge_descriptor = typename GT::edge_descriptor;
-  using halfedge_descriptor = typename GT::halfedge_descriptor;
 
-  // Every edge is tested once in storage order; a flip queues the four edges
-  // of its new pair, and that queue is drained before the scan goes on.
-  std::vector<edge_descriptor> stack;
-  const std::size_t cap = 100 * num_edges(tmesh);
-  std::size_t flips = 0;
-  auto test_and_flip = [&](edge_descriptor e) {
-    if (is_border(e, tmesh) || edge_constrained(e)) return;
-    const halfedge_descriptor h = halfedge(e, tmesh), o = opposite(h, tmesh);
-    const auto va = source(h, tmesh), vb = target(h, tmesh);
-    const auto vc = target(next(h, tmesh), tmesh), vd = target(next(o, tmesh), tmesh);
-    if (opt.guard == Flip_guard::seed && !movable(va) && !movable(vb)) return;
-    const Vec3 &a = pos(va), &b = pos(vb), &c = pos(vc), &d = pos(vd);
-    if (!should_flip(a, b, c, d)) return;
-    if (opt.guard == Flip_guard::dihedral) {
-      if (fold_height(a, b, c, d) > opt.fold_bound) return;
-      // the new pair must face the way the old pair faced (no fold-over on a
-      // quad that is not convex)
-      const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
-      const Vec3 n1 = cross(d - c, b - c), n2 = cross(c - d, a - d);
-      if (!(dot(n1, old_n) > 0) || !(dot(n2, old_n) > 0)) return;
-      // nor bend more than the bound where the old pair bent less: a quad of
-      // long thin triangles across a cylinder folds without a height to show it
-      const double cos_new = dot(n1, n2) / (norm(n1) * norm(n2));
-      const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b);
-      const double cos_old = dot(m1, m2) / (norm(m1) * norm(m2));
-      if (cos_new < std::min(cos_old, opt.cos_bend_bound)) return;
-      const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
-      const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
-      if (after > before) return;  // the pair's smallest angle would shrink
-      // nor carry one of the quad's four sides across the sharp angle with the
-      // triangle beyond (a side of a flat triangle has no bend to keep)
-      if (opt.sharp.active()) {
-        const double l1 = norm(n1), l2 = norm(n2), k1 = norm(m1), k2 = norm(m2);
-        const std::pair<halfedge_descriptor, int> sides[] = {{next(h, tmesh), 0}, {prev(h, tmesh), 1},
-                                                             {next(o, tmesh), 2}, {prev(o, tmesh), 3}};
-        for (const auto& [g, k] : sides) {
-          const halfedge_descriptor out = opposite(g, tmesh);
-          if (is_border(out, tmesh)) continue;
-          const Vec3 &p = pos(source(out, tmesh)), &q = pos(target(out, tmesh)), &x = pos(target(next(out, tmesh), tmesh));
-          const Vec3 beyond = cross(q - p, x - p);
-          const double lb = norm(beyond);
-          const Vec3& y = pos(target(next(g, tmesh), tmesh));  // the quad's apex beside this side
-          if (!Sharp_side::has_normal(lb, norm2(q - p) + norm2(x - p) + norm2(x - q)) ||
-              !Sharp_side::has_normal(k < 2 ? k1 : k2, norm2(q - p) + norm2(y - p) + norm2(y - q)))
-            continue;
-          const double was = dot(k < 2 ? m1 : m2, beyond) / ((k < 2 ? k1 : k2) * lb);
-          const double will = dot(k == 0 || k == 3 ? n1 : n2, beyond) / ((k == 0 || k == 3 ? l1 : l2) * lb);
-          if (!opt.sharp.keeps(was, will)) return;
-        }
-      }
-    }
-    if (vc == vd || halfedge(vc, vd, tmesh).second) return;  // unflippable
-    if (!new_edge_allowed(vc, vd)) return;
-    CGAL::Euler::flip_edge(h, tmesh);
-    if (log) log->push_back(h);
-    ++flips;
-    for (halfedge_descriptor g : {next(h, tmesh), prev(h, tmesh), next(o, tmesh), prev(o, tmesh)}) {
-      const edge_descriptor f = edge(g, tmesh);
-      if (!get(queued, f)) {
-        put(queued, f, true);
-        stack.push_back(f);
-      }
-    }
-  };
-  for (edge_descriptor e : edges(tmesh)) {  // flips keep the set of edges
-    if (flips >= cap) break;
-    test_and_flip(e);
-    while (!stack.empty() && flips < cap) {
-      const edge_descriptor f = stack.back();
-      stack.pop_back();
-      put(queued, f, false);
-      test_and_flip(f);
+/// Builds `ct` and its triangles `tri` from the faces of `tmesh` that
+/// `selected(f)` keeps, in face order or, with `by_vertex`, by their smallest
+/// vertex index (the space order of a renumbered run); `vindex(v)` is a
+/// vertex's index below `nv` (below 2^31), `flippable(e)` whether an edge
+/// between two selected faces may flip.
+template <typename TriangleMesh, typename VertexIndex, typename Selected, typename Flippable>
+void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, std::size_t nv, const Selected& selected,
+                        const Flippable& flippable, bool by_vertex, std::vector<std::array<Index, 3>>& tri,
+                        Corner_table& ct) {
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  if (nv >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 vertices or more");
+  std::vector<std::pair<Index, halfedge_descriptor>> faces_in;
+  faces_in.reserve(num_faces(tmesh));
+  for (auto f : faces(tmesh)) {
+    if (!selected(f)) continue;
+    const halfedge_descriptor h = halfedge(f, tmesh);
+    const Index key = by_vertex ? std::min({Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
+                                            Index(vindex(source(h, tmesh)))})
+                                : Index(faces_in.size());
+    faces_in.emplace_back(key, h);
+  }
+  if (by_vertex)
+    std::stable_sort(faces_in.begin(), faces_in.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  const std::size_t nt = faces_in.size();
+  if (3 * nt >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 / 3 triangles or more");
+  ct.tri = &tri;
+  tri.resize(nt);
+  ct.opp.assign(3 * nt, no_index);
+  ct.fixed.assign(3 * nt, 1);
+  ct.corner_of.assign(nv, no_index);
+  auto corner = get(CGAL::dynamic_halfedge_property_t<Index>(), tmesh);
+  // the halfedge opposite corner k of the face of h: prev(h), h, next(h)
+  auto side = [&](halfedge_descriptor h, int k) { return k == 0 ? prev(h, tmesh) : k == 1 ? h : next(h, tmesh); };
+  for (std::size_t t = 0; t < nt; ++t) {
+    const halfedge_descriptor h = faces_in[t].second;
+    tri[t] = {Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))), Index(vindex(source(h, tmesh)))};
+    for (int k = 0; k < 3; ++k) {
+      put(corner, side(h, k), Index(3 * t + k));
+      ct.corner_of[tri[t][k]] = Index(3 * t + k);
     }
   }
-  for (const edge_descriptor& e : stack) put(queued, e, false);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const halfedge_descriptor g = side(faces_in[t].second, k), o = opposite(g, tmesh);
+      const Index c = Index(3 * t + k);
+      if (is_border(o, tmesh)) continue;
+      if (selected(face(o, tmesh))) {
+        ct.opp[c] = get(corner, o);
+        ct.fixed[c] = !flippable(edge(g, tmesh));
+      } else {
+        ct.opp[c] = Corner_table::outside | Index(vindex(target(next(o, tmesh), tmesh)));
+      }
+    }
+}
+
+/// The cyclic 1-rings of the vertices `movable(i)` keeps, from `ct`, into `m`
+/// (as build_connectivity makes them from the mesh; each ring starts at
+/// ct.corner_of). A mover's star is closed inside the part.
+template <typename Movable>
+void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arrays& m) {
+  const std::size_t nv = m.pos.size();
+  m.ring_begin.assign(nv + 1, 0);
+  m.ring.clear();
+  m.ring.reserve(ct.opp.size());
+  m.outer.clear();
+  if (m.with_outer) m.outer.reserve(ct.opp.size());
+  m.max_ring = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (movable(i) && ct.corner_of[i] != no_index) {
+      const Index c0 = ct.corner_of[i];
+      Index c = c0;
+      do {
+        // triangle (v, a, b) at corner c: a enters the ring; the next triangle
+        // around v lies across (v, b), the edge opposite a
+        m.ring.push_back(ct.vertex(Corner_table::next(c)));
+        if (m.with_outer) m.outer.push_back(ct.across(c));
+        const Index o = ct.opp[Corner_table::next(c)];
+        if (!Corner_table::is_corner(o) || m.ring.size() - m.ring_begin[i] > ct.opp.size())
+          throw std::logic_error("Renka: the star of a moving vertex is not closed");
+        c = Corner_table::next(o);
+      } while (c != c0);
+    }
+    m.ring_begin[i + 1] = Index(m.ring.size());
+    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
+  }
+}
+
+/// Whether Lawson may flip the edge ab of the quad with apexes c (beside a,b
+/// in triangle abc) and d: the exact Delaunay test, and with the dihedral
+/// guard no fold, no turn of the pair, no smaller angle and no side carried
+/// across the sharp angle. `beyond[k]` is the apex across side k of the quad
+/// (bc, ca, ad, db), or null on the border.
+inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3* const beyond[4],
+                        const Flip_options& opt) {
+  if (!should_flip(a, b, c, d)) return false;
+  if (opt.guard != Flip_guard::dihedral) return true;
+  if (fold_height(a, b, c, d) > opt.fold_bound) return false;
+  // the new pair must face the way the old pair faced (no fold-over on a
+  // quad that is not convex)
+  const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
+  const Vec3 n1 = cross(d - c, b - c), n2 = cross(c - d, a - d);
+  if (!(dot(n1, old_n) > 0) || !(dot(n2, old_n) > 0)) return false;
+  // nor bend more than the bound where the old pair bent less: a quad of
+  // long thin triangles across a cylinder folds without a height to show it
+  const double cos_new = dot(n1, n2) / (norm(n1) * norm(n2));
+  const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b);
+  const double cos_old = dot(m1, m2) / (norm(m1) * norm(m2));
+  if (cos_new < std::min(cos_old, opt.cos_bend_bound)) return false;
+  const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
+  const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
+  if (after > before) return false;  // the pair's smallest angle would shrink
+  // nor carry one of the quad's four sides across the sharp angle with the
+  // triangle beyond (a side of a flat triangle has no bend to keep)
+  if (opt.sharp.active()) {
+    const double l1 = norm(n1), l2 = norm(n2), k1 = norm(m1), k2 = norm(m2);
+    // side k runs q -> p as the quad's boundary goes; y is the quad's apex beside it
+    const Vec3* const p_of[4] = {&c, &a, &d, &b};
+    const Vec3* const q_of[4] = {&b, &c, &a, &d};
+    const Vec3* const y_of[4] = {&a, &b, &b, &a};
+    for (int k = 0; k < 4; ++k) {
+      if (!beyond[k]) continue;
+      const Vec3 &p = *p_of[k], &q = *q_of[k], &x = *beyond[k], &y = *y_of[k];
+      const Vec3 out = cross(q - p, x - p);
+      const double lb = norm(out);
+      if (!Sharp_side::has_normal(lb, norm2(q - p) + norm2(x - p) + norm2(x - q)) ||
+          !Sharp_side::has_normal(k < 2 ? k1 : k2, norm2(q - p) + norm2(y - p) + norm2(y - q)))
+        continue;
+      const double was = dot(k < 2 ? m1 : m2, out) / ((k < 2 ? k1 : k2) * lb);
+      const double will = dot(k == 0 || k == 3 ? n1 : n2, out) / ((k == 0 || k == 3 ? l1 : l2) * lb);
+      if (!opt.sharp.keeps(was, will)) return false;
+    }
+  }
+  return true;
+}
+
+/// Runs Lawson's loop on `ct`. First every edge is marked when flip_wanted()
+/// and the seed's guard want it flipped (on `threads` threads: the marks are a
+/// function of the positions alone, so the flips do not depend on the number of
+/// threads); then the marked edges are tried in corner order, a flip queueing
+/// the four sides of its new pair, and that queue drained before the scan goes
+/// on. An edge not marked can only come to be wanted when its quad changes,
+/// which queues it. `movable(i)` says whether a vertex
+/// is free (the seed's guard), `new_edge_allowed(c, d)` may refuse a new edge
+/// (one that leaves the input surface), `edge_exists(c, d)` whether the mesh
+/// has the edge already (then no flip); `on_flip(a, b)` is called before edge
+/// ab flips. Returns the number of flips.
+template <typename Movable, typename NewEdgeAllowed, typename EdgeExists, typename OnFlip>
+std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const Flip_options& opt, const Movable& movable,
+                         const NewEdgeAllowed& new_edge_allowed, const EdgeExists& edge_exists, const OnFlip& on_flip,
+                         int threads = 1) {
+  using CT = Corner_table;
+  const Index nc_all = Index(ct.opp.size());
+  // whether the edge opposite corner c (its first corner) is to flip, by the quad alone
+  auto wanted = [&](Index c) {
+    const Index d = ct.opp[c];
+    if (!CT::is_corner(d) || ct.fixed[c]) return false;
+    const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
+    const Index A = ct.vertex(nc), B = ct.vertex(pc);
+    if (opt.guard == Flip_guard::seed && !movable(A) && !movable(B)) return false;
+    const Index across[4] = {ct.across(nc), ct.across(pc), ct.across(nd), ct.across(pd)};
+    const Vec3* beyond[4];
+    for (int k = 0; k < 4; ++k) beyond[k] = across[k] == no_index ? nullptr : &pos[across[k]];
+    return flip_wanted(pos[A], pos[B], pos[ct.vertex(c)], pos[ct.vertex(d)], beyond, opt);
+  };
+  std::vector<std::uint8_t> marked(nc_all, 0);
+  auto mark = [&](Index lo, Index hi) {
+    for (Index c = lo; c < hi; ++c) marked[c] = CT::is_corner(ct.opp[c]) && ct.opp[c] > c && wanted(c);
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads > 1) {
+    tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<Index>(0, nc_all, 1 << 14),
+                        [&](const tbb::blocked_range<Index>& r) { mark(r.begin(), r.end()); });
+    });
+  } else
+#endif
+    mark(0, nc_all);
+  (void)threads;
+  std::vector<Index> stack;
+  std::vector<std::uint8_t> queued(nc_all, 0);
+  const std::size_t cap = 50 * ct.opp.size();  // 100 per edge
+  std::size_t flips = 0;
+  auto test_and_flip = [&](Index c) {
+    if (!wanted(c)) return;
+    const Index d = ct.opp[c];
+    const Index C = ct.vertex(c), A = ct.vertex(CT::next(c)), B = ct.vertex(CT::prev(c)), D = ct.vertex(d);
+    const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
+    if (C == D || edge_exists(C, D)) return;  // unflippable
+    if (!new_edge_allowed(C, D)) return;
+    on_flip(A, B);
+    ++flips;
+    // the new pair: (C, A, D) in c's triangle, (D, B, C) in d's; each side
+    // keeps what lay across it
+    const Index t = c - c % 3, u = d - d % 3;
+    struct Side { Index opp; std::uint8_t fixed; };
+    auto take = [&](Index k) { return Side{ct.opp[k], ct.fixed[k]}; };
+    const Side ad = take(nd), ca = take(pc), bc = take(nc), db = take(pd);
+    (*ct.tri)[t / 3] = {C, A, D};
+    (*ct.tri)[u / 3] = {D, B, C};
+    auto put_side = [&](Index k, const Side& s) {
+      ct.opp[k] = s.opp;
+      ct.fixed[k] = s.fixed;
+      if (CT::is_corner(s.opp)) ct.opp[s.opp] = k;
+    };
+    put_side(t, ad);
+    put_side(t + 2, ca);
+    put_side(u, bc);
+    put_side(u + 2, db);
+    put_side(t + 1, Side{u + 1, 0});
+    put_side(u + 1, Side{t + 1, 0});
+    ct.corner_of[C] = t;
+    ct.corner_of[A] = t + 1;
+    ct.corner_of[D] = t + 2;
+    ct.corner_of[B] = u + 1;
+    for (Index k : {t, t + 2, u, u + 2})
+      if (!queued[k]) {
+        queued[k] = 1;
+        stack.push_back(k);
+      }
+  };
+  for (Index c = 0; c < nc_all && flips < cap; ++c) {
+    if (!marked[c]) continue;
+    test_and_flip(c);
+    while (!stack.empty() && flips < cap) {
+      const Index k = stack.back();
+      stack.pop_back();
+      queued[k] = 0;
+      test_and_flip(k);
+    }
+  }
   return flips;
 }
 

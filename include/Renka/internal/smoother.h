@@ -113,6 +113,7 @@ class Smoother {
   using vertex_descriptor = typename GT::vertex_descriptor;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using edge_descriptor = typename GT::edge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
   using Point = typename boost::property_traits<VertexPointMap>::value_type;
   // dense indices 0..n-1 in iteration order: a Surface_mesh's own indices have
   // holes where elements were removed (isotropic_remeshing leaves them)
@@ -153,8 +154,7 @@ class Smoother {
  public:
   /// Reads the positions into the unit frame; Invalid_input for a non-finite coordinate.
   Smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Settings& st)
-      : tmesh_(tmesh), vpm_(vpm), st_(st), vindex_(get(CGAL::dynamic_vertex_property_t<Index>(), tmesh)),
-        queued_(get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh)) {
+      : tmesh_(tmesh), vpm_(vpm), st_(st), vindex_(get(CGAL::dynamic_vertex_property_t<Index>(), tmesh)) {
     for (vertex_descriptor v : vertices(tmesh)) {
       if (verts_.size() >= std::size_t(no_index)) throw Invalid_input("more than 2^32 - 1 vertices");
       verts_.push_back(v);
@@ -167,7 +167,6 @@ class Smoother {
     frame_ = Unit_frame::of(m_.pos);
     for (Vec3& p : m_.pos) p = frame_.to_unit(p);
     start_ = m_.pos;
-    for (edge_descriptor e : edges(tmesh)) put(queued_, e, std::uint8_t(0));
     fopt_.guard = st.flip_guard;
     fopt_.fold_bound = fold_bound_from_degrees(st.flip_dihedral_bound);
     fopt_.cos_bend_bound = std::cos(std::min(st.flip_dihedral_bound, 180.0) * 3.14159265358979323846 / 180.0);
@@ -298,8 +297,8 @@ class Smoother {
   /// (morton_order) rather than in the mesh's order, and sweeps them in that
   /// order: on a random sphere of 200 000 vertices, whose vertex order is
   /// random (a cache miss for every neighbour), the sweeps cost half as much
-  /// then; the flips, which walk CGAL's halfedges in the mesh's order, do not
-  /// gain. Smaller meshes fit in the caches and keep their order, and so their results.
+  /// then, and the flips, whose corner table is sorted the same way, gain
+  /// too. Smaller meshes fit in the caches and keep their order, and so their results.
   static constexpr std::size_t spatial_order_min_vertices = std::size_t(1) << 16;
 
   /// Renumbers verts_ and m_.pos along the Morton curve; input_number_ keeps
@@ -330,6 +329,7 @@ class Smoother {
   /// The 1-rings and triangles of the flat arrays anew, after flips.
   void rebuild_rings() {
     build_connectivity(tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_, *region_, m_);
+    corners_stale_ = true;
   }
 
   /// Cosine of the smallest angle of the triangles a run can change, those with
@@ -622,24 +622,38 @@ class Smoother {
     return sweep_range(m_, movers.data(), movers.data() + movers.size(), lift, category_, scratch_);
   }
 
-  /// Lawson's flips (seed 2.5) inside the region, then the rings anew.
+  /// Lawson's flips (seed 2.5) inside the region, on the corner table (made
+  /// from the mesh after anything else changed it), each flip made on the mesh
+  /// too; then the rings anew from the table.
   std::size_t flip() {
     const Stopwatch watch(report_.seconds_flips);
-    auto pos_of = [this](vertex_descriptor v) -> const Vec3& { return m_.pos[index(v)]; };
-    auto movable = [this](vertex_descriptor v) { return category_[index(v)] == Vertex_category::smooth; };
-    auto frozen = [this](edge_descriptor e) { return !region_->flippable(e); };
+    if (corners_stale_) {
+      build_corner_table(
+          tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_.size(),
+          [this](face_descriptor f) { return region_->selected(f); },
+          [this](edge_descriptor e) { return region_->flippable(e); }, !input_number_.empty(), m_.tri, corners_);
+      corners_stale_ = false;
+    }
+    auto movable = [this](Index i) { return category_[i] == Vertex_category::smooth; };
     // the new edge's midpoint stays within surface_tolerance() of the input
-    auto near_input = [this](vertex_descriptor c, vertex_descriptor d) {
+    auto near_input = [this](Index c, Index d) {
       if (!model_) return true;
-      const Vec3 mid = 0.5 * (m_.pos[index(c)] + m_.pos[index(d)]);
-      Index face = model_->face_at(Index(index(c)));
+      const Vec3 mid = 0.5 * (m_.pos[c] + m_.pos[d]);
+      Index face = model_->face_at(c);
       if (face == no_index) return true;
       return norm(model_->project_to_surface(mid, face) - mid) <= surface_tolerance() * input_diagonal_;
     };
-    const std::size_t flips = lawson_flips(tmesh_, pos_of, movable, frozen, queued_, fopt_,
-                                           st_.protect_smallest_angle ? &best_.flips_since : nullptr, near_input);
+    auto edge_exists = [this](Index c, Index d) { return halfedge(verts_[c], verts_[d], tmesh_).second; };
+    std::vector<halfedge_descriptor>* log = st_.protect_smallest_angle ? &best_.flips_since : nullptr;
+    auto on_flip = [this, log](Index a, Index b) {
+      const auto [h, found] = halfedge(verts_[a], verts_[b], tmesh_);
+      if (!found) throw std::logic_error("Renka::smooth_mesh: the corner table lost the mesh's edge");
+      CGAL::Euler::flip_edge(h, tmesh_);
+      if (log) log->push_back(h);
+    };
+    const std::size_t flips = lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_);
     if (flips > 0) {
-      rebuild_rings();
+      rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_);
       colouring_stale_ = true;
     }
     return flips;
@@ -732,7 +746,8 @@ class Smoother {
   VertexPointMap vpm_;
   const Settings st_;
   Vertex_index_map vindex_;
-  Edge_flag_map queued_;  // Lawson's queue membership
+  Corner_table corners_;       // the flips' view of m_.tri
+  bool corners_stale_ = true;  // the mesh changed since corners_ was made
   Flip_options fopt_;
   int threads_ = 1;
   std::vector<vertex_descriptor> verts_;  // by index
