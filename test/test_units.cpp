@@ -402,6 +402,32 @@ TEST(Predicate, ExactTiesDoNotFlip) {
   EXPECT_FALSE(should_flip(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 0), Vec3(1, -1.5, 0)));
 }
 
+TEST(Lawson, ASecondPassFindsNothingLeftWithTheSharpSideRule) {
+  // the sharp-side rule reads the triangles across a quad's sides: a flip must
+  // queue the edges whose quads it changed that way too, or a second pass
+  // finds flips the first one left
+  for (std::uint64_t seed : {1u, 2u}) {
+    Mesh m = Renka_test::jittered_torus(160, 80, 0.95, seed);
+    std::vector<Vec3> pos;
+    for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+    auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+    auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+    Corner_table ct;
+    std::vector<std::array<Index, 3>> tri;
+    build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, false, tri, ct);
+    Flip_options opt;
+    opt.sharp = Sharp_side::of_degrees(20.0, 5.0);
+    auto pass = [&] {
+      return lawson_flips(
+          ct, pos, opt, [](Index) { return true; }, [](Index, Index) { return true; },
+          [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
+          [&](Index a, Index b) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); });
+    };
+    EXPECT_GT(pass(), 0u);
+    EXPECT_EQ(pass(), 0u) << "seed " << seed;
+  }
+}
+
 TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
   // the flips run on the corner table and are made on the mesh as they go:
   // both end the same, every edge locally Delaunay or unflippable, and the

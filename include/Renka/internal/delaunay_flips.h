@@ -219,8 +219,9 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 /// function of the positions alone, so the flips do not depend on the number of
 /// threads); then the marked edges are tried in corner order, a flip queueing
 /// the four sides of its new pair, and that queue drained before the scan goes
-/// on. An edge not marked can only come to be wanted when its quad changes,
-/// which queues it. `movable(i)` says whether a vertex
+/// on. An edge not marked can only come to be wanted when its quad changes
+/// (or, with the sharp-side rule, a triangle across one of its sides), which
+/// queues it. `movable(i)` says whether a vertex
 /// is free (the seed's guard), `new_edge_allowed(c, d)` may refuse a new edge
 /// (one that leaves the input surface), `edge_exists(c, d)` whether the mesh
 /// has the edge already (then no flip); `on_flip(a, b)` is called before edge
@@ -294,11 +295,22 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     ct.corner_of[A] = t + 1;
     ct.corner_of[D] = t + 2;
     ct.corner_of[B] = u + 1;
-    for (Index k : {t, t + 2, u, u + 2})
+    auto queue = [&](Index k) {
       if (!queued[k]) {
         queued[k] = 1;
         stack.push_back(k);
       }
+    };
+    for (Index k : {t, t + 2, u, u + 2}) queue(k);
+    // the sharp-side rule reads the triangles across a quad's sides: the
+    // quads of the other two edges of each triangle across the new pair
+    // changed too
+    if (opt.sharp.active())
+      for (Index k : {t, t + 2, u, u + 2})
+        if (CT::is_corner(ct.opp[k])) {
+          queue(CT::next(ct.opp[k]));
+          queue(CT::prev(ct.opp[k]));
+        }
   };
   for (Index c = 0; c < nc_all && flips < cap; ++c) {
     if (!marked[c]) continue;

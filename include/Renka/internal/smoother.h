@@ -721,6 +721,7 @@ class Smoother {
     const Stopwatch watch(report_.seconds_flips);
     for (auto it = best_.flips_since.rbegin(); it != best_.flips_since.rend(); ++it)
       CGAL::Euler::flip_edge(*it, tmesh_);
+    if (!best_.flips_since.empty()) corners_stale_ = true;
     best_.flips_since.clear();
     path_flips_ = best_.path_flips;
     m_.pos = best_.pos;
