@@ -145,7 +145,7 @@ inline void build_mesh(const std::vector<Point>& points, const std::vector<std::
       mesh.set_next(h, half[3 * f + std::size_t((k + 1) % 3)]);
       mesh.set_halfedge(mesh.target(h), h);
     }
-    mesh.set_halfedge(face, half[3 * f]);
+    mesh.set_halfedge(face, half[3 * f + 2]);  // as CGAL::Euler::add_face leaves it
   }
   // border halfedges: each border vertex has one incoming and one outgoing
   std::vector<H> out_border(nv, Mesh::null_halfedge());

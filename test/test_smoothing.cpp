@@ -2,6 +2,7 @@
 // CGAL's own test meshes (libcgal-demo, unpacked by scripts/fetch-data.sh).
 #include "support/figures.h"
 #include "support/generators.h"
+#include "../src/mesh_io.h"
 
 #include <Renka/categorize_vertices.h>
 #include <Renka/density.h>
@@ -180,6 +181,26 @@ TEST(Shape, CoarsePolyhedraAreLeftAlone) {
     Renka::smooth_mesh(out);
     EXPECT_LE(Renka::hausdorff_percent(in, out), 1e-4) << name;  // rounding only
     EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9) << name;
+  }
+}
+
+TEST(Readers, ToolBuildsTheMeshCgalsReaderBuilds) {
+  // renka-smooth's readers build every halfedge, next pointer and element
+  // handle as CGAL's read_polygon_mesh does, so that the tool and a library
+  // call on the same file give the same result (the starting halfedge of each
+  // face and vertex orders the rings, and so the floating-point sums)
+  for (const char* name : {"hand.off", "mesh_with_border.off", "elephant-with-holes.off", "cow.off"}) {
+    const Mesh a = load_cgal_mesh(name);
+    Mesh b;
+    renka_cli::read_mesh(std::string(RENKA_DATA_DIR) + "/" + name, b);
+    ASSERT_EQ(a.number_of_halfedges(), b.number_of_halfedges()) << name;
+    ASSERT_EQ(a.number_of_faces(), b.number_of_faces()) << name;
+    std::size_t differ = 0;
+    for (auto v : a.vertices()) differ += a.halfedge(v) != b.halfedge(v);
+    for (auto f : a.faces()) differ += a.halfedge(f) != b.halfedge(f);
+    for (auto h : a.halfedges())
+      differ += a.next(h) != b.next(h) || a.target(h) != b.target(h) || a.face(h) != b.face(h);
+    EXPECT_EQ(differ, 0u) << name;
   }
 }
 
