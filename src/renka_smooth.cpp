@@ -6,6 +6,7 @@
 #include <climits>
 #include <csignal>
 #include <memory>
+#include <optional>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -252,7 +253,11 @@ int main(int argc, char** argv) {
     std::cerr << "renka-smooth: " << o.input << ": the mesh does not fit in memory\n";
     return 2;
   }
-  const renka_cli::Mesh original = mesh;
+  // the Hausdorff figure can cost more than the smoothing (a vertex of high
+  // valence): only with --report, and only then a copy of the input is kept
+  const bool with_h = !o.report.empty();
+  std::optional<renka_cli::Mesh> original;
+  if (with_h) original = mesh;
   const Renka::Mesh_quality before = Renka::mesh_quality(mesh);
   const bool progress = !o.quiet && ::isatty(2);
 
@@ -285,9 +290,8 @@ int main(int argc, char** argv) {
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
   const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density);
-  // the Hausdorff figure can cost more than the smoothing (a vertex of high valence): only with --report
-  const bool with_h = !o.report.empty();
-  const double h = with_h ? Renka::hausdorff_percent(original, mesh) : 0.0;
+  const double h = with_h ? Renka::hausdorff_percent(*original, mesh) : 0.0;
+  original.reset();
 
   auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
   for (auto v : mesh.vertices()) cat_out[v] = std::uint8_t(category[v]);

@@ -181,7 +181,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///       run; every other vertex is smooth. On a CAD part (at least 12% of the edges flat within
 ///       half a degree) that is every such edge, and, with `do_project` and the safety constraints,
 ///       no move or flip takes an edge across `sharp_angle` either way (within 1 degree of it an
-///       edge may only move away from it). Elsewhere (a scan) an edge is dropped unless both its
+///       edge may only move away from it; not on a part none of whose edges bends by half of
+///       `sharp_angle`, a finely sampled smooth surface). Elsewhere (a scan) an edge is dropped unless both its
 ///       faces have another edge flat within 5 degrees, or only sharp ones, and it is dropped on a
 ///       loose chain of fewer than 4 edges (the dangling fragments that noise makes). `shape_weighted` (the structure tensor discounting badly shaped triangles) and
 ///       `structure_tensor` (the seed's) categorize every vertex at every sweep, with no feature

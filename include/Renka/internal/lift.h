@@ -47,16 +47,14 @@ inline bool keeps_bends(const Star& s, const Vec3& v, double cos_turn, double co
   return true;
 }
 
-/// The smallest angle's sine over the star with its centre at v; -1 when a
-/// triangle would fold (keeps_orientation) or bend (keeps_bends), or the
-/// star would leave the input.
-inline double star_quality(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
+/// The star with its centre at v neither folds (keeps_orientation) nor bends
+/// (keeps_bends), keeps its sides of the sharp angle, and stays on the input.
+inline bool star_allowed(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
   static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
   if (!keeps_orientation(s, v) || !keeps_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0) ||
       (ctx.model && !keeps_sides(s, v, ctx.sharp)))
-    return -1.0;
-  if (ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx)) return -1.0;
-  return star_min_sine(s, v);
+    return false;
+  return !(ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx));
 }
 
 /// Moves vertex i of the flat arrays to a maximiser of its star's smallest
@@ -91,8 +89,9 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   Vec3 best = s.p0;
   bool moved = false;
   Index best_home = out.home;
-  double best_q = star_quality(s, i, s.p0, best_home, ctx);
-  if (best_q < 0) best_q = 0;  // a folded star may still unfold
+  // a folded star may still unfold: it starts from 0
+  int first[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // by direction: the triangle that stopped its last trial
+  double best_q = star_allowed(s, i, s.p0, best_home, ctx) ? star_min_sine(s, s.p0, -1.0, first[0]) : 0.0;
   for (int round = 0; round < max_rounds && step > smallest_step; ++round) {
     Vec3 trial_best = best;
     Index trial_home = best_home;
@@ -102,8 +101,10 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
       Vec3 v = best + step * dirs[d];
       if (ctx.model)
         v = on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
-      const double q = star_quality(s, i, v, home, ctx);
-      if (q > trial_q) {
+      // the smallest angle first: most trials do not beat the round's best,
+      // and the checks of star_allowed cost several times more
+      const double q = star_min_sine(s, v, trial_q, first[d]);
+      if (q > trial_q && star_allowed(s, i, v, home, ctx)) {
         trial_q = q;
         trial_best = v;
         trial_home = home;

@@ -202,7 +202,7 @@ class Smoother {
   template <typename FaceRange, typename NamedParameters>
   void select(const FaceRange& faces, bool whole, const NamedParameters& np) {
     cad_part_ = looks_like_cad_part();
-    if (cad_part_ && st_.use_safety_constraints) {
+    if (cad_part_ && st_.use_safety_constraints && has_edge_bent_by(0.5 * st_.sharp_angle)) {
       fopt_.sharp = Sharp_side::of_degrees(st_.sharp_angle, sharp_margin_degrees);
       m_.with_outer = fopt_.sharp.active();
     }
@@ -402,6 +402,20 @@ class Smoother {
     return interior > 0 && double(flat) >= cad_flat_fraction * double(interior);
   }
   static constexpr double cad_flat_fraction = 0.12;
+
+  /// Some interior edge of the input bends by at least `degrees`. The sharp
+  /// side rule guards the edges of a CAD part that bend by about the sharp
+  /// angle; a part all of whose edges bend by less than half of it is smooth
+  /// and finely sampled (a sphere of 200 000 vertices has 83% of its edges under
+  /// half a degree), and the rule would only cost time there.
+  bool has_edge_bent_by(double degrees) const {
+    const double c = std::cos(degrees * 3.14159265358979323846 / 180.0);
+    for (edge_descriptor e : edges(tmesh_)) {
+      Vec3 n1, n2;
+      if (face_normals(e, n1, n2) && dot(n1, n2) <= c * norm(n1) * norm(n2)) return true;
+    }
+    return false;
+  }
   /// Within this of the sharp angle an edge of a CAD part may only move away from it (Sharp_side).
   static constexpr double sharp_margin_degrees = 1.0;
 

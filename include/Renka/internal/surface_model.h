@@ -124,16 +124,27 @@ class Surface_model {
 
   /// From element `home`, moves to the nearest element among those sharing a
   /// vertex with it while that gets closer (a few steps: moves are small).
+  /// Each element is measured once per vertex fan: after a step, only the fans
+  /// of the vertices that the new element does not share with the old one are
+  /// read, since the others held nothing nearer than the nearest so far.
   template <std::size_t N, typename Closest>
   static Vec3 walk(const Vec3& p, Index& home, const std::vector<std::array<Index, N>>& elems,
                    const std::vector<Index>& begin, const std::vector<Index>& of, const Closest& closest) {
     Vec3 best = closest(home);
     double best_d = norm2(best - p);
+    std::array<Index, N> read{};  // the vertices whose fans were read
+    std::size_t nread = 0;
     for (int step = 0; step < 8; ++step) {
       const Index from = home;
+      std::array<Index, N> now{};
+      std::size_t nnow = 0;
       for (Index v : elems[from]) {
+        now[nnow++] = v;
+        if (std::find(read.begin(), read.begin() + std::ptrdiff_t(nread), v) != read.begin() + std::ptrdiff_t(nread))
+          continue;
         if (begin[v + 1] - begin[v] > max_fan) continue;
         for (Index k = begin[v]; k < begin[v + 1]; ++k) {
+          if (of[k] == from) continue;
           const Vec3 q = closest(of[k]);
           const double d = norm2(q - p);
           if (d < best_d) {
@@ -144,6 +155,8 @@ class Surface_model {
         }
       }
       if (home == from) break;
+      read = now;
+      nread = nnow;
     }
     return best;
   }
