@@ -119,6 +119,7 @@ class Smoother {
   // holes where elements were removed (isotropic_remeshing leaves them)
   using Vertex_index_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Index>>::type;
   using Edge_flag_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::uint8_t>>::type;
+  using Edge_cos_map = typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<double>>::type;
 
   /// Progress within a phase, for stall_iterations: an iteration makes progress
   /// when it raises the phase's best smallest angle of the triangles that can
@@ -201,12 +202,16 @@ class Smoother {
   /// the input's figures.
   template <typename FaceRange, typename NamedParameters>
   void select(const FaceRange& faces, bool whole, const NamedParameters& np) {
-    cad_part_ = looks_like_cad_part();
-    if (cad_part_ && st_.use_safety_constraints && has_edge_bent_by(0.5 * st_.sharp_angle)) {
-      fopt_.sharp = Sharp_side::of_degrees(st_.sharp_angle, sharp_margin_degrees);
-      m_.with_outer = fopt_.sharp.active();
+    Edge_flag_map features;
+    {
+      const Edge_cos_map bends = edge_bends();
+      cad_part_ = looks_like_cad_part(bends);
+      if (cad_part_ && st_.use_safety_constraints && has_edge_bent_by(bends, 0.5 * st_.sharp_angle)) {
+        fopt_.sharp = Sharp_side::of_degrees(st_.sharp_angle, sharp_margin_degrees);
+        m_.with_outer = fopt_.sharp.active();
+      }
+      features = find_features(np, bends);
     }
-    const Edge_flag_map features = find_features(np);
     auto is_feature = [&](edge_descriptor e) { return get(features, e) != 0; };
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
                     cos_sharp(), np);
@@ -353,7 +358,7 @@ class Smoother {
   /// Feature_detection::sharp_edges the sharp edges of the input less their
   /// loose short fragments (prune_loose_features), else none.
   template <typename NamedParameters>
-  Edge_flag_map find_features(const NamedParameters& np) const {
+  Edge_flag_map find_features(const NamedParameters& np, const Edge_cos_map& bends) const {
     using CGAL::parameters::get_parameter;
     Edge_flag_map features = get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh_);
     for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(0));
@@ -366,6 +371,7 @@ class Smoother {
       // a face next to a feature edge has a flat edge too, or only sharp ones (CAD
       // faces are planar, or a coarse polyhedron's; a sharp edge among bent ones is
       // a scan's noise)
+      auto is_sharp = [&](edge_descriptor e, double cos_limit) { return get(bends, e) < cos_limit; };
       auto has_flat_edge = [&](halfedge_descriptor g) {
         const edge_descriptor e1 = edge(next(g, tmesh_), tmesh_), e2 = edge(prev(g, tmesh_), tmesh_);
         return !is_sharp(e1, cos_flat) || !is_sharp(e2, cos_flat) || (is_sharp(e1, cos_sharp()) && is_sharp(e2, cos_sharp()));
@@ -389,15 +395,15 @@ class Smoother {
   /// parts 16-78%). Its moves and flips keep every edge on its side of the sharp
   /// angle (Sharp_side), and its feature graph is not pruned. Only with the
   /// input kept (projection) and the sharp edges found by the run.
-  bool looks_like_cad_part() const {
+  bool looks_like_cad_part(const Edge_cos_map& bends) const {
     if (!st_.projects() || st_.feature_detection != Feature_detection::sharp_edges) return false;
     const double cos_half = std::cos(0.5 * 3.14159265358979323846 / 180.0);
     std::size_t interior = 0, flat = 0;
     for (edge_descriptor e : edges(tmesh_)) {
-      Vec3 n1, n2;
-      if (!face_normals(e, n1, n2)) continue;
+      const double c = get(bends, e);
+      if (c > 1.5) continue;
       ++interior;
-      flat += dot(n1, n2) >= cos_half * norm(n1) * norm(n2);
+      flat += c >= cos_half;
     }
     return interior > 0 && double(flat) >= cad_flat_fraction * double(interior);
   }
@@ -408,12 +414,10 @@ class Smoother {
   /// angle; a part all of whose edges bend by less than half of it is smooth
   /// and finely sampled (a sphere of 200 000 vertices has 83% of its edges under
   /// half a degree), and the rule would only cost time there.
-  bool has_edge_bent_by(double degrees) const {
+  bool has_edge_bent_by(const Edge_cos_map& bends, double degrees) const {
     const double c = std::cos(degrees * 3.14159265358979323846 / 180.0);
-    for (edge_descriptor e : edges(tmesh_)) {
-      Vec3 n1, n2;
-      if (face_normals(e, n1, n2) && dot(n1, n2) <= c * norm(n1) * norm(n2)) return true;
-    }
+    for (edge_descriptor e : edges(tmesh_))
+      if (get(bends, e) <= c) return true;
     return false;
   }
   /// Within this of the sharp angle an edge of a CAD part may only move away from it (Sharp_side).
@@ -443,12 +447,16 @@ class Smoother {
     return norm(n1) * norm(n2) > 0;
   }
 
-  /// The edge's faces' normals differ by more than the sharp angle (cosine given).
-  bool is_sharp(edge_descriptor e, double cos_limit) const {
-    Vec3 n1, n2;
-    if (!face_normals(e, n1, n2)) return false;
-    const double l = norm(n1) * norm(n2);
-    return l > 0 && dot(n1, n2) < cos_limit * l;
+  /// By edge: the cosine of the angle between its faces' normals, or 2 on the
+  /// border or next to a face of zero area (no bend to measure): one pass for
+  /// every test of the set-up that reads bends.
+  Edge_cos_map edge_bends() const {
+    Edge_cos_map c = get(CGAL::dynamic_edge_property_t<double>(), tmesh_);
+    for (edge_descriptor e : edges(tmesh_)) {
+      Vec3 n1, n2;
+      put(c, e, face_normals(e, n1, n2) ? dot(n1, n2) / (norm(n1) * norm(n2)) : 2.0);
+    }
+    return c;
   }
 
   /// A flip may put its new edge, and a move a triangle's centroid, this far
