@@ -178,13 +178,12 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   if (fold_height(a, b, c, d) > opt.fold_bound) return false;
   // the new pair must face the way the old pair faced (no fold-over on a
   // quad that is not convex)
-  const Vec3 old_n = cross(b - a, c - a) + cross(a - b, d - b);
+  const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b), old_n = m1 + m2;
   const Vec3 n1 = cross(d - c, b - c), n2 = cross(c - d, a - d);
   if (!(dot(n1, old_n) > 0) || !(dot(n2, old_n) > 0)) return false;
   // nor bend more than the bound where the old pair bent less: a quad of
   // long thin triangles across a cylinder folds without a height to show it
   const double cos_new = dot(n1, n2) / (norm(n1) * norm(n2));
-  const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b);
   const double cos_old = dot(m1, m2) / (norm(m1) * norm(m2));
   if (cos_new < std::min(cos_old, opt.cos_bend_bound)) return false;
   const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
