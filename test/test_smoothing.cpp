@@ -955,6 +955,25 @@ TEST(Parallel, MulticolourSweepsKeepInvariantsAndDoNotDependOnThreads) {
     EXPECT_EQ(differ, 0u) << nm.name;
     check_invariants(nm.mesh, two, [&](V v) { return nm.mesh.is_border(v); }, nm.name + " / 2 threads");
   }
+  {  // 20 blocks of movers: colours with several blocks each, moving concurrently
+    const Mesh in = Renka_test::random_sphere(20000, 5);
+    Mesh one = in, two = in, three = in;
+    auto run = [](Mesh& m, int threads) {
+      Renka::smooth_mesh(m, Renka::parameters::number_of_threads(threads).number_of_iterations(4).angle_iterations(2)
+                                .lift_iterations(0));  // the worst-triangle stage is sequential
+    };
+    run(one, 1);
+    run(two, 2);
+    run(three, 3);
+    std::size_t differ = 0;
+    for (V v : two.vertices()) differ += !same_bits(two.point(v), three.point(v));
+    EXPECT_EQ(differ, 0u) << "random sphere 20000";
+    check_invariants(in, two, [](V) { return false; }, "random sphere 20000 / 2 threads");
+    // each block sweeps in storage order, as one thread does: the same quality to within a degree
+    EXPECT_GE(Renka::mesh_quality(two).alpha_min, Renka::mesh_quality(one).alpha_min - 1.0);
+    std::printf("[ figures  ] random sphere 20000: alpha %.2f on one thread, %.2f on two\n",
+                Renka::mesh_quality(one).alpha_min, Renka::mesh_quality(two).alpha_min);
+  }
   Mesh m = Renka_test::random_sphere(422, 1);
   Renka::smooth_mesh(m, Renka::parameters::number_of_threads(0).number_of_iterations(60).do_project(false));
   EXPECT_GE(Renka::mesh_quality(m).alpha_min, 35.0);  // same bound as the sequential order

@@ -1,5 +1,6 @@
 // Gauss-Seidel sweeps: in storage order (the seed's), or multicolour, where
-// the vertices of one colour class share no edge and move concurrently.
+// the blocks of one colour share no vertex that one moves and another reads,
+// and move concurrently.
 #ifndef RENKA_INTERNAL_SWEEP_H
 #define RENKA_INTERNAL_SWEEP_H
 
@@ -51,47 +52,87 @@ Sweep_totals sweep_range(Mesh_arrays& m, const Index* first, const Index* last, 
   return t;
 }
 
-/// Movers grouped by colour: no two vertices of a class are adjacent.
+/// Movers in blocks of consecutive storage order, the blocks coloured so that
+/// no mover of a block reads or writes a vertex that a mover of another block
+/// of its colour writes: the blocks of one colour move concurrently, each in
+/// storage order. Blocks rather than single vertices, so that a thread sweeps
+/// its vertices with the locality of the sequential order: a class of single
+/// vertices spread over the whole mesh costs a pass over all of memory (on a
+/// random sphere of 300 000 vertices, multicolour sweeps by vertex took 1.3
+/// times the sequential sweep's time on one thread).
 struct Colouring {
-  std::vector<Index> order;        // movers, class by class, storage order within a class
-  std::vector<std::size_t> begin;  // class k is order[begin[k] .. begin[k + 1])
+  std::vector<Index> order;         // movers, block by block, the blocks colour by colour
+  std::vector<std::size_t> block;   // block j is order[block[j] .. block[j + 1])
+  std::vector<std::size_t> colour;  // colour k is blocks colour[k] .. colour[k + 1] - 1
 };
 
-/// Greedy colouring of the movers in storage order (deterministic): each takes
-/// the smallest colour none of its already coloured neighbours has.
+/// Movers per block: enough work per task, and blocks that are patches of a
+/// mesh numbered in space order (the run renumbers large meshes so).
+constexpr std::size_t colouring_block_size = 1024;
+
+/// Greedy colouring of the blocks of `movers` (in storage order) in block
+/// order (deterministic): each takes the smallest colour that no block it
+/// conflicts with already has. A mover reads its 1-ring and, with the
+/// sharp-side rule, the apexes across its star's outer edges (m.outer).
 inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& movers) {
-  std::vector<Index> colour(m.pos.size(), no_index);
-  std::vector<std::uint8_t> taken(m.max_ring + 2, 0);
-  Index ncolours = 0;
-  for (Index i : movers) {
-    const Index b = m.ring_begin[i], e = m.ring_begin[i + 1];
-    for (Index k = b; k < e; ++k) {
-      const Index c = colour[m.ring[k]];
-      if (c != no_index && c < taken.size()) taken[c] = 1;
-    }
-    Index c = 0;
-    while (taken[c]) ++c;
-    colour[i] = c;
-    ncolours = std::max(ncolours, c + 1);
-    for (Index k = b; k < e; ++k) {
-      const Index d = colour[m.ring[k]];
-      if (d != no_index && d < taken.size()) taken[d] = 0;
+  const std::size_t bs = colouring_block_size, nb = (movers.size() + bs - 1) / bs;
+  std::vector<Index> block_of(m.pos.size(), no_index);
+  for (std::size_t k = 0; k < movers.size(); ++k) block_of[movers[k]] = Index(k / bs);
+  // the blocks each block reads from, then both directions
+  std::vector<std::vector<Index>> adj(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    std::vector<Index>& near = adj[b];
+    auto note = [&](Index j) {
+      if (j == no_index || block_of[j] == no_index || block_of[j] == b) return;
+      if (std::find(near.begin(), near.end(), block_of[j]) == near.end()) near.push_back(block_of[j]);
+    };
+    for (std::size_t k = b * bs; k < std::min(movers.size(), (b + 1) * bs); ++k) {
+      const Index i = movers[k];
+      for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e) {
+        note(m.ring[e]);
+        if (!m.outer.empty()) note(m.outer[e]);
+      }
     }
   }
+  for (std::size_t b = 0; b < nb; ++b)
+    for (Index c : adj[b])
+      if (c > b && std::find(adj[c].begin(), adj[c].end(), Index(b)) == adj[c].end()) adj[c].push_back(Index(b));
+  std::vector<Index> colour(nb, no_index);
+  Index ncolours = 0;
+  std::vector<std::uint8_t> taken;
+  for (std::size_t b = 0; b < nb; ++b) {
+    taken.assign(adj[b].size() + 1, 0);
+    for (Index c : adj[b])
+      if (colour[c] != no_index && colour[c] < taken.size()) taken[colour[c]] = 1;
+    Index c = 0;
+    while (taken[c]) ++c;
+    colour[b] = c;
+    ncolours = std::max(ncolours, c + 1);
+  }
+  // blocks colour by colour, in block order within a colour
+  std::vector<Index> blocks(nb);
+  for (std::size_t b = 0; b < nb; ++b) blocks[b] = Index(b);
+  std::stable_sort(blocks.begin(), blocks.end(), [&](Index x, Index y) { return colour[x] < colour[y]; });
   Colouring out;
-  out.begin.assign(ncolours + 1, 0);
-  for (Index i : movers) ++out.begin[colour[i] + 1];
-  for (Index c = 0; c < ncolours; ++c) out.begin[c + 1] += out.begin[c];
-  out.order.resize(movers.size());
-  std::vector<std::size_t> fill(out.begin.begin(), out.begin.end() - 1);
-  for (Index i : movers) out.order[fill[colour[i]]++] = i;
+  out.colour.assign(ncolours + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b) ++out.colour[colour[b] + 1];
+  for (Index c = 0; c < ncolours; ++c) out.colour[c + 1] += out.colour[c];
+  out.order.reserve(movers.size());
+  out.block.reserve(nb + 1);
+  for (Index b : blocks) {
+    out.block.push_back(out.order.size());
+    out.order.insert(out.order.end(), movers.begin() + std::ptrdiff_t(b * bs),
+                     movers.begin() + std::ptrdiff_t(std::min(movers.size(), (b + 1) * bs)));
+  }
+  out.block.push_back(out.order.size());
   return out;
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
-/// One multicolour sweep on `threads` threads: classes one after the other,
-/// the vertices of a class concurrently. The result does not depend on the
-/// number of threads, since a vertex reads only its 1-ring, of other colours.
+/// One multicolour sweep on `threads` threads: colours one after the other,
+/// the blocks of a colour concurrently, each block in storage order. The
+/// result does not depend on the number of threads, since a block reads only
+/// vertices that no other block of its colour writes.
 template <typename Relocate>
 Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Relocate& relocate,
                                std::vector<Vertex_category>& category, int threads) {
@@ -99,13 +140,14 @@ Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Reloc
   // more threads than cores cannot help, and TBB warns about them
   tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
   arena.execute([&] {
-    for (std::size_t c = 0; c + 1 < col.begin.size(); ++c) {
+    for (std::size_t c = 0; c + 1 < col.colour.size(); ++c) {
       const Index* base = col.order.data();
       const Sweep_totals t = tbb::parallel_reduce(
-          tbb::blocked_range<std::size_t>(col.begin[c], col.begin[c + 1], 1024), Sweep_totals(),
+          tbb::blocked_range<std::size_t>(col.colour[c], col.colour[c + 1], 1), Sweep_totals(),
           [&](const tbb::blocked_range<std::size_t>& r, Sweep_totals acc) {
-            std::vector<Star_entry> scratch;  // per chunk, not per vertex
-            acc.add(sweep_range(m, base + r.begin(), base + r.end(), relocate, category, scratch));
+            std::vector<Star_entry> scratch;  // per task, not per vertex
+            for (std::size_t b = r.begin(); b != r.end(); ++b)
+              acc.add(sweep_range(m, base + col.block[b], base + col.block[b + 1], relocate, category, scratch));
             return acc;
           },
           [](Sweep_totals a, const Sweep_totals& b) {
