@@ -77,6 +77,22 @@ struct Corner_table {
     const Index o = opp[c];
     return o == no_index ? no_index : is_corner(o) ? vertex(o) : o & ~outside;
   }
+  /// Whether vertex u has w for a neighbour, read from the table when the
+  /// triangles around u close in it (1: yes, 0: no); -1 when they do not
+  /// (u on the border of the part), and only the mesh knows.
+  int joined(Index u, Index w) const {
+    const Index c0 = corner_of[u];
+    if (c0 == no_index) return -1;
+    Index c = c0;
+    for (std::size_t turns = 0; turns < opp.size(); ++turns) {
+      if (vertex(next(c)) == w || vertex(prev(c)) == w) return 1;
+      const Index o = opp[next(c)];  // the next triangle around u, across (u, vertex(prev(c)))
+      if (!is_corner(o)) return -1;
+      c = next(o);
+      if (c == c0) return 0;
+    }
+    return -1;
+  }
 };
 
 /// Builds `ct` and its triangles `tri` from the faces of `tmesh` that

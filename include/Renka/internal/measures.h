@@ -184,6 +184,31 @@ class Figure_sum {
     sum_rr_ += r * r;
   }
 
+  /// Adds what `o` summed, triangles that come after these in the order (on a
+  /// tie, an extreme triangle stays the first one, as add() keeps it).
+  void merge(const Figure_sum& o) {
+    f_.triangles += o.f_.triangles;
+    f_.degenerate += o.f_.degenerate;
+    f_.twice_area_max = std::max(f_.twice_area_max, o.f_.twice_area_max);
+    f_.area += o.f_.area;
+    sum_edge_ += o.sum_edge_;
+    sum_diameter_ += o.sum_diameter_;
+    sum_r_ += o.sum_r_;
+    sum_rr_ += o.sum_rr_;
+    sum_q_ += o.sum_q_;
+    q_min_ = std::min(q_min_, o.q_min_);
+    if (o.f_.max_cos_min_angle > f_.max_cos_min_angle) {
+      f_.max_cos_min_angle = o.f_.max_cos_min_angle;
+      smallest_ = o.smallest_;
+      smallest_corner_ = o.smallest_corner_;
+    }
+    if (o.min_cos_max_angle_ < min_cos_max_angle_) {
+      min_cos_max_angle_ = o.min_cos_max_angle_;
+      largest_ = o.largest_;
+      largest_corner_ = o.largest_corner_;
+    }
+  }
+
   Mesh_figures result() const {
     Mesh_figures f = f_;
     if (f.triangles == 0) return f;

@@ -216,7 +216,7 @@ class Smoother {
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
                     cos_sharp(), np);
     rebuild_rings();
-    fig_ = compute_figures(m_, density());
+    fig_ = figures();
     input_mean_diameter_ = fig_.mean_diameter;
     for (std::size_t i = 0; i < verts_.size(); ++i) category_.push_back(region_->role(i));
     if (st_.projects()) keep_input_surface();
@@ -261,7 +261,7 @@ class Smoother {
   void categorize() {
     const Stopwatch watch(report_.seconds_smoothing);
     rebuild_rings();
-    fig_ = compute_figures(m_, density());
+    fig_ = figures();
     const Sweep_context ctx = context(Phase());
     scratch_.resize(std::max(scratch_.size(), m_.max_ring));
     category_.clear();
@@ -342,16 +342,33 @@ class Smoother {
   /// corners would otherwise hold the whole run back to the input).
   double changeable_max_cos(std::size_t* under_30 = nullptr) const {
     static const double cos_30 = std::sqrt(0.75);
-    double c = -1;
-    std::size_t n = 0;
-    for (const auto& t : m_.tri)
-      if (region_->movable(t[0]) || region_->movable(t[1]) || region_->movable(t[2])) {
-        const double ct = cos_smallest_angle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
-        c = std::max(c, ct);
-        n += ct > cos_30;
+    using Scan = std::pair<double, std::size_t>;  // the largest cosine, and the cosines above cos_30
+    auto scan = [&](std::size_t lo, std::size_t hi, Scan acc) {
+      for (std::size_t k = lo; k < hi; ++k) {
+        const auto& t = m_.tri[k];
+        if (region_->movable(t[0]) || region_->movable(t[1]) || region_->movable(t[2])) {
+          const double ct = cos_smallest_angle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
+          acc.first = std::max(acc.first, ct);
+          acc.second += ct > cos_30;
+        }
       }
-    if (under_30) *under_30 = n;
-    return c;
+      return acc;
+    };
+    Scan all(-1.0, 0);
+#ifdef CGAL_LINKED_WITH_TBB
+    if (threads_ > 1) {  // a largest value and a count: the same whatever the split
+      tbb::task_arena arena(std::min(threads_, tbb::this_task_arena::max_concurrency()));
+      all = arena.execute([&] {
+        return tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, m_.tri.size(), std::size_t(1) << 14), all,
+            [&](const tbb::blocked_range<std::size_t>& r, Scan acc) { return scan(r.begin(), r.end(), acc); },
+            [](Scan a, const Scan& b) { return Scan(std::max(a.first, b.first), a.second + b.second); });
+      });
+    } else
+#endif
+      all = scan(0, m_.tri.size(), all);
+    if (under_30) *under_30 = all.second;
+    return all.first;
   }
 
   /// The feature edges: the caller's `edge_is_constrained_map`, else with
@@ -515,6 +532,14 @@ class Smoother {
 
   const double* density() const { return density_.empty() ? nullptr : density_.data(); }
 
+  /// The figures of the current triangles (on threads_ threads when more than one).
+  Mesh_figures figures() const {
+#ifdef CGAL_LINKED_WITH_TBB
+    if (threads_ > 1) return parallel_figures(m_, density(), threads_);
+#endif
+    return compute_figures(m_, density());
+  }
+
   /// One outer iteration (seed section 2): densities, sweeps, flips, figures.
   template <typename Visitor>
   void iterate(const Phase& phase, Visitor& visitor) {
@@ -523,7 +548,7 @@ class Smoother {
     if (compute_density_ && phase.weighting == Weighting::density) update_density();
     const double max_disp = sweep(phase, itf);
     if (st_.use_Delaunay_flips && !st_.preserve_volume) itf.flips = flip();
-    fig_ = compute_figures(m_, density());
+    fig_ = figures();
     if (st_.check_validity) check_validity(itf.iteration);
     record(itf, max_disp);
     if (!visit(visitor, itf)) stop_ = true;
@@ -542,7 +567,7 @@ class Smoother {
       density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds, frame_)
                            : feature_size_densities(m_.pos, bounds, frame_, registered_feature_size());
     }
-    fig_ = compute_figures(m_, density());  // sigma and the sweep's figures with the new weights
+    fig_ = figures();  // sigma and the sweep's figures with the new weights
   }
 
   /// What every vertex's move reads in a sweep of the phase.
@@ -577,7 +602,7 @@ class Smoother {
     const Stopwatch watch(report_.seconds_smoothing);
     double max_disp = 0;
     for (int k = 0; k < st_.sweeps_per_iteration; ++k) {
-      if (k > 0) fig_ = compute_figures(m_, density());
+      if (k > 0) fig_ = figures();
       const Sweep_context ctx = context(phase);
       const Sweep_totals tot = phase.rule == Step_rule::lift ? lift_once(ctx) : sweep_once(ctx);
       itf.corners = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::corner));
@@ -657,15 +682,21 @@ class Smoother {
       corners_stale_ = false;
     }
     auto movable = [this](Index i) { return category_[i] == Vertex_category::smooth; };
-    // the new edge's midpoint stays within surface_tolerance() of the input
+    // the new edge's midpoint stays within surface_tolerance() of the input;
+    // the projection ends no farther than the triangle it starts from, so that
+    // triangle within the tolerance settles it (the usual case on a fine mesh)
     auto near_input = [this](Index c, Index d) {
       if (!model_) return true;
       const Vec3 mid = 0.5 * (m_.pos[c] + m_.pos[d]);
       Index face = model_->face_at(c);
       if (face == no_index) return true;
-      return norm(model_->project_to_surface(mid, face) - mid) <= surface_tolerance() * input_diagonal_;
+      const double tol = surface_tolerance() * input_diagonal_;
+      return model_->distance_bound(mid, face) <= tol || norm(model_->project_to_surface(mid, face) - mid) <= tol;
     };
-    auto edge_exists = [this](Index c, Index d) { return halfedge(verts_[c], verts_[d], tmesh_).second; };
+    auto edge_exists = [this](Index c, Index d) {
+      const int known = corners_.joined(c, d);
+      return known >= 0 ? known == 1 : halfedge(verts_[c], verts_[d], tmesh_).second;
+    };
     std::vector<halfedge_descriptor>* log = st_.protect_smallest_angle ? &best_.flips_since : nullptr;
     auto on_flip = [this, log](Index a, Index b) {
       const auto [h, found] = halfedge(verts_[a], verts_[b], tmesh_);
@@ -760,7 +791,7 @@ class Smoother {
       categorize();  // rebuilds the rings and the figures too
     } else {
       rebuild_rings();
-      fig_ = compute_figures(m_, density());
+      fig_ = figures();
     }
     colouring_stale_ = true;
   }

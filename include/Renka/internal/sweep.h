@@ -13,6 +13,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 #endif
@@ -158,6 +159,32 @@ Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Reloc
     }
   });
   return total;
+}
+
+/// Triangles per block of parallel_figures: fixed, so that the blocks, and
+/// with them the bits of the sums, do not depend on the number of threads.
+constexpr std::size_t figure_block_size = std::size_t(1) << 15;
+
+/// compute_figures on `threads` threads: blocks of figure_block_size triangles
+/// summed concurrently, merged in block order. The sums differ from the
+/// sequential ones in their last bits, but not with the number of threads.
+inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density, int threads) {
+  const std::size_t nb = (m.tri.size() + figure_block_size - 1) / figure_block_size;
+  std::vector<Figure_sum> part(nb, Figure_sum(false));
+  tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t b = r.begin(); b != r.end(); ++b)
+        for (std::size_t k = b * figure_block_size; k < std::min(m.tri.size(), (b + 1) * figure_block_size); ++k) {
+          const auto& t = m.tri[k];
+          const double w = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
+          part[b].add(m.pos[t[0]], m.pos[t[1]], m.pos[t[2]], w);
+        }
+    });
+  });
+  Figure_sum sum(false);
+  for (const Figure_sum& p : part) sum.merge(p);
+  return sum.result();
 }
 #endif
 
