@@ -116,8 +116,14 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
                                 : Index(faces_in.size());
     faces_in.emplace_back(key, h);
   }
-  if (by_vertex)
-    std::stable_sort(faces_in.begin(), faces_in.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (by_vertex) {  // a counting sort by smallest vertex: stable, in linear time
+    std::vector<std::size_t> start(nv + 1, 0);
+    for (const auto& f : faces_in) ++start[f.first + 1];
+    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<std::pair<Index, halfedge_descriptor>> sorted(faces_in.size());
+    for (const auto& f : faces_in) sorted[start[f.first]++] = f;
+    faces_in.swap(sorted);
+  }
   const std::size_t nt = faces_in.size();
   if (3 * nt >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 / 3 triangles or more");
   ct.tri = &tri;
