@@ -241,15 +241,23 @@ class Figure_sum {
   int smallest_corner_ = 0, largest_corner_ = 0;
 };
 
+/// Adds triangles `tri[lo .. hi)` of the points `pos` to `sum`, each weighted
+/// by the mean `density` of its corners (null: uniform density).
+inline void sum_triangles(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
+                          const double* density, std::size_t lo, std::size_t hi, Figure_sum& sum) {
+  for (std::size_t k = lo; k < hi; ++k) {
+    const auto& t = tri[k];
+    const double weight = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
+    sum.add(pos[t[0]], pos[t[1]], pos[t[2]], weight);
+  }
+}
+
 /// Figures of the triangles `tri` of the points `pos`; `density` (by point)
 /// may be null for uniform density.
 inline Mesh_figures measure_triangles(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
                                       const double* density, bool with_quality) {
   Figure_sum sum(with_quality);
-  for (const auto& t : tri) {
-    const double weight = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
-    sum.add(pos[t[0]], pos[t[1]], pos[t[2]], weight);
-  }
+  sum_triangles(pos, tri, density, 0, tri.size(), sum);
   return sum.result();
 }
 

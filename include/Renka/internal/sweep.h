@@ -175,11 +175,8 @@ inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t b = r.begin(); b != r.end(); ++b)
-        for (std::size_t k = b * figure_block_size; k < std::min(m.tri.size(), (b + 1) * figure_block_size); ++k) {
-          const auto& t = m.tri[k];
-          const double w = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
-          part[b].add(m.pos[t[0]], m.pos[t[1]], m.pos[t[2]], w);
-        }
+        sum_triangles(m.pos, m.tri, density, b * figure_block_size,
+                      std::min(m.tri.size(), (b + 1) * figure_block_size), part[b]);
     });
   });
   Figure_sum sum(false);
