@@ -7,7 +7,8 @@
 # random (as the sphere's points were drawn) and along a Hilbert curve. Prints
 # one JSON line per run, then a table of seconds per iteration and the ratios
 # that "speed at scale" asks for. With perf installed, instructions per vertex
-# per area iteration too (a figure that machine noise does not move).
+# per area iteration too (a figure that machine noise does not move); where
+# perf cannot count, the library's own from callgrind on a 20K sphere.
 #   bash benchmarks/scale.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +30,18 @@ for n in ${SIZES:-100000 1000000}; do
     fi
   done
 done
+# where perf cannot count (a virtual machine), the same figure from callgrind,
+# the library's instructions alone, on a sphere small enough for it
+if ! { command -v perf > /dev/null && perf stat -x, -e instructions true 2>&1 | grep -q '^[0-9]'; } &&
+  command -v valgrind > /dev/null; then
+  n=${CALLGRIND_SIZE:-20000}
+  count() {
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no '--toggle-collect=*smooth_mesh_impl*' \
+      "$bin" "$n" area "$1" 1 hilbert 2>&1 >/dev/null | awk '/Collected/ {print $4}'
+  }
+  i3=$(count 3); i1=$(count 1)
+  echo "{\"vertices\": $n, \"order\": \"hilbert\", \"library_instructions_per_vertex_per_area_iteration\": $(( (i3 - i1) / (2 * n) ))}" | tee -a "$out"
+fi
 /usr/bin/python3 - "$out" <<'EOF'
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
