@@ -5,6 +5,7 @@
 #include <Renka/internal/measures.h>
 #include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/predicates.h>
+#include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/types.h>
 
@@ -24,7 +25,6 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #endif
 
 namespace Renka {
@@ -271,8 +271,7 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
   };
 #ifdef CGAL_LINKED_WITH_TBB
   if (threads > 1) {
-    tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
-    arena.execute([&] {
+    on_threads(threads, [&] {
       tbb::parallel_for(tbb::blocked_range<Index>(0, nc_all, 1 << 14),
                         [&](const tbb::blocked_range<Index>& r) { mark(r.begin(), r.end()); });
     });

@@ -357,8 +357,7 @@ class Smoother {
     Scan all(-1.0, 0);
 #ifdef CGAL_LINKED_WITH_TBB
     if (threads_ > 1) {  // a largest value and a count: the same whatever the split
-      tbb::task_arena arena(std::min(threads_, tbb::this_task_arena::max_concurrency()));
-      all = arena.execute([&] {
+      all = on_threads(threads_, [&] {
         return tbb::parallel_reduce(
             tbb::blocked_range<std::size_t>(0, m_.tri.size(), std::size_t(1) << 14), all,
             [&](const tbb::blocked_range<std::size_t>& r, Scan acc) { return scan(r.begin(), r.end(), acc); },

@@ -6,6 +6,7 @@
 
 #include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/relocation.h>
+#include <Renka/internal/threads.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -15,7 +16,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/task_arena.h>
 #endif
 
 namespace Renka {
@@ -138,9 +138,7 @@ template <typename Relocate>
 Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Relocate& relocate,
                                std::vector<Vertex_category>& category, int threads) {
   Sweep_totals total;
-  // more threads than cores cannot help, and TBB warns about them
-  tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
-  arena.execute([&] {
+  on_threads(threads, [&] {
     for (std::size_t c = 0; c + 1 < col.colour.size(); ++c) {
       const Index* base = col.order.data();
       const Sweep_totals t = tbb::parallel_reduce(
@@ -171,8 +169,7 @@ constexpr std::size_t figure_block_size = std::size_t(1) << 15;
 inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density, int threads) {
   const std::size_t nb = (m.tri.size() + figure_block_size - 1) / figure_block_size;
   std::vector<Figure_sum> part(nb, Figure_sum(false));
-  tbb::task_arena arena(std::min(threads, tbb::this_task_arena::max_concurrency()));
-  arena.execute([&] {
+  on_threads(threads, [&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t b = r.begin(); b != r.end(); ++b)
         sum_triangles(m.pos, m.tri, density, b * figure_block_size,
