@@ -59,10 +59,30 @@ if(TBB_FOUND)
 endif()
 target_compile_features(Renka INTERFACE cxx_std_17)
 
+# Renka::compiled: the same headers, with the run for CGAL::Surface_mesh<Epick::Point_3>
+# compiled once (src/compiled_instances.cpp; the end of include/Renka/smooth_mesh.h).
+# A program that links it compiles its calls of smooth_mesh on such a mesh in
+# about the time of a client of CGAL's tangential_relaxation, where the header-only
+# target instantiates the whole run in every program (benchmarks/compile_time.sh).
+# The project's own tools, tests and benchmarks link it.
+option(RENKA_BUILD_COMPILED "Build the library Renka::compiled" ON)
+if(RENKA_BUILD_COMPILED)
+  add_library(renka_compiled STATIC src/compiled_instances.cpp)
+  add_library(Renka::compiled ALIAS renka_compiled)
+  set_target_properties(renka_compiled PROPERTIES EXPORT_NAME compiled OUTPUT_NAME renka
+                                                  POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(renka_compiled PUBLIC Renka::Renka)
+  target_compile_definitions(renka_compiled PUBLIC RENKA_COMPILED_INSTANCES)
+  target_compile_options(renka_compiled PRIVATE ${RENKA_WARNING_FLAGS})
+  set(RENKA_LIBRARY Renka::compiled)
+else()
+  set(RENKA_LIBRARY Renka::Renka)
+endif()
+
 if(RENKA_BUILD_TOOLS)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(renka-smooth src/renka_smooth.cpp)
-  target_link_libraries(renka-smooth PRIVATE Renka::Renka nlohmann_json::nlohmann_json)
+  target_link_libraries(renka-smooth PRIVATE ${RENKA_LIBRARY} nlohmann_json::nlohmann_json)
   target_compile_options(renka-smooth PRIVATE ${RENKA_WARNING_FLAGS})
   # the tool lands at build/renka-smooth
   set_target_properties(renka-smooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -94,7 +114,7 @@ if(RENKA_BUILD_PYTHON)
     # importable from the build tree: build/python/renka
     set_target_properties(renka_python PROPERTIES OUTPUT_NAME _renka
       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/renka)
-    target_link_libraries(renka_python PRIVATE Renka::Renka nlohmann_json::nlohmann_json)
+    target_link_libraries(renka_python PRIVATE ${RENKA_LIBRARY} nlohmann_json::nlohmann_json)
     target_compile_options(renka_python PRIVATE ${RENKA_WARNING_FLAGS})
     set(RENKA_PYTHON_FILES __init__.py __init__.pyi py.typed)
     foreach(f ${RENKA_PYTHON_FILES})
@@ -124,11 +144,14 @@ if(RENKA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-# Installation: headers + a CMake package exporting Renka::Renka.
+# Installation: headers + a CMake package exporting Renka::Renka (and Renka::compiled).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/Renka DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Renka EXPORT RenkaTargets)
+if(RENKA_BUILD_COMPILED)
+  install(TARGETS renka_compiled EXPORT RenkaTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 install(EXPORT RenkaTargets NAMESPACE Renka:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Renka)
 # the package finds what the exported target links: CGAL, and TBB when this
 # build used it (CGAL::TBB_support comes from CGAL's CGAL_TBB_support module)

@@ -15,7 +15,23 @@ endif()
 
 find_package(Renka 0.1 REQUIRED)
 
-foreach(example basic_smoothing remeshing_pipeline polyhedron_densities)
+# Renka::compiled holds the run for Surface_mesh<Epick::Point_3> compiled once:
+# the two examples on such a mesh link it and compile in a few seconds; the one
+# on a Polyhedron_3 instantiates the run itself from the header-only Renka::Renka.
+if(TARGET Renka::compiled)
+  set(renka_for_surface_mesh Renka::compiled)
+else()
+  set(renka_for_surface_mesh Renka::Renka)
+endif()
+foreach(example basic_smoothing remeshing_pipeline)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE Renka::Renka)
+  target_link_libraries(${example} PRIVATE ${renka_for_surface_mesh})
 endforeach()
+add_executable(polyhedron_densities polyhedron_densities.cpp)
+target_link_libraries(polyhedron_densities PRIVATE Renka::Renka)
+# the first example once more, header-only, for the tests to compare the two
+option(RENKA_EXAMPLES_HEADER_ONLY_TWIN "Also build basic_smoothing header-only (basic_smoothing_header_only)" OFF)
+if(RENKA_EXAMPLES_HEADER_ONLY_TWIN)
+  add_executable(basic_smoothing_header_only basic_smoothing.cpp)
+  target_link_libraries(basic_smoothing_header_only PRIVATE Renka::Renka)
+endif()

@@ -6,7 +6,7 @@ add_executable(renka_tests
   test_units.cpp
   test_smoothing.cpp)
 target_include_directories(renka_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(renka_tests PRIVATE Renka::Renka GTest::gtest GTest::gtest_main)
+target_link_libraries(renka_tests PRIVATE ${RENKA_LIBRARY} GTest::gtest GTest::gtest_main)
 target_compile_options(renka_tests PRIVATE ${RENKA_WARNING_FLAGS})
 target_compile_definitions(renka_tests PRIVATE
   RENKA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

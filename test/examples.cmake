@@ -1,5 +1,6 @@
 # CTest: installs this build into a fresh prefix, builds examples/ against it
-# with find_package(Renka 0.1 REQUIRED), and runs each example on a mesh; with
+# with find_package(Renka 0.1 REQUIRED), and runs each example on a mesh (the
+# first twice: linked to Renka::compiled and header-only, the same output); with
 # PYTHON (the interpreter) set, imports the installed package renka from
 # PREFIX/PYTHON_DIR and smooths a mesh with it.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DMESH=... -DCAD_MESH=...
@@ -20,9 +21,16 @@ function(run)
 endfunction()
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples" -B "${WORK_DIR}/build" -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
-    -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_BUILD_TYPE=Release -DRENKA_EXAMPLES_HEADER_ONLY_TWIN=ON)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j 2)
 run("${WORK_DIR}/build/basic_smoothing" "${MESH}" "${WORK_DIR}/basic.off")
+# the run compiled once in Renka::compiled and the same run instantiated header-only agree to the bit
+run("${WORK_DIR}/build/basic_smoothing_header_only" "${MESH}" "${WORK_DIR}/basic_header_only.off")
+file(SHA256 "${WORK_DIR}/basic.off" compiled_sum)
+file(SHA256 "${WORK_DIR}/basic_header_only.off" header_only_sum)
+if(NOT compiled_sum STREQUAL header_only_sum)
+  message(FATAL_ERROR "basic_smoothing: Renka::compiled and the header-only build give different outputs")
+endif()
 run("${WORK_DIR}/build/remeshing_pipeline" "${CAD_MESH}" "${WORK_DIR}/pipeline.off")
 run("${WORK_DIR}/build/polyhedron_densities" "${MESH}" "${WORK_DIR}/curvature.off" curvature)
 run("${WORK_DIR}/build/polyhedron_densities" "${MESH}" "${WORK_DIR}/feature_size.off" feature-size)

@@ -4,13 +4,9 @@
 #ifndef RENKA_CATEGORIZE_VERTICES_H
 #define RENKA_CATEGORIZE_VERTICES_H
 
-#include <Renka/internal/settings.h>
-#include <Renka/internal/smoother.h>
+#include <Renka/internal/run.h>
 #include <Renka/parameters.h>
 #include <Renka/types.h>
-
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/properties.h>
 
 namespace Renka {
 
@@ -30,17 +26,11 @@ template <typename TriangleMesh, typename VertexCategoryMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void categorize_vertices(TriangleMesh& tmesh, VertexCategoryMap category_map,
                          const NamedParameters& np = parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const internal::Settings st = internal::read_settings(np);
-  internal::check_settings(st);
-  if (!CGAL::is_triangle_mesh(tmesh)) throw Invalid_input("the mesh has a face that is not a triangle");
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_property_map(CGAL::vertex_point, tmesh));
-  internal::Smoother<TriangleMesh, decltype(vpm)> smoother(tmesh, vpm, st);
-  smoother.select(faces(tmesh), true, np);
-  smoother.categorize();
-  smoother.write_categories(category_map);
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  internal::Run_request<TriangleMesh> rq = internal::read_request<TriangleMesh>(np);
+  rq.categorize_only = true;
+  rq.put_category = [&category_map](vertex_descriptor v, Vertex_category c) { put(category_map, v, c); };
+  internal::run_smoother(tmesh, internal::vertex_point_map_of(tmesh, np), rq);
 }
 
 }  // namespace Renka

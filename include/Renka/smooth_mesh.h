@@ -1,81 +1,32 @@
 // Renka::smooth_mesh: improves the triangles of a surface mesh by moving its
 // vertices within their tangent planes or along their creases (R. J. Renka,
 // "Two Simple Methods for Improving a Triangle Mesh Surface", CGF 2015).
-// The driver reads the settings, builds a smoother over the selected faces and
-// runs the method's schedule of phases (internal/smoother.h, internal/settings.h).
+// The driver reads the named parameters into a request and runs it: a smoother
+// over the selected faces runs the method's schedule of phases (internal/run.h,
+// internal/smoother.h, internal/settings.h).
 #ifndef RENKA_SMOOTH_MESH_H
 #define RENKA_SMOOTH_MESH_H
 
-#include <Renka/internal/settings.h>
-#include <Renka/internal/smoother.h>
+#include <Renka/internal/run.h>
 #include <Renka/parameters.h>
 #include <Renka/types.h>
 
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/properties.h>
-#include <CGAL/Kernel_traits.h>
-
 #include <chrono>
+#include <iterator>
 #include <type_traits>
 
 namespace Renka {
 namespace internal {
 
-template <typename T, typename = void>
-struct has_floating_ft : std::false_type {};
-template <typename T>
-struct has_floating_ft<T, std::void_t<typename T::FT>> : std::is_floating_point<typename T::FT> {};
-
-/// What the run can serve, checked at compile time: it computes in double
-/// (its own exact predicate decides the flips), so a point type or a
-/// `geom_traits` whose number type is not a floating-point type (an exact
-/// kernel such as Epeck, whose points would be rounded, or no kernel at all)
-/// is refused rather than rounded silently.
-template <typename Point, typename NamedParameters>
-constexpr void check_number_types() {
-  using Point_kernel = typename CGAL::Kernel_traits<Point>::Kernel;
-  static_assert(has_floating_ft<Point_kernel>::value,
-                "Renka::smooth_mesh computes in double: the points' kernel must have a floating-point FT "
-                "(Epick or Simple_cartesian<double>, not an exact-constructions kernel such as Epeck)");
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::geom_traits_t>::value) {
-    using Traits = std::decay_t<decltype(CGAL::parameters::get_parameter(std::declval<const NamedParameters&>(),
-                                                                         CGAL::internal_np::geom_traits))>;
-    static_assert(has_floating_ft<Traits>::value,
-                  "Renka::smooth_mesh: geom_traits must be a kernel with a floating-point FT (the run computes in "
-                  "double with its own exact predicate)");
-  }
-}
-
+/// Reads the named parameters into a Run_request and runs it.
 template <typename FaceRange, typename TriangleMesh, typename NamedParameters>
 Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, TriangleMesh& tmesh,
                                   const NamedParameters& np) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   const auto start = std::chrono::steady_clock::now();
-  const Settings st = read_settings(np);
-  check_settings(st);
-  // faces outside the range may have any degree: their vertices do not move
-  for (auto f : face_range)
-    if (CGAL::halfedges_around_face(halfedge(f, tmesh), tmesh).size() != 3)
-      throw Invalid_input(whole_mesh ? "the mesh has a face that is not a triangle"
-                                     : "a face of the range to smooth is not a triangle");
-  Smoothing_report report;
-  if (num_faces(tmesh) > 0) {
-    auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                get_property_map(CGAL::vertex_point, tmesh));
-    check_number_types<typename boost::property_traits<decltype(vpm)>::value_type, NamedParameters>();
-    Smoother<TriangleMesh, decltype(vpm)> smoother(tmesh, vpm, st);
-    smoother.read_densities(np);
-    smoother.select(face_range, whole_mesh, np);
-    auto visitor = get_parameter(np, internal_np::iteration_visitor_tag);
-    smoother.run(schedule(st), visitor);
-    smoother.write_positions();
-    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vertex_category_map_t>::value) {
-      auto categories = get_parameter(np, internal_np::vertex_category_map_tag);
-      smoother.write_categories(categories);
-    }
-    report = smoother.report();
-  }
+  Run_request<TriangleMesh> rq = read_request<TriangleMesh>(np);
+  rq.whole_mesh = whole_mesh;
+  if (!whole_mesh) rq.faces.assign(std::begin(face_range), std::end(face_range));
+  Smoothing_report report = run_smoother(tmesh, vertex_point_map_of(tmesh, np), rq);
   report.seconds_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -9,11 +9,11 @@
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
-#include <CGAL/Named_function_parameters.h>
 #include <boost/graph/graph_traits.hpp>
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace Renka {
@@ -35,14 +35,13 @@ class Region {
 
  public:
   /// The faces of `faces` (every face when `whole`); `is_feature(e)` tells
-  /// the feature edges, and the named parameter `vertex_is_constrained_map`
-  /// the vertices that stay. `index(v)` is the vertex index of v, `verts[i]`
+  /// the feature edges, and `is_constrained(v)` (unless empty) the vertices that stay. `index(v)` is the vertex index of v, `verts[i]`
   /// the vertex of index i, `pos[i]` its position; a feature line turning at a
   /// vertex by an angle whose cosine is below `cos_corner` makes it a corner.
-  template <typename FaceRange, typename IsFeature, typename VertexIndex, typename NamedParameters>
-  Region(TriangleMesh& tmesh, const FaceRange& faces, bool whole, const IsFeature& is_feature,
+  template <typename IsFeature, typename VertexIndex>
+  Region(TriangleMesh& tmesh, const std::vector<face_descriptor>& faces, bool whole, const IsFeature& is_feature,
          const VertexIndex& index, const std::vector<vertex_descriptor>& verts, const std::vector<Vec3>& pos,
-         double cos_corner, const NamedParameters& np)
+         double cos_corner, const std::function<bool(vertex_descriptor)>& is_constrained)
       : tmesh_(tmesh), status_(get(CGAL::dynamic_halfedge_property_t<std::uint8_t>(), tmesh)) {
     mark_faces(faces, whole);
     mark_features(is_feature, index);
@@ -52,13 +51,9 @@ class Region {
         role_[i] = Vertex_category::corner;
         crease_ends_[i] = {no_index, no_index};
       }
-    using CGAL::parameters::get_parameter;
-    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                          CGAL::internal_np::vertex_is_constrained_t>::value) {
-      auto vcm = get_parameter(np, CGAL::internal_np::vertex_is_constrained);
+    if (is_constrained)
       for (std::size_t i = 0; i < verts.size(); ++i)
-        if (get(vcm, verts[i])) role_[i] = Vertex_category::fixed;
-    }
+        if (is_constrained(verts[i])) role_[i] = Vertex_category::fixed;
     for (std::size_t i = 0; i < verts.size(); ++i) {
       if (movable(i)) movers_.push_back(Index(i));
       corners_ += role_[i] == Vertex_category::corner;
@@ -97,8 +92,7 @@ class Region {
     return !(l > 0) || dot(in, out) < cos_corner * l;
   }
 
-  template <typename FaceRange>
-  void mark_faces(const FaceRange& faces, bool whole) {
+  void mark_faces(const std::vector<face_descriptor>& faces, bool whole) {
     for (halfedge_descriptor h : halfedges(tmesh_))
       put(status_, h, std::uint8_t(whole && !is_border(h, tmesh_) ? inside : outside));
     if (whole) return;

@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -74,18 +75,8 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// Calls the visitor; a visitor returning bool stops the run with false.
-template <typename Visitor>
-bool visit(Visitor& v, const Iteration_figures& f) {
-  if constexpr (std::is_same<Visitor, CGAL::internal_np::Param_not_found>::value) {
-    return true;
-  } else if constexpr (std::is_convertible<decltype(v(f)), bool>::value) {
-    return bool(v(f));
-  } else {
-    v(f);
-    return true;
-  }
-}
+/// Called after each outer iteration; returning false stops the run (empty: no visitor).
+using Iteration_visitor = std::function<bool(const Iteration_figures&)>;
 
 /// The halfedge structure's own consistency, isolated vertices allowed: every
 /// halfedge's next, prev and opposite agree, every face is a triangle, every
@@ -177,15 +168,13 @@ class Smoother {
   }
 
   /// Fixed densities from a `vertex_density_map` (std::invalid_argument unless
-  /// positive and finite); else a density method computes them each iteration.
-  template <typename NamedParameters>
-  void read_densities(const NamedParameters& np) {
-    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vertex_density_map_t>::value) {
+  /// positive and finite); else (`density` empty) a density method computes them each iteration.
+  void read_densities(const std::function<double(vertex_descriptor)>& density) {
+    if (density) {
       const Stopwatch watch(report_.seconds_density);
-      auto dm = CGAL::parameters::get_parameter(np, internal_np::vertex_density_map_tag);
       density_.resize(verts_.size());
       for (std::size_t i = 0; i < verts_.size(); ++i) {
-        density_[i] = double(get(dm, verts_[i]));
+        density_[i] = density(verts_[i]);
         if (!(density_[i] > 0) || !std::isfinite(density_[i]))
           throw std::invalid_argument("Renka::smooth_mesh: vertex_density_map value at vertex " + std::to_string(input_number(i)) +
                                       " is not positive and finite");
@@ -196,12 +185,14 @@ class Smoother {
     }
   }
 
-  /// Selects the part to smooth (Region) with its features: the caller's
-  /// `edge_is_constrained_map`, else with Feature_detection::sharp_edges the
-  /// sharp edges of the input; keeps the input surface when projecting; takes
-  /// the input's figures.
-  template <typename FaceRange, typename NamedParameters>
-  void select(const FaceRange& faces, bool whole, const NamedParameters& np) {
+  /// Selects the part to smooth (Region: `faces`, every face when `whole`)
+  /// with its features: the caller's `edge_is_constrained` (unless empty), else
+  /// with Feature_detection::sharp_edges the sharp edges of the input; the
+  /// vertices for which `vertex_is_constrained` is true stay. Keeps the input
+  /// surface when projecting; takes the input's figures.
+  void select(const std::vector<face_descriptor>& faces, bool whole,
+              const std::function<bool(vertex_descriptor)>& vertex_is_constrained,
+              const std::function<bool(edge_descriptor)>& edge_is_constrained) {
     Edge_flag_map features;
     {
       const Edge_cos_map bends = edge_bends();
@@ -210,11 +201,11 @@ class Smoother {
         fopt_.sharp = Sharp_side::of_degrees(st_.sharp_angle, sharp_margin_degrees);
         m_.with_outer = fopt_.sharp.active();
       }
-      features = find_features(np, bends);
+      features = find_features(edge_is_constrained, bends);
     }
     auto is_feature = [&](edge_descriptor e) { return get(features, e) != 0; };
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
-                    cos_sharp(), np);
+                    cos_sharp(), vertex_is_constrained);
     rebuild_rings();
     fig_ = figures();
     input_mean_diameter_ = fig_.mean_diameter;
@@ -228,8 +219,7 @@ class Smoother {
 
   /// Runs the phases, then returns to the best iterate when asked to; the
   /// visitor may stop the run after any iteration.
-  template <typename Visitor>
-  void run(const std::vector<Phase>& phases, Visitor& visitor) {
+  void run(const std::vector<Phase>& phases, const Iteration_visitor& visitor) {
     for (const Phase& phase : phases) {
       if (phase.iterations == 0 || stop_) continue;
       if (phase.from_best) continue_from_best();
@@ -287,10 +277,9 @@ class Smoother {
     }
   }
 
-  /// Writes every vertex's category into a writable vertex -> Vertex_category map.
-  template <typename VertexCategoryMap>
-  void write_categories(VertexCategoryMap& map) const {
-    for (std::size_t i = 0; i < verts_.size(); ++i) put(map, verts_[i], category_[i]);
+  /// Hands every vertex's category to `put_category(v, category)`.
+  void write_categories(const std::function<void(vertex_descriptor, Vertex_category)>& put_category) const {
+    for (std::size_t i = 0; i < verts_.size(); ++i) put_category(verts_[i], category_[i]);
   }
 
   Smoothing_report& report() { return report_; }
@@ -370,18 +359,14 @@ class Smoother {
     return all.first;
   }
 
-  /// The feature edges: the caller's `edge_is_constrained_map`, else with
-  /// Feature_detection::sharp_edges the sharp edges of the input less their
-  /// loose short fragments (prune_loose_features), else none.
-  template <typename NamedParameters>
-  Edge_flag_map find_features(const NamedParameters& np, const Edge_cos_map& bends) const {
-    using CGAL::parameters::get_parameter;
+  /// The feature edges: the caller's `edge_is_constrained_map` (`constrained`,
+  /// unless empty), else with Feature_detection::sharp_edges the sharp edges of
+  /// the input less their loose short fragments (prune_loose_features), else none.
+  Edge_flag_map find_features(const std::function<bool(edge_descriptor)>& constrained, const Edge_cos_map& bends) const {
     Edge_flag_map features = get(CGAL::dynamic_edge_property_t<std::uint8_t>(), tmesh_);
     for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(0));
-    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                          CGAL::internal_np::edge_is_constrained_t>::value) {
-      auto ecm = get_parameter(np, CGAL::internal_np::edge_is_constrained);
-      for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(get(ecm, e) ? 1 : 0));
+    if (constrained) {
+      for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(constrained(e) ? 1 : 0));
     } else if (st_.feature_detection == Feature_detection::sharp_edges) {
       const double cos_flat = std::cos(flat_degrees * 3.14159265358979323846 / 180.0);
       // a face next to a feature edge has a flat edge too, or only sharp ones (CAD
@@ -540,8 +525,7 @@ class Smoother {
   }
 
   /// One outer iteration (seed section 2): densities, sweeps, flips, figures.
-  template <typename Visitor>
-  void iterate(const Phase& phase, Visitor& visitor) {
+  void iterate(const Phase& phase, const Iteration_visitor& visitor) {
     Iteration_figures itf;
     itf.iteration = report_.iterations + 1;
     if (compute_density_ && phase.weighting == Weighting::density) update_density();
@@ -550,7 +534,7 @@ class Smoother {
     fig_ = figures();
     if (st_.check_validity) check_validity(itf.iteration);
     record(itf, max_disp);
-    if (!visit(visitor, itf)) stop_ = true;
+    if (visitor && !visitor(itf)) stop_ = true;
   }
 
   /// seed 2.4, step 1 of the loop: the densities of the current positions.
