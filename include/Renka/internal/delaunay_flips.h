@@ -22,10 +22,6 @@
 #include <utility>
 #include <vector>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 namespace Renka {
 
@@ -99,11 +95,12 @@ struct Corner_table {
 /// `selected(f)` keeps, in face order or, with `by_vertex`, by their smallest
 /// vertex index (the space order of a renumbered run); `vindex(v)` is a
 /// vertex's index below `nv` (below 2^31), `flippable(e)` whether an edge
-/// between two selected faces may flip.
+/// between two selected faces may flip. On `threads` threads for a mesh with
+/// array properties (the table is the same).
 template <typename TriangleMesh, typename VertexIndex, typename Selected, typename Flippable>
 void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, std::size_t nv, const Selected& selected,
                         const Flippable& flippable, bool by_vertex, std::vector<std::array<Index, 3>>& tri,
-                        Corner_table& ct) {
+                        Corner_table& ct, int threads = 1) {
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
   if (nv >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 vertices or more");
   std::vector<std::pair<Index, halfedge_descriptor>> faces_in;
@@ -134,58 +131,88 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   auto corner = get(CGAL::dynamic_halfedge_property_t<Index>(), tmesh);
   // the halfedge opposite corner k of the face of h: prev(h), h, next(h)
   auto side = [&](halfedge_descriptor h, int k) { return k == 0 ? prev(h, tmesh) : k == 1 ? h : next(h, tmesh); };
-  for (std::size_t t = 0; t < nt; ++t) {
-    const halfedge_descriptor h = faces_in[t].second;
-    tri[t] = {Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))), Index(vindex(source(h, tmesh)))};
-    for (int k = 0; k < 3; ++k) {
-      put(corner, side(h, k), Index(3 * t + k));
-      ct.corner_of[tri[t][k]] = Index(3 * t + k);
+  // each triangle writes its own entries: its corners, and their halfedges' in `corner`
+  auto corners_of = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t t = lo; t < hi; ++t) {
+      const halfedge_descriptor h = faces_in[t].second;
+      tri[t] = {Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
+                Index(vindex(source(h, tmesh)))};
+      for (int k = 0; k < 3; ++k) put(corner, side(h, k), Index(3 * t + k));
     }
-  }
-  for (std::size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const halfedge_descriptor g = side(faces_in[t].second, k), o = opposite(g, tmesh);
-      const Index c = Index(3 * t + k);
-      if (is_border(o, tmesh)) continue;
-      if (selected(face(o, tmesh))) {
-        ct.opp[c] = get(corner, o);
-        ct.fixed[c] = !flippable(edge(g, tmesh));
-      } else {
-        ct.opp[c] = Corner_table::outside | Index(vindex(target(next(o, tmesh), tmesh)));
+  };
+  auto opposites_of = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t t = lo; t < hi; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const halfedge_descriptor g = side(faces_in[t].second, k), o = opposite(g, tmesh);
+        const Index c = Index(3 * t + k);
+        if (is_border(o, tmesh)) continue;
+        if (selected(face(o, tmesh))) {
+          ct.opp[c] = get(corner, o);
+          ct.fixed[c] = !flippable(edge(g, tmesh));
+        } else {
+          ct.opp[c] = Corner_table::outside | Index(vindex(target(next(o, tmesh), tmesh)));
+        }
       }
-    }
+  };
+  const int writers = has_array_properties<TriangleMesh>::value ? threads : 1;
+  for_blocks(writers, nt, std::size_t(1) << 14, corners_of);
+  for_blocks(writers, nt, std::size_t(1) << 14, opposites_of);
+  // a corner at each vertex: its last triangle's
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) ct.corner_of[tri[t][k]] = Index(3 * t + k);
 }
 
 /// The cyclic 1-rings of the vertices `movable(i)` keeps, from `ct`, into `m`
 /// (as build_connectivity makes them from the mesh; each ring starts at
-/// ct.corner_of). A mover's star is closed inside the part.
+/// ct.corner_of), on `threads` threads (the rings are the same). A mover's
+/// star is closed inside the part.
 template <typename Movable>
-void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arrays& m) {
+void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arrays& m, int threads = 1) {
   const std::size_t nv = m.pos.size();
+  // calls f(corner) for the corners at vertex i, around it: triangle (v, a, b)
+  // at corner c, a enters the ring; the next triangle around v lies across
+  // (v, b), the edge opposite a
+  auto around = [&](std::size_t i, auto&& f) {
+    const Index c0 = ct.corner_of[i];
+    Index c = c0;
+    std::size_t count = 0;
+    do {
+      f(c);
+      const Index o = ct.opp[Corner_table::next(c)];
+      if (!Corner_table::is_corner(o) || ++count > ct.opp.size())
+        throw std::logic_error("Renka: the star of a moving vertex is not closed");
+      c = Corner_table::next(o);
+    } while (c != c0);
+  };
+  auto has_ring = [&](std::size_t i) { return movable(i) && ct.corner_of[i] != no_index; };
+  auto count = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      Index n = 0;
+      if (has_ring(i)) around(i, [&](Index) { ++n; });
+      m.ring_begin[i + 1] = n;
+    }
+  };
+  auto fill = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (!has_ring(i)) continue;
+      Index k = m.ring_begin[i];
+      around(i, [&](Index c) {
+        m.ring[k] = ct.vertex(Corner_table::next(c));
+        if (m.with_outer) m.outer[k] = ct.across(c);
+        ++k;
+      });
+    }
+  };
   m.ring_begin.assign(nv + 1, 0);
-  m.ring.clear();
-  m.ring.reserve(ct.opp.size());
-  m.outer.clear();
-  if (m.with_outer) m.outer.reserve(ct.opp.size());
+  for_blocks(threads, nv, std::size_t(1) << 14, count);
   m.max_ring = 0;
   for (std::size_t i = 0; i < nv; ++i) {
-    if (movable(i) && ct.corner_of[i] != no_index) {
-      const Index c0 = ct.corner_of[i];
-      Index c = c0;
-      do {
-        // triangle (v, a, b) at corner c: a enters the ring; the next triangle
-        // around v lies across (v, b), the edge opposite a
-        m.ring.push_back(ct.vertex(Corner_table::next(c)));
-        if (m.with_outer) m.outer.push_back(ct.across(c));
-        const Index o = ct.opp[Corner_table::next(c)];
-        if (!Corner_table::is_corner(o) || m.ring.size() - m.ring_begin[i] > ct.opp.size())
-          throw std::logic_error("Renka: the star of a moving vertex is not closed");
-        c = Corner_table::next(o);
-      } while (c != c0);
-    }
-    m.ring_begin[i + 1] = Index(m.ring.size());
-    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
+    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1]);
+    m.ring_begin[i + 1] += m.ring_begin[i];
   }
+  m.ring.resize(m.ring_begin[nv]);
+  m.outer.resize(m.with_outer ? m.ring_begin[nv] : 0);
+  for_blocks(threads, nv, std::size_t(1) << 14, fill);
 }
 
 /// Whether Lawson may flip the edge ab of the quad with apexes c (beside a,b
@@ -266,19 +293,9 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     return flip_wanted(pos[A], pos[B], pos[ct.vertex(c)], pos[ct.vertex(d)], beyond, opt);
   };
   std::vector<std::uint8_t> marked(nc_all, 0);
-  auto mark = [&](Index lo, Index hi) {
-    for (Index c = lo; c < hi; ++c) marked[c] = CT::is_corner(ct.opp[c]) && ct.opp[c] > c && wanted(c);
-  };
-#ifdef CGAL_LINKED_WITH_TBB
-  if (threads > 1) {
-    on_threads(threads, [&] {
-      tbb::parallel_for(tbb::blocked_range<Index>(0, nc_all, 1 << 14),
-                        [&](const tbb::blocked_range<Index>& r) { mark(r.begin(), r.end()); });
-    });
-  } else
-#endif
-    mark(0, nc_all);
-  (void)threads;
+  for_blocks(threads, nc_all, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (Index c = Index(lo); c < Index(hi); ++c) marked[c] = CT::is_corner(ct.opp[c]) && ct.opp[c] > c && wanted(c);
+  });
   std::vector<Index> stack;
   std::vector<std::uint8_t> queued(nc_all, 0);
   const std::size_t cap = 50 * ct.opp.size();  // 100 per edge

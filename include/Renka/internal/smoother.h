@@ -660,7 +660,8 @@ class Smoother {
       build_corner_table(
           tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_.size(),
           [this](face_descriptor f) { return region_->selected(f); },
-          [this](edge_descriptor e) { return region_->flippable(e); }, !input_number_.empty(), m_.tri, corners_);
+          [this](edge_descriptor e) { return region_->flippable(e); }, !input_number_.empty(), m_.tri, corners_,
+          threads_);
       corners_stale_ = false;
     }
     auto movable = [this](Index i) { return category_[i] == Vertex_category::smooth; };
@@ -688,7 +689,7 @@ class Smoother {
     };
     const std::size_t flips = lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_);
     if (flips > 0) {
-      rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_);
+      rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_);
       colouring_stale_ = true;
     }
     return flips;

@@ -3,7 +3,31 @@
 #ifndef RENKA_INTERNAL_THREADS_H
 #define RENKA_INTERNAL_THREADS_H
 
+#include <cstddef>
+#include <type_traits>
+
+namespace CGAL {
+template <typename P>
+class Surface_mesh;
+}  // namespace CGAL
+
+namespace Renka {
+namespace internal {
+
+/// Whether the face graph's dynamic property maps are arrays, so that threads
+/// may write distinct elements of them at once while others read the graph (a
+/// Surface_mesh; a Polyhedron_3's are hash maps).
+template <typename TriangleMesh>
+struct has_array_properties : std::false_type {};
+template <typename P>
+struct has_array_properties<CGAL::Surface_mesh<P>> : std::true_type {};
+
+}  // namespace internal
+}  // namespace Renka
+
 #ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -21,6 +45,32 @@ auto on_threads(int threads, const F& f) {
 
 }  // namespace internal
 }  // namespace Renka
-
 #endif
+
+namespace Renka {
+namespace internal {
+
+/// f(lo, hi) over blocks of [0, n) of at least `grain` elements, on `threads`
+/// threads when more than one (with TBB), else once over the whole range; for
+/// steps whose blocks write disjoint elements, so that the result does not
+/// depend on the split.
+template <typename F>
+void for_blocks(int threads, std::size_t n, std::size_t grain, const F& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads > 1) {
+    on_threads(threads, [&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                        [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+    });
+    return;
+  }
+#endif
+  (void)threads;
+  (void)grain;
+  f(std::size_t(0), n);
+}
+
+}  // namespace internal
+}  // namespace Renka
+
 #endif
