@@ -36,7 +36,7 @@ if ! { command -v perf > /dev/null && perf stat -x, -e instructions true 2>&1 | 
   command -v valgrind > /dev/null; then
   n=${CALLGRIND_SIZE:-20000}
   count() {
-    valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no '--toggle-collect=*smooth_mesh_impl*' \
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no '--toggle-collect=*run_smoother*' \
       "$bin" "$n" area "$1" 1 hilbert 2>&1 >/dev/null | awk '/Collected/ {print $4}'
   }
   i3=$(count 3); i1=$(count 1)

@@ -428,6 +428,38 @@ TEST(Lawson, ASecondPassFindsNothingLeftWithTheSharpSideRule) {
   }
 }
 
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Lawson, CornerTableAndRingsTheSameOnTwoThreads) {
+  // 40 000 triangles and 20 000 vertices: several blocks of 2^14 each way
+  Mesh m = Renka_test::jittered_torus(200, 100, 0.9, 7);
+  std::vector<Vec3> pos;
+  for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+  auto flippable = [&](Mesh::Edge_index e) { return e.idx() % 7 != 0; };
+  for (bool by_vertex : {false, true}) {
+    Corner_table one, two;
+    std::vector<std::array<Index, 3>> tri_one, tri_two;
+    build_corner_table(m, vi, pos.size(), [](auto) { return true; }, flippable, by_vertex, tri_one, one, 1);
+    build_corner_table(m, vi, pos.size(), [](auto) { return true; }, flippable, by_vertex, tri_two, two, 2);
+    EXPECT_EQ(tri_one, tri_two);
+    EXPECT_EQ(one.opp, two.opp);
+    EXPECT_EQ(one.fixed, two.fixed);
+    EXPECT_EQ(one.corner_of, two.corner_of);
+    Mesh_arrays a, b;
+    a.pos = b.pos = pos;
+    a.with_outer = b.with_outer = true;
+    auto movable = [](std::size_t i) { return i % 5 != 0; };
+    rings_from_corners(one, movable, a, 1);
+    rings_from_corners(one, movable, b, 2);
+    EXPECT_EQ(a.ring_begin, b.ring_begin);
+    EXPECT_EQ(a.ring, b.ring);
+    EXPECT_EQ(a.outer, b.outer);
+    EXPECT_EQ(a.max_ring, b.max_ring);
+    EXPECT_GT(a.ring.size(), 4 * pos.size() * 4 / 5);  // a ring for every mover
+  }
+}
+#endif
+
 TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
   // the flips run on the corner table and are made on the mesh as they go:
   // both end the same, every edge locally Delaunay or unflippable, and the

@@ -185,6 +185,25 @@ void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arr
     } while (c != c0);
   };
   auto has_ring = [&](std::size_t i) { return movable(i) && ct.corner_of[i] != no_index; };
+  m.ring_begin.assign(nv + 1, 0);
+  m.max_ring = 0;
+  if (threads <= 1) {  // one pass
+    m.ring.clear();
+    m.ring.reserve(ct.opp.size());
+    m.outer.clear();
+    if (m.with_outer) m.outer.reserve(ct.opp.size());
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (has_ring(i))
+        around(i, [&](Index c) {
+          m.ring.push_back(ct.vertex(Corner_table::next(c)));
+          if (m.with_outer) m.outer.push_back(ct.across(c));
+        });
+      m.ring_begin[i + 1] = Index(m.ring.size());
+      m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
+    }
+    return;
+  }
+  // on threads: the rings' sizes, their offsets, then the rings
   auto count = [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
       Index n = 0;
@@ -203,9 +222,7 @@ void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arr
       });
     }
   };
-  m.ring_begin.assign(nv + 1, 0);
   for_blocks(threads, nv, std::size_t(1) << 14, count);
-  m.max_ring = 0;
   for (std::size_t i = 0; i < nv; ++i) {
     m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1]);
     m.ring_begin[i + 1] += m.ring_begin[i];
