@@ -281,7 +281,8 @@ def main():
         b = one(runs, input=name, settings="defaults", count="timing")
         if a and b:
             md.append(f"| {name} | {a['seconds'] / a['nit']:.3f} | {b['seconds'] / b['nit']:.3f} | {seed_s} |")
-    md.append("")
+    md += ["", "At 100K and 1M vertices, on one and two threads, beside CGAL's `tangential_relaxation`:",
+           "[scale.md](scale.md) (`SCALE_DOC=doc/scale.md bash benchmarks/scale.sh`).", ""]
 
     # convergence plots on the elephant (seed Figures 8-9), ours and the peers
     colours = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"]
