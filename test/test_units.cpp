@@ -456,6 +456,22 @@ TEST(Lawson, CornerTableAndRingsTheSameOnTwoThreads) {
     EXPECT_EQ(a.outer, b.outer);
     EXPECT_EQ(a.max_ring, b.max_ring);
     EXPECT_GT(a.ring.size(), 4 * pos.size() * 4 / 5);  // a ring for every mover
+    // and the rings from the mesh's halfedges, as the set-up makes them
+    struct Some {
+      bool selected(Mesh::Face_index f) const { return f.idx() % 3 != 0; }
+      bool movable(std::size_t i) const { return i % 5 != 0; }
+    };
+    std::vector<Mesh::Vertex_index> verts(m.vertices().begin(), m.vertices().end());
+    Mesh_arrays c, d;
+    c.pos = d.pos = pos;
+    c.with_outer = d.with_outer = true;
+    build_connectivity(m, vi, verts, Some(), c, 1);
+    build_connectivity(m, vi, verts, Some(), d, 2);
+    EXPECT_EQ(c.tri, d.tri);
+    EXPECT_EQ(c.ring_begin, d.ring_begin);
+    EXPECT_EQ(c.ring, d.ring);
+    EXPECT_EQ(c.outer, d.outer);
+    EXPECT_EQ(c.max_ring, d.max_ring);
   }
 }
 #endif

@@ -4,6 +4,7 @@
 #define RENKA_INTERNAL_MESH_ARRAYS_H
 
 #include <Renka/internal/measures.h>
+#include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -66,44 +67,81 @@ inline std::vector<Index> morton_order(const std::vector<Vec3>& pos) {
 /// Rebuilds `ring_begin`, `ring`, `tri` (and `outer`) from the mesh: a ring for each
 /// vertex the region lets move, a triangle for each face it selects (the
 /// figures are those of the part smoothed). `vindex(v)` maps a vertex to its
-/// index i, and `verts[i]` is that vertex.
+/// index i, and `verts[i]` is that vertex. The rings on `threads` threads for a
+/// mesh with array properties (the same rings).
 template <typename TriangleMesh, typename VertexIndex, typename Region>
 void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
                         const std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& verts,
-                        const Region& region, Mesh_arrays& m) {
+                        const Region& region, Mesh_arrays& m, int threads = 1) {
   using GT = boost::graph_traits<TriangleMesh>;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
   const std::size_t nv = m.pos.size();
-  m.ring_begin.assign(nv + 1, 0);
-  m.max_ring = 0;
-  m.ring.clear();
-  m.ring.reserve(2 * num_edges(tmesh));
-  m.outer.clear();
-  if (m.with_outer) m.outer.reserve(2 * num_edges(tmesh));
   m.tri.clear();
   m.tri.reserve(num_faces(tmesh));
   for (typename GT::face_descriptor f : faces(tmesh)) {
     if (!region.selected(f)) continue;
-    const typename GT::halfedge_descriptor h = halfedge(f, tmesh);
+    const halfedge_descriptor h = halfedge(f, tmesh);
     m.tri.push_back({Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
                      Index(vindex(source(h, tmesh)))});
   }
-  for (std::size_t i = 0; i < nv; ++i) {
-    if (region.movable(i)) {
-      const typename GT::halfedge_descriptor h0 = halfedge(verts[i], tmesh);
-      typename GT::halfedge_descriptor h = h0;
-      // faces around v: (v, v_k, v_{k+1}) counter-clockwise, v_k = target(next(h))
-      do {
-        m.ring.push_back(Index(vindex(target(next(h, tmesh), tmesh))));
-        if (m.with_outer) {
-          const typename GT::halfedge_descriptor across = opposite(prev(h, tmesh), tmesh);
-          m.outer.push_back(is_border(across, tmesh) ? no_index : Index(vindex(target(next(across, tmesh), tmesh))));
-        }
-        h = prev(opposite(h, tmesh), tmesh);
-      } while (h != h0);
+  // calls f(h) for the halfedges h out of vertex i, around it: faces (v, v_k,
+  // v_{k+1}) counter-clockwise, v_k = target(next(h))
+  auto around = [&](std::size_t i, auto&& f) {
+    const halfedge_descriptor h0 = halfedge(verts[i], tmesh);
+    halfedge_descriptor h = h0;
+    do {
+      f(h);
+      h = prev(opposite(h, tmesh), tmesh);
+    } while (h != h0);
+  };
+  auto neighbour = [&](halfedge_descriptor h) { return Index(vindex(target(next(h, tmesh), tmesh))); };
+  auto apex_across = [&](halfedge_descriptor h) {
+    const halfedge_descriptor across = opposite(prev(h, tmesh), tmesh);
+    return is_border(across, tmesh) ? no_index : Index(vindex(target(next(across, tmesh), tmesh)));
+  };
+  m.ring_begin.assign(nv + 1, 0);
+  m.max_ring = 0;
+  if (threads <= 1 || !has_array_properties<TriangleMesh>::value) {  // one pass
+    m.ring.clear();
+    m.ring.reserve(2 * num_edges(tmesh));
+    m.outer.clear();
+    if (m.with_outer) m.outer.reserve(2 * num_edges(tmesh));
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (region.movable(i))
+        around(i, [&](halfedge_descriptor h) {
+          m.ring.push_back(neighbour(h));
+          if (m.with_outer) m.outer.push_back(apex_across(h));
+        });
+      m.ring_begin[i + 1] = Index(m.ring.size());
+      m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
     }
-    m.ring_begin[i + 1] = Index(m.ring.size());
-    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
+    return;
   }
+  // on threads: the rings' sizes, their offsets, then the rings
+  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      Index n = 0;
+      if (region.movable(i)) around(i, [&](halfedge_descriptor) { ++n; });
+      m.ring_begin[i + 1] = n;
+    }
+  });
+  for (std::size_t i = 0; i < nv; ++i) {
+    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1]);
+    m.ring_begin[i + 1] += m.ring_begin[i];
+  }
+  m.ring.resize(m.ring_begin[nv]);
+  m.outer.resize(m.with_outer ? m.ring_begin[nv] : 0);
+  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (!region.movable(i)) continue;
+      Index k = m.ring_begin[i];
+      around(i, [&](halfedge_descriptor h) {
+        m.ring[k] = neighbour(h);
+        if (m.with_outer) m.outer[k] = apex_across(h);
+        ++k;
+      });
+    }
+  });
 }
 
 /// Figures of the triangles of `m`; `density` may be null (uniform density).

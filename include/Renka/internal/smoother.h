@@ -321,7 +321,7 @@ class Smoother {
 
   /// The 1-rings and triangles of the flat arrays anew, after flips.
   void rebuild_rings() {
-    build_connectivity(tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_, *region_, m_);
+    build_connectivity(tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_, *region_, m_, threads_);
     corners_stale_ = true;
   }
 
