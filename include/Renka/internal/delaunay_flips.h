@@ -167,7 +167,6 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
 /// star is closed inside the part.
 template <typename Movable>
 void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arrays& m, int threads = 1) {
-  const std::size_t nv = m.pos.size();
   // calls f(corner) for the corners at vertex i, around it: triangle (v, a, b)
   // at corner c, a enters the ring; the next triangle around v lies across
   // (v, b), the edge opposite a
@@ -184,51 +183,16 @@ void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arr
     } while (c != c0);
   };
   auto has_ring = [&](std::size_t i) { return movable(i) && ct.corner_of[i] != no_index; };
-  m.ring_begin.assign(nv + 1, 0);
-  m.max_ring = 0;
-  if (threads <= 1) {  // one pass
-    m.ring.clear();
-    m.ring.reserve(ct.opp.size());
-    m.outer.clear();
-    if (m.with_outer) m.outer.reserve(ct.opp.size());
-    for (std::size_t i = 0; i < nv; ++i) {
-      if (has_ring(i))
-        around(i, [&](Index c) {
-          m.ring.push_back(ct.vertex(Corner_table::next(c)));
-          if (m.with_outer) m.outer.push_back(ct.across(c));
-        });
-      m.ring_begin[i + 1] = Index(m.ring.size());
-      m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
-    }
-    return;
-  }
-  // on threads: the rings' sizes, their offsets, then the rings
-  auto count = [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      Index n = 0;
-      if (has_ring(i)) around(i, [&](Index) { ++n; });
-      m.ring_begin[i + 1] = n;
-    }
+  auto walk = [&](std::size_t i, auto&& emit) {
+    if (has_ring(i))
+      around(i, [&](Index c) { emit(ct.vertex(Corner_table::next(c)), m.with_outer ? ct.across(c) : no_index); });
   };
-  auto fill = [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      if (!has_ring(i)) continue;
-      Index k = m.ring_begin[i];
-      around(i, [&](Index c) {
-        m.ring[k] = ct.vertex(Corner_table::next(c));
-        if (m.with_outer) m.outer[k] = ct.across(c);
-        ++k;
-      });
-    }
+  auto degree = [&](std::size_t i) {
+    Index n = 0;
+    if (has_ring(i)) around(i, [&](Index) { ++n; });
+    return n;
   };
-  for_blocks(threads, nv, std::size_t(1) << 14, count);
-  for (std::size_t i = 0; i < nv; ++i) {
-    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1]);
-    m.ring_begin[i + 1] += m.ring_begin[i];
-  }
-  m.ring.resize(m.ring_begin[nv]);
-  m.outer.resize(m.with_outer ? m.ring_begin[nv] : 0);
-  for_blocks(threads, nv, std::size_t(1) << 14, fill);
+  fill_rings(m, ct.opp.size(), threads, degree, walk);
 }
 
 /// Whether Lawson may flip the edge ab of the quad with apexes c (beside a,b

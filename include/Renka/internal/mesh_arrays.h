@@ -64,6 +64,53 @@ inline std::vector<Index> morton_order(const std::vector<Vec3>& pos) {
   return order;
 }
 
+/// Fills the rings of `m` (`ring_begin`, `ring`, `outer` with `with_outer`,
+/// `max_ring`): `walk(i, emit)` calls emit(neighbour, apex across the next
+/// side, or no_index without `with_outer`) around vertex i, or nothing when it
+/// has no ring, and `degree(i)` is the number of those calls. On one thread in
+/// one pass (`reserve` entries reserved); on more: the sizes, the offsets, then
+/// the rings, on the threads (the same rings).
+template <typename Degree, typename Walk>
+void fill_rings(Mesh_arrays& m, std::size_t reserve, int threads, const Degree& degree, const Walk& walk) {
+  const std::size_t nv = m.pos.size();
+  m.ring_begin.assign(nv + 1, 0);
+  m.max_ring = 0;
+  if (threads <= 1) {
+    m.ring.clear();
+    m.ring.reserve(reserve);
+    m.outer.clear();
+    if (m.with_outer) m.outer.reserve(reserve);
+    for (std::size_t i = 0; i < nv; ++i) {
+      walk(i, [&](Index v, Index across) {
+        m.ring.push_back(v);
+        if (m.with_outer) m.outer.push_back(across);
+      });
+      m.ring_begin[i + 1] = Index(m.ring.size());
+      m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
+    }
+    return;
+  }
+  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) m.ring_begin[i + 1] = Index(degree(i));
+  });
+  for (std::size_t i = 0; i < nv; ++i) {
+    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1]);
+    m.ring_begin[i + 1] += m.ring_begin[i];
+  }
+  m.ring.resize(m.ring_begin[nv]);
+  m.outer.resize(m.with_outer ? m.ring_begin[nv] : 0);
+  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      Index k = m.ring_begin[i];
+      walk(i, [&](Index v, Index across) {
+        m.ring[k] = v;
+        if (m.with_outer) m.outer[k] = across;
+        ++k;
+      });
+    }
+  });
+}
+
 /// Rebuilds `ring_begin`, `ring`, `tri` (and `outer`) from the mesh: a ring for each
 /// vertex the region lets move, a triangle for each face it selects (the
 /// figures are those of the part smoothed). `vindex(v)` maps a vertex to its
@@ -75,7 +122,6 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
                         const Region& region, Mesh_arrays& m, int threads = 1) {
   using GT = boost::graph_traits<TriangleMesh>;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
-  const std::size_t nv = m.pos.size();
   m.tri.clear();
   m.tri.reserve(num_faces(tmesh));
   for (typename GT::face_descriptor f : faces(tmesh)) {
@@ -99,49 +145,16 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
     const halfedge_descriptor across = opposite(prev(h, tmesh), tmesh);
     return is_border(across, tmesh) ? no_index : Index(vindex(target(next(across, tmesh), tmesh)));
   };
-  m.ring_begin.assign(nv + 1, 0);
-  m.max_ring = 0;
-  if (threads <= 1 || !has_array_properties<TriangleMesh>::value) {  // one pass
-    m.ring.clear();
-    m.ring.reserve(2 * num_edges(tmesh));
-    m.outer.clear();
-    if (m.with_outer) m.outer.reserve(2 * num_edges(tmesh));
-    for (std::size_t i = 0; i < nv; ++i) {
-      if (region.movable(i))
-        around(i, [&](halfedge_descriptor h) {
-          m.ring.push_back(neighbour(h));
-          if (m.with_outer) m.outer.push_back(apex_across(h));
-        });
-      m.ring_begin[i + 1] = Index(m.ring.size());
-      m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1] - m.ring_begin[i]);
-    }
-    return;
-  }
-  // on threads: the rings' sizes, their offsets, then the rings
-  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      Index n = 0;
-      if (region.movable(i)) around(i, [&](halfedge_descriptor) { ++n; });
-      m.ring_begin[i + 1] = n;
-    }
-  });
-  for (std::size_t i = 0; i < nv; ++i) {
-    m.max_ring = std::max<std::size_t>(m.max_ring, m.ring_begin[i + 1]);
-    m.ring_begin[i + 1] += m.ring_begin[i];
-  }
-  m.ring.resize(m.ring_begin[nv]);
-  m.outer.resize(m.with_outer ? m.ring_begin[nv] : 0);
-  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) {
-      if (!region.movable(i)) continue;
-      Index k = m.ring_begin[i];
-      around(i, [&](halfedge_descriptor h) {
-        m.ring[k] = neighbour(h);
-        if (m.with_outer) m.outer[k] = apex_across(h);
-        ++k;
-      });
-    }
-  });
+  auto walk = [&](std::size_t i, auto&& emit) {
+    if (region.movable(i))
+      around(i, [&](halfedge_descriptor h) { emit(neighbour(h), m.with_outer ? apex_across(h) : no_index); });
+  };
+  auto degree = [&](std::size_t i) {
+    Index n = 0;
+    if (region.movable(i)) around(i, [&](halfedge_descriptor) { ++n; });
+    return n;
+  };
+  fill_rings(m, 2 * num_edges(tmesh), has_array_properties<TriangleMesh>::value ? threads : 1, degree, walk);
 }
 
 /// Figures of the triangles of `m`; `density` may be null (uniform density).
