@@ -169,12 +169,10 @@ constexpr std::size_t figure_block_size = std::size_t(1) << 15;
 inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density, int threads) {
   const std::size_t nb = (m.tri.size() + figure_block_size - 1) / figure_block_size;
   std::vector<Figure_sum> part(nb, Figure_sum(false));
-  on_threads(threads, [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t b = r.begin(); b != r.end(); ++b)
-        sum_triangles(m.pos, m.tri, density, b * figure_block_size,
-                      std::min(m.tri.size(), (b + 1) * figure_block_size), part[b]);
-    });
+  for_blocks(threads, nb, 1, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t b = lo; b != hi; ++b)
+      sum_triangles(m.pos, m.tri, density, b * figure_block_size, std::min(m.tri.size(), (b + 1) * figure_block_size),
+                    part[b]);
   });
   Figure_sum sum(false);
   for (const Figure_sum& p : part) sum.merge(p);
