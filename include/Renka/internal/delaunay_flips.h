@@ -267,9 +267,11 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
     const Index A = ct.vertex(nc), B = ct.vertex(pc);
     if (opt.guard == Flip_guard::seed && !movable(A) && !movable(B)) return false;
-    const Index across[4] = {ct.across(nc), ct.across(pc), ct.across(nd), ct.across(pd)};
-    const Vec3* beyond[4];
-    for (int k = 0; k < 4; ++k) beyond[k] = across[k] == no_index ? nullptr : &pos[across[k]];
+    const Vec3* beyond[4] = {nullptr, nullptr, nullptr, nullptr};
+    if (opt.sharp.active()) {  // only the sharp-side rule reads them
+      const Index across[4] = {ct.across(nc), ct.across(pc), ct.across(nd), ct.across(pd)};
+      for (int k = 0; k < 4; ++k) beyond[k] = across[k] == no_index ? nullptr : &pos[across[k]];
+    }
     return flip_wanted(pos[A], pos[B], pos[ct.vertex(c)], pos[ct.vertex(d)], beyond, opt);
   };
   std::vector<std::uint8_t> marked(nc_all, 0);

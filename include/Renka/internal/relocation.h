@@ -181,16 +181,20 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
   const Ring ring = s.ring;
   Vec3 nsum;
   double diameter_sum = 0;
+  // each spoke's squared length once: the second side of triangle k is the first of k + 1
+  const double l_first = norm2(ring(0) - p0);
+  double la = l_first;
   for (int k = 0; k < n; ++k) {
     const Vec3 &a = ring(k), &b = ring(ring.next(k));
     const Vec3 ak = area_vector(p0, a, b);
     nsum += ak;
-    const double la = norm2(a - p0), lb = norm2(b - p0), lab = norm2(b - a);
+    const double lb = k + 1 == n ? l_first : norm2(b - p0), lab = norm2(b - a);
     diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
     const double len = norm(ak);
     scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
     scratch[k].twice_area = len;
     scratch[k].sum_sq_sides = la + lb + lab;
+    la = lb;
   }
   s.diameter_sum = diameter_sum;
   const double nlen = norm(nsum);
@@ -299,6 +303,11 @@ struct Triangle_weight {
   }
 };
 
+/// The weight of every triangle in the uniform-area functional.
+struct Unit_weight {
+  double operator()(int, const Vec3&) const { return 1.0; }
+};
+
 /// The unconstrained step of the phase's rule, in the tangent plane or along
 /// the crease; false when there is none (the vertex stays).
 RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc, const Sweep_context& ctx, Vec3& d) {
@@ -319,11 +328,17 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
     case Step_rule::sodt:
       d = crease ? sodt_step_line(s.p0, s.ring, s.normal, dir) : sodt_step_plane(s.p0, s.ring, s.normal);
       break;
-    case Step_rule::area:
-      if (crease) d = area_step_line(s.p0, s.ring, dir, weight);
-      else if (tangent_basis(s.p0, s.ring, s.normal, e1, e2)) d = area_step_plane(s.p0, s.ring, e1, e2, weight);
-      else return false;
+    case Step_rule::area: {
+      auto step = [&](const auto& w) {
+        if (crease) d = area_step_line(s.p0, s.ring, dir, w);
+        else if (tangent_basis(s.p0, s.ring, s.normal, e1, e2)) d = area_step_plane(s.p0, s.ring, e1, e2, w);
+        else return false;
+        return true;
+      };
+      // uniform weights as a constant: the products by 1 fold away (the same bits)
+      if (!(ctx.weighting == Weighting::uniform ? step(Unit_weight{}) : step(weight))) return false;
       break;
+    }
     case Step_rule::lift:
       return false;  // not a minimiser: lift_vertex()
   }
