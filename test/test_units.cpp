@@ -389,6 +389,42 @@ TEST(Predicate, ExactWhereDoubleFails) {
   EXPECT_GT(uncertain_cases, 0);
 }
 
+TEST(Predicate, FilterAgreesWithTheExactSignOnAnyQuad) {
+  // quads in space of every shape: one opposite angle obtuse and one acute,
+  // both obtuse, nearly flat triangles (an apex near the edge or on its line),
+  // at scales from 1e-20 to 1e20; the filter's every stage must give the exact sign
+  Rng rng(57);
+  int mixed = 0, both_obtuse = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    const double scale = std::pow(10.0, rng.uniform(-20, 20));
+    auto point = [&](double spread) { return Vec3(spread * rng.normal(), spread * rng.normal(), spread * rng.normal()); };
+    const Vec3 a = scale * Vec3(-1, 0, 0), b = scale * Vec3(1, 0, 0);
+    auto apex = [&]() {
+      switch (trial % 4) {
+        case 0: return scale * point(1.0);
+        case 1: return scale * (Vec3(rng.uniform(-1.5, 1.5), 0, 0) + point(1e-9));  // near the edge's line
+        case 2: return scale * (Vec3(0, rng.uniform(0.1, 3), 0) + point(0.3));
+        default: return scale * Vec3(rng.uniform(-1, 1), 1e-7 * rng.normal(), rng.uniform(0.01, 0.5));
+      }
+    };
+    const Vec3 c = apex(), d = apex();
+    const double s1 = dot(a - c, b - c), s2 = dot(a - d, b - d);
+    mixed += (s1 < 0) != (s2 < 0);
+    both_obtuse += s1 < 0 && s2 < 0;
+    ASSERT_EQ(cotangent_sum_sign_filtered(a, b, c, d), (cotangent_sum_sign<Exact_predicate_nt>(a, b, c, d)))
+        << "trial " << trial;
+  }
+  EXPECT_GT(mixed, 1000);
+  EXPECT_GT(both_obtuse, 1000);
+  // both apexes on the edge: two flat triangles, angles of 180 degrees whose
+  // cotangents are not defined; the sum counts as zero, and the edge stays
+  for (double scale : {1e-20, 1.0, 1e20}) {
+    const Vec3 a = scale * Vec3(-1, 0, 0), b = scale * Vec3(1, 0, 0), c = scale * Vec3(0, 0, 0), d = scale * Vec3(0.5, 0, 0);
+    EXPECT_EQ(cotangent_sum_sign_filtered(a, b, c, d), CGAL::ZERO);
+    EXPECT_FALSE(should_flip(a, b, c, d));
+  }
+}
+
 TEST(Predicate, ExactTiesDoNotFlip) {
   // unit square: opposite angles sum to exactly pi
   const Vec3 a(0, 0, 0), b(1, 1, 0), c(1, 0, 0), d(0, 1, 0);
