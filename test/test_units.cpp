@@ -457,7 +457,7 @@ TEST(Lawson, ASecondPassFindsNothingLeftWithTheSharpSideRule) {
       return lawson_flips(
           ct, pos, opt, [](Index) { return true; }, [](Index, Index) { return true; },
           [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
-          [&](Index a, Index b) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); });
+          [&](Index a, Index b, Index) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); });
     };
     EXPECT_GT(pass(), 0u);
     EXPECT_EQ(pass(), 0u) << "seed " << seed;
@@ -528,11 +528,19 @@ TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
       Flip_options opt;
       opt.guard = Renka::Flip_guard::seed;
       auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+      std::size_t tracked = 0;
       const std::size_t flips = lawson_flips(
           ct, pos, opt, [](Index) { return true; }, [](Index, Index) { return true; },
           [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
-          [&](Index a, Index b) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); });
+          [&](Index a, Index b, Index number) {
+            // the table follows the halfedges through the flips: the one it names runs from a to b
+            const auto h = CGAL::halfedge(vd(a), vd(b), m).first;
+            EXPECT_EQ(Mesh::Halfedge_index(number), h);
+            ++tracked;
+            CGAL::Euler::flip_edge(h, m);
+          });
       EXPECT_GT(flips, 0u);
+      EXPECT_EQ(tracked, flips);
       ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
       for (auto e : m.edges()) {
         const auto h = m.halfedge(e), o = m.opposite(h);

@@ -62,6 +62,12 @@ struct Corner_table {
   std::vector<Index> opp;
   std::vector<std::uint8_t> fixed;
   std::vector<Index> corner_of;  // by vertex: a corner at it, or no_index
+  /// By corner inside the part: the number of the mesh's halfedge along the
+  /// edge opposite it, in its triangle (from vertex(next(c)) to
+  /// vertex(prev(c))), kept through the flips as CGAL::Euler::flip_edge
+  /// moves the halfedges; empty when the mesh does not number them
+  /// (has_numbered_halfedges), and then the flips look them up.
+  std::vector<Index> side;
   Index vertex(Index c) const { return (*tri)[c / 3][c % 3]; }
   static Index next(Index c) { return c % 3 == 2 ? c - 2 : c + 1; }
   static Index prev(Index c) { return c % 3 == 0 ? c + 2 : c - 1; }
@@ -127,6 +133,9 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   ct.opp.assign(3 * nt, no_index);
   ct.fixed.assign(3 * nt, 1);
   ct.corner_of.assign(nv, no_index);
+  constexpr bool numbered = has_numbered_halfedges<TriangleMesh>::value;
+  if (numbered) ct.side.assign(3 * nt, no_index);
+  else ct.side.clear();
   auto corner = get(CGAL::dynamic_halfedge_property_t<Index>(), tmesh);
   // the halfedge opposite corner k of the face of h: prev(h), h, next(h)
   auto side = [&](halfedge_descriptor h, int k) { return k == 0 ? prev(h, tmesh) : k == 1 ? h : next(h, tmesh); };
@@ -136,7 +145,10 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
       const halfedge_descriptor h = faces_in[t].second;
       tri[t] = {Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
                 Index(vindex(source(h, tmesh)))};
-      for (int k = 0; k < 3; ++k) put(corner, side(h, k), Index(3 * t + k));
+      for (int k = 0; k < 3; ++k) {
+        put(corner, side(h, k), Index(3 * t + k));
+        if constexpr (numbered) ct.side[3 * t + std::size_t(k)] = Index(side(h, k));
+      }
     }
   };
   auto opposites_of = [&](std::size_t lo, std::size_t hi) {
@@ -252,8 +264,9 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 /// queues it. `movable(i)` says whether a vertex
 /// is free (the seed's guard), `new_edge_allowed(c, d)` may refuse a new edge
 /// (one that leaves the input surface), `edge_exists(c, d)` whether the mesh
-/// has the edge already (then no flip); `on_flip(a, b)` is called before edge
-/// ab flips. Returns the number of flips.
+/// has the edge already (then no flip); `on_flip(a, b, h)` is called before
+/// edge ab flips, h the number of its halfedge from a to b (Corner_table::side)
+/// or no_index. Returns the number of flips.
 template <typename Movable, typename NewEdgeAllowed, typename EdgeExists, typename OnFlip>
 std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const Flip_options& opt, const Movable& movable,
                          const NewEdgeAllowed& new_edge_allowed, const EdgeExists& edge_exists, const OnFlip& on_flip,
@@ -289,27 +302,31 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
     if (C == D || edge_exists(C, D)) return;  // unflippable
     if (!new_edge_allowed(C, D)) return;
-    on_flip(A, B);
+    const bool sides = !ct.side.empty();
+    on_flip(A, B, sides ? ct.side[c] : no_index);
     ++flips;
     // the new pair: (C, A, D) in c's triangle, (D, B, C) in d's; each side
-    // keeps what lay across it
+    // keeps what lay across it, and its halfedge; the flipped halfedge from A
+    // to B runs from C to D, its opposite from D to C
     const Index t = c - c % 3, u = d - d % 3;
-    struct Side { Index opp; std::uint8_t fixed; };
-    auto take = [&](Index k) { return Side{ct.opp[k], ct.fixed[k]}; };
+    struct Side { Index opp; std::uint8_t fixed; Index side; };
+    auto take = [&](Index k) { return Side{ct.opp[k], ct.fixed[k], sides ? ct.side[k] : no_index}; };
     const Side ad = take(nd), ca = take(pc), bc = take(nc), db = take(pd);
+    const Index cd_side = sides ? ct.side[c] : no_index, dc_side = sides ? ct.side[d] : no_index;
     (*ct.tri)[t / 3] = {C, A, D};
     (*ct.tri)[u / 3] = {D, B, C};
     auto put_side = [&](Index k, const Side& s) {
       ct.opp[k] = s.opp;
       ct.fixed[k] = s.fixed;
+      if (sides) ct.side[k] = s.side;
       if (CT::is_corner(s.opp)) ct.opp[s.opp] = k;
     };
     put_side(t, ad);
     put_side(t + 2, ca);
     put_side(u, bc);
     put_side(u + 2, db);
-    put_side(t + 1, Side{u + 1, 0});
-    put_side(u + 1, Side{t + 1, 0});
+    put_side(t + 1, Side{u + 1, 0, dc_side});
+    put_side(u + 1, Side{t + 1, 0, cd_side});
     ct.corner_of[C] = t;
     ct.corner_of[A] = t + 1;
     ct.corner_of[D] = t + 2;

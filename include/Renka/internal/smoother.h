@@ -31,6 +31,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -681,9 +682,15 @@ class Smoother {
       return known >= 0 ? known == 1 : halfedge(verts_[c], verts_[d], tmesh_).second;
     };
     std::vector<halfedge_descriptor>* log = st_.protect_smallest_angle ? &best_.flips_since : nullptr;
-    auto on_flip = [this, log](Index a, Index b) {
-      const auto [h, found] = halfedge(verts_[a], verts_[b], tmesh_);
-      if (!found) throw std::logic_error("Renka::smooth_mesh: the corner table lost the mesh's edge");
+    auto on_flip = [this, log]([[maybe_unused]] Index a, [[maybe_unused]] Index b, [[maybe_unused]] Index number) {
+      halfedge_descriptor h;
+      if constexpr (has_numbered_halfedges<TriangleMesh>::value) {
+        h = halfedge_descriptor(number);
+      } else {
+        bool found;
+        std::tie(h, found) = halfedge(verts_[a], verts_[b], tmesh_);
+        if (!found) throw std::logic_error("Renka::smooth_mesh: the corner table lost the mesh's edge");
+      }
       CGAL::Euler::flip_edge(h, tmesh_);
       if (log) log->push_back(h);
     };

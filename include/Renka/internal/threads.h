@@ -22,6 +22,14 @@ struct has_array_properties : std::false_type {};
 template <typename P>
 struct has_array_properties<CGAL::Surface_mesh<P>> : std::true_type {};
 
+/// Whether the face graph's halfedges are numbered below 2^32, their
+/// descriptors made from and converted to those numbers (a Surface_mesh), so
+/// that a table may keep them as 32-bit indices.
+template <typename TriangleMesh>
+struct has_numbered_halfedges : std::false_type {};
+template <typename P>
+struct has_numbered_halfedges<CGAL::Surface_mesh<P>> : std::true_type {};
+
 }  // namespace internal
 }  // namespace Renka
 
