@@ -17,6 +17,7 @@
 #include <Renka/internal/sweep.h>
 #include <Renka/types.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
@@ -686,6 +687,7 @@ class Smoother {
       halfedge_descriptor h;
       if constexpr (has_numbered_halfedges<TriangleMesh>::value) {
         h = halfedge_descriptor(number);
+        CGAL_assertion(source(h, tmesh_) == verts_[a] && target(h, tmesh_) == verts_[b]);
       } else {
         bool found;
         std::tie(h, found) = halfedge(verts_[a], verts_[b], tmesh_);
