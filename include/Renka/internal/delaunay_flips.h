@@ -295,6 +295,7 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
   std::vector<std::uint8_t> queued(nc_all, 0);
   const std::size_t cap = 50 * ct.opp.size();  // 100 per edge
   std::size_t flips = 0;
+  const bool sides = !ct.side.empty();  // the table keeps the halfedges' numbers
   auto test_and_flip = [&](Index c) {
     if (!wanted(c)) return;
     const Index d = ct.opp[c];
@@ -302,7 +303,6 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
     if (C == D || edge_exists(C, D)) return;  // unflippable
     if (!new_edge_allowed(C, D)) return;
-    const bool sides = !ct.side.empty();
     on_flip(A, B, sides ? ct.side[c] : no_index);
     ++flips;
     // the new pair: (C, A, D) in c's triangle, (D, B, C) in d's; each side
