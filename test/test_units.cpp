@@ -271,8 +271,13 @@ TEST(Categorization, CubeCornerEdgeAndFace) {
 TEST(SurfaceModel, ClosestPointOnTriangleBeatsEverySample) {
   Rng rng(31);
   for (int trial = 0; trial < 300; ++trial) {
-    const Vec3 a(rng.normal(), rng.normal(), rng.normal()), b(rng.normal(), rng.normal(), rng.normal());
-    const Vec3 c = trial % 10 == 0 ? a + 0.5 * (b - a) : Vec3(rng.normal(), rng.normal(), rng.normal());  // some flat
+    const Vec3 a(rng.normal(), rng.normal(), rng.normal());
+    // some flat, some with two corners at one point (each pair of corners)
+    const Vec3 b = trial % 10 == 1 ? a : Vec3(rng.normal(), rng.normal(), rng.normal());
+    const Vec3 c = trial % 10 == 0 ? a + 0.5 * (b - a)
+                   : trial % 10 == 2 ? a
+                   : trial % 10 == 3 ? b
+                                     : Vec3(rng.normal(), rng.normal(), rng.normal());
     const Vec3 p(2 * rng.normal(), 2 * rng.normal(), 2 * rng.normal());
     bool interior;
     const Vec3 q = closest_point_on_triangle(p, a, b, c, interior);
@@ -299,6 +304,73 @@ TEST(SurfaceModel, ProjectionWalksToTheNearbyTriangle) {
   const Vec3 s = model.project_to_feature(Vec3(1.5, 0.3, 0.2), seg);
   EXPECT_NEAR(norm(s - Vec3(1.5, 0, 0)), 0.0, 1e-12);
   EXPECT_EQ(seg, 1u);
+}
+
+TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
+  // the walk passes over triangles whose ball lies farther than the nearest
+  // point so far; it must end on the same triangle and the same point, to the
+  // bit, as the walk that measures every triangle of the fans (reference
+  // below), at any scale and offset of the coordinates
+  const Mesh sphere = Renka_test::random_sphere(400, 12);
+  std::vector<Vec3> unit;
+  for (auto v : sphere.vertices()) unit.emplace_back(sphere.point(v).x(), sphere.point(v).y(), sphere.point(v).z());
+  std::vector<std::array<Index, 3>> tri;
+  for (auto f : sphere.faces()) {
+    std::array<Index, 3> t{};
+    int k = 0;
+    for (auto v : vertices_around_face(sphere.halfedge(f), sphere)) t[k++] = Index(v.idx());
+    tri.push_back(t);
+  }
+  std::vector<std::vector<Index>> fan(unit.size());
+  for (std::size_t t = 0; t < tri.size(); ++t)
+    for (Index v : tri[t]) fan[v].push_back(Index(t));
+  Rng rng(5);
+  std::size_t walked = 0;
+  for (const double scale : {1e-9, 1.0, 1e7}) {
+    for (const double offset : {0.0, 3e5}) {
+      std::vector<Vec3> pos;
+      for (const Vec3& u : unit) pos.push_back(scale * (u + Vec3(offset, -offset, 0.5 * offset)));
+      const Surface_model model(pos, tri, {});
+      auto closest = [&](Index t, const Vec3& p, bool& interior) {
+        return closest_point_on_triangle(p, pos[tri[t][0]], pos[tri[t][1]], pos[tri[t][2]], interior);
+      };
+      for (int trial = 0; trial < 2000; ++trial) {
+        const Index start = Index(rng.uniform() * double(tri.size()));
+        const Vec3& a = pos[tri[start][0]];
+        // up to about two edge lengths from a corner, off the surface a little
+        const double reach = 0.4 * scale * rng.uniform();
+        const Vec3 p = a + Vec3(reach * rng.normal(), reach * rng.normal(), reach * rng.normal());
+        Index face = start;
+        const Vec3 q = model.project_to_surface(p, face);
+        // the reference: from the start, the strictly nearest triangle of the
+        // fans at the corners of the current one, while that changes
+        bool interior;
+        Index home = start;
+        Vec3 best = closest(home, p, interior);
+        if (!interior) {
+          ++walked;
+          double best_d = norm2(best - p);
+          for (int step = 0; step < 8; ++step) {
+            const Index from = home;
+            for (Index v : tri[from])
+              for (Index t : fan[v]) {
+                if (t == from) continue;
+                const Vec3 x = closest(t, p, interior);
+                if (norm2(x - p) < best_d) {
+                  best_d = norm2(x - p);
+                  best = x;
+                  home = t;
+                }
+              }
+            if (home == from) break;
+          }
+        }
+        ASSERT_EQ(face, home) << "scale " << scale << " offset " << offset << " trial " << trial;
+        ASSERT_TRUE(q.x == best.x && q.y == best.y && q.z == best.z) << "scale " << scale << " trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(walked, std::size_t(1000));  // the walks were tried, not only feet inside the start
 }
 
 TEST(Features, LooseShortChainsAreDropped) {

@@ -35,16 +35,20 @@ struct Ring {
 /// Tangent basis e1, e2 = n x e1; e1 from the ring edge whose projection onto
 /// the plane is longest, so that a tiny edge never sets the frame.
 inline bool tangent_basis(const Vec3& p0, const Ring& ring, const Vec3& nrm, Vec3& e1, Vec3& e2) {
+  // copies, written back once: stores into e1 could alias p0 or nrm, which
+  // would make every step reload them and wait for the store before
+  const Vec3 c = p0, n = nrm;
+  Vec3 longest;
   double best = 0;
   for (int k = 0; k < ring.n; ++k) {
-    const Vec3 d = ring(k) - p0;
-    const Vec3 t = d - dot(d, nrm) * nrm;
+    const Vec3 d = ring(k) - c;
+    const Vec3 t = d - dot(d, n) * n;
     const double l = norm2(t);
-    if (l > best) { best = l; e1 = t; }
+    if (l > best) { best = l; longest = t; }
   }
   if (!(best > 0)) return false;
-  e1 *= 1.0 / std::sqrt(best);
-  e2 = cross(nrm, e1);
+  e1 = (1.0 / std::sqrt(best)) * longest;
+  e2 = cross(n, e1);
   return true;
 }
 

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <tuple>
 #include <vector>
 
@@ -31,6 +33,13 @@ inline Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b
 inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
                                       bool& interior) {
   interior = false;
+  // a flat triangle, or one with two corners at one point (where the regions
+  // below divide by zero): the nearest point of its sides
+  auto sides = [&] {
+    const Vec3 q[3] = {closest_point_on_segment(p, a, b), closest_point_on_segment(p, b, c),
+                       closest_point_on_segment(p, c, a)};
+    return *std::min_element(q, q + 3, [&](const Vec3& x, const Vec3& y) { return norm2(x - p) < norm2(y - p); });
+  };
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -38,20 +47,20 @@ inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& 
   const double d3 = dot(ab, bp), d4 = dot(ac, bp);
   if (d3 >= 0 && d4 <= d3) return b;
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  // d1 - d3 = |ab|^2, d2 - d6 = |ac|^2 and (d4 - d3) + (d5 - d6) = |bc|^2 in arithmetic
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return d1 - d3 > 0 ? a + (d1 / (d1 - d3)) * ab : sides();
   const Vec3 cp = p - c;
   const double d5 = dot(ab, cp), d6 = dot(ac, cp);
   if (d6 >= 0 && d5 <= d6) return c;
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return d2 - d6 > 0 ? a + (d2 / (d2 - d6)) * ac : sides();
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double sum = va + vb + vc;
-  if (!(sum > 0)) {  // a flat triangle: the nearest of its sides
-    const Vec3 q[3] = {closest_point_on_segment(p, a, b), closest_point_on_segment(p, b, c),
-                       closest_point_on_segment(p, c, a)};
-    return *std::min_element(q, q + 3, [&](const Vec3& x, const Vec3& y) { return norm2(x - p) < norm2(y - p); });
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double l = (d4 - d3) + (d5 - d6);
+    return l > 0 ? b + ((d4 - d3) / l) * (c - b) : sides();
   }
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) return sides();
   interior = true;
   return a + (vb / sum) * ab + (vc / sum) * ac;
 }
@@ -86,6 +95,7 @@ class Surface_model {
     if (by_vertex) std::sort(tri_.begin(), tri_.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
     incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
     incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
+    make_balls();
   }
 
   /// A triangle, and a feature segment, at vertex i of the input (else no_index).
@@ -99,7 +109,8 @@ class Surface_model {
     bool interior;
     const Vec3 q = closest_on(face, p, interior);
     if (interior) return q;
-    return walk(p, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); });
+    const Far_triangle far{ball_.data(), slack_};
+    return walk(p, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); }, far);
   }
   /// An upper bound on the distance from p to the input: its distance to `face`.
   double distance_bound(const Vec3& p, Index face) const {
@@ -109,10 +120,56 @@ class Surface_model {
   /// The point of the input's feature polylines nearest to p around `segment`.
   Vec3 project_to_feature(const Vec3& p, Index& segment) const {
     return walk(p, segment, seg_, seg_begin_, seg_of_,
-                [&](Index s) { return closest_point_on_segment(p, pos_[seg_[s][0]], pos_[seg_[s][1]]); });
+                [&](Index s) { return closest_point_on_segment(p, pos_[seg_[s][0]], pos_[seg_[s][1]]); },
+                Never_far{});
   }
 
  private:
+  /// A ball around each triangle, in single precision: centre and a radius
+  /// rounded up past the triangle's farthest corner and the centre's rounding.
+  struct Ball {
+    float x, y, z, r;
+  };
+
+  /// Whether no point that closest_on() computes on triangle t can lie at most
+  /// `reach` from p: p is farther than `reach` plus the slack beyond t's ball.
+  /// A walk need not measure such a triangle; it takes only a nearer one.
+  struct Far_triangle {
+    const Ball* ball;
+    double slack;
+    bool operator()(Index t, const Vec3& p, double reach) const {
+      const Ball& b = ball[t];
+      const double dx = p.x - b.x, dy = p.y - b.y, dz = p.z - b.z, l = double(b.r) + slack + reach;
+      return dx * dx + dy * dy + dz * dz > l * l * (1 + 1e-9);
+    }
+  };
+  /// A walk over segments measures every one.
+  struct Never_far {
+    bool operator()(Index, const Vec3&, double) const { return false; }
+  };
+
+  void make_balls() {
+    double magnitude = 0;
+    for (const Vec3& p : pos_) magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    // a point that closest_on() computes lies within some units of 2^-53 of
+    // the coordinates' magnitude from its triangle: 1e-9 of it is far more
+    slack_ = 1e-9 * magnitude;
+    ball_.resize(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t) {
+      const Vec3 &a = pos_[tri_[t][0]], &b = pos_[tri_[t][1]], &c = pos_[tri_[t][2]];
+      const Vec3 m = (1.0 / 3.0) * (a + b + c);
+      Ball& ball = ball_[t];
+      ball.x = float(m.x);
+      ball.y = float(m.y);
+      ball.z = float(m.z);
+      const Vec3 centre(ball.x, ball.y, ball.z);
+      const double r = std::max({norm(a - centre), norm(b - centre), norm(c - centre)});
+      ball.r = std::nextafter(float(r * (1 + 1e-6)), std::numeric_limits<float>::infinity());
+      if (!std::isfinite(ball.r) || !std::isfinite(ball.x) || !std::isfinite(ball.y) || !std::isfinite(ball.z))
+        ball = {0, 0, 0, std::numeric_limits<float>::infinity()};  // past float's range: never far
+    }
+  }
+
   Vec3 closest_on(Index t, const Vec3& p, bool& interior) const {
     return closest_point_on_triangle(p, pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]], interior);
   }
@@ -127,11 +184,14 @@ class Surface_model {
   /// Each element is measured once per vertex fan: after a step, only the fans
   /// of the vertices that the new element does not share with the old one are
   /// read, since the others held nothing nearer than the nearest so far.
-  template <std::size_t N, typename Closest>
+  /// `far(e, p, reach)` tells that element e holds no point within `reach`
+  /// of p, so that it need not be measured (the walk ends the same).
+  template <std::size_t N, typename Closest, typename Far>
   static Vec3 walk(const Vec3& p, Index& home, const std::vector<std::array<Index, N>>& elems,
-                   const std::vector<Index>& begin, const std::vector<Index>& of, const Closest& closest) {
+                   const std::vector<Index>& begin, const std::vector<Index>& of, const Closest& closest,
+                   const Far& far) {
     Vec3 best = closest(home);
-    double best_d = norm2(best - p);
+    double best_d = norm2(best - p), reach = std::sqrt(best_d);
     std::array<Index, N> read{};  // the vertices whose fans were read
     std::size_t nread = 0;
     for (int step = 0; step < 8; ++step) {
@@ -144,11 +204,12 @@ class Surface_model {
           continue;
         if (begin[v + 1] - begin[v] > max_fan) continue;
         for (Index k = begin[v]; k < begin[v + 1]; ++k) {
-          if (of[k] == from) continue;
+          if (of[k] == from || far(of[k], p, reach)) continue;
           const Vec3 q = closest(of[k]);
           const double d = norm2(q - p);
           if (d < best_d) {
             best_d = d;
+            reach = std::sqrt(d);
             best = q;
             home = of[k];
           }
@@ -165,6 +226,8 @@ class Surface_model {
   std::vector<std::array<Index, 3>> tri_;
   std::vector<std::array<Index, 2>> seg_;
   std::vector<Index> tri_begin_, tri_of_, seg_begin_, seg_of_;
+  std::vector<Ball> ball_;  // by triangle
+  double slack_ = 0;        // how far a computed closest point may lie off its triangle
 };
 
 }  // namespace internal
