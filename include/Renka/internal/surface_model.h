@@ -110,7 +110,7 @@ class Surface_model {
     const Vec3 q = closest_on(face, p, interior);
     if (interior) return q;
     const Far_triangle far{ball_.data(), slack_};
-    return walk(p, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); }, far);
+    return walk(p, q, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); }, far);
   }
   /// An upper bound on the distance from p to the input: its distance to `face`.
   double distance_bound(const Vec3& p, Index face) const {
@@ -119,9 +119,8 @@ class Surface_model {
   }
   /// The point of the input's feature polylines nearest to p around `segment`.
   Vec3 project_to_feature(const Vec3& p, Index& segment) const {
-    return walk(p, segment, seg_, seg_begin_, seg_of_,
-                [&](Index s) { return closest_point_on_segment(p, pos_[seg_[s][0]], pos_[seg_[s][1]]); },
-                Never_far{});
+    auto closest = [&](Index s) { return closest_point_on_segment(p, pos_[seg_[s][0]], pos_[seg_[s][1]]); };
+    return walk(p, closest(segment), segment, seg_, seg_begin_, seg_of_, closest, Never_far{});
   }
 
  private:
@@ -186,11 +185,12 @@ class Surface_model {
   /// read, since the others held nothing nearer than the nearest so far.
   /// `far(e, p, reach)` tells that element e holds no point within `reach`
   /// of p, so that it need not be measured (the walk ends the same).
+  /// `at_home` is closest(home).
   template <std::size_t N, typename Closest, typename Far>
-  static Vec3 walk(const Vec3& p, Index& home, const std::vector<std::array<Index, N>>& elems,
+  static Vec3 walk(const Vec3& p, const Vec3& at_home, Index& home, const std::vector<std::array<Index, N>>& elems,
                    const std::vector<Index>& begin, const std::vector<Index>& of, const Closest& closest,
                    const Far& far) {
-    Vec3 best = closest(home);
+    Vec3 best = at_home;
     double best_d = norm2(best - p), reach = std::sqrt(best_d);
     std::array<Index, N> read{};  // the vertices whose fans were read
     std::size_t nread = 0;
