@@ -166,16 +166,18 @@ struct Star {
   Vec3 p0;
   Ring ring;
   Vec3 normal;              // unit normal of eq. (1)
-  double diameter_sum = 0;  // sum of the triangles' longest sides
+  double diameter_sum = 0;  // sum of the triangles' longest sides (measure_star with_diameters, else 0)
   const Star_entry* tri = nullptr;
   const Index* outer = nullptr;  // by triangle k: the apex across its outer edge, or no_index
 };
 
 /// Measures the star of vertex i in one pass; false when it has no normal
 /// (fewer than three neighbours, or A_k summing to zero: seed 2.2, the vertex stays).
-/// `scratch` holds at least as many entries as the ring.
+/// `scratch` holds at least as many entries as the ring. The diameter sum
+/// (six square roots on a regular star) only `with_diameters`: only the local
+/// step cap reads it.
 inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, int n, Index i, Star_entry* scratch,
-                         Star& s) {
+                         Star& s, bool with_diameters = true) {
   s.p0 = pos[i];
   s.ring = Ring{pos.data(), ring_ids, n};
   s.tri = scratch;
@@ -193,7 +195,7 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
     const Vec3 ak = area_vector(p0, a, b);
     nsum += ak;
     const double lb = k + 1 == n ? l_first : norm2(b - p0), lab = norm2(b - a);
-    diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
+    if (with_diameters) diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
     const double len = norm(ak);
     scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
     scratch[k].twice_area = len;
@@ -483,7 +485,8 @@ template <typename Arrays>
 RENKA_HOT_INLINE bool movable_star(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch, Star& s,
                                    Star_category& sc, Move_result& out) {
   const Index b = m.ring_begin[i];
-  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s)) return false;
+  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s, ctx.local_cap))
+    return false;
   s.outer = m.outer.empty() ? nullptr : m.outer.data() + b;
   sc = star_category(s, i, ctx);
   out.category = sc.category;

@@ -260,7 +260,8 @@ class Smoother {
     for (Index i : region_->movers()) {
       Star s;
       const Index b = m_.ring_begin[i];
-      const bool ok = measure_star(m_.pos, m_.ring.data() + b, int(m_.ring_begin[i + 1] - b), i, scratch_.data(), s);
+      const bool ok =
+          measure_star(m_.pos, m_.ring.data() + b, int(m_.ring_begin[i + 1] - b), i, scratch_.data(), s, false);
       category_[i] = ok ? star_category(s, i, ctx).category : Vertex_category::smooth;
     }
     report_.corners = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::corner));
