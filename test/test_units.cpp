@@ -290,6 +290,35 @@ TEST(SurfaceModel, ClosestPointOnTriangleBeatsEverySample) {
   }
 }
 
+TEST(Measures, SineBelowABoundIsTheSineOrCertainlyAbove) {
+  // where sin_smallest_angle_below gives a value, it is sin_smallest_angle's to
+  // the bit; where it passes (2), the sine is at least the bound; over
+  // needles, flat and point-like triangles, scales 1e-100 to 1e100
+  Rng rng(17);
+  std::size_t passed = 0, computed = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    const double scale = std::pow(10.0, rng.uniform(-100, 100));
+    const Vec3 a(rng.normal(), rng.normal(), rng.normal());
+    Vec3 b(rng.normal(), rng.normal(), rng.normal()), c(rng.normal(), rng.normal(), rng.normal());
+    if (trial % 7 == 0) c = a + rng.uniform() * (b - a) + 1e-9 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    if (trial % 11 == 0) b = a;
+    if (trial % 13 == 0) c = a + rng.uniform() * (b - a);
+    const Vec3 pa = scale * a, pb = scale * b, pc = scale * c;
+    const double sine = sin_smallest_angle(pa, pb, pc);
+    const double bound = trial % 5 == 0 ? sine * (1 + 1e-12 * rng.normal()) : rng.uniform();
+    const double below = sin_smallest_angle_below(pa, pb, pc, bound);
+    if (below == 2.0) {
+      ++passed;
+      ASSERT_GE(sine, bound) << "trial " << trial;
+    } else {
+      ++computed;
+      ASSERT_TRUE(below == sine || (std::isnan(below) && std::isnan(sine))) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(passed, std::size_t(10000));
+  EXPECT_GT(computed, std::size_t(10000));
+}
+
 TEST(SurfaceModel, ProjectionWalksToTheNearbyTriangle) {
   // a strip of two unit squares in the plane z = 0: from the first triangle the
   // walk reaches a point above the far end

@@ -117,6 +117,24 @@ inline double sin_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return norm(cross(b - a, c - a)) / product;
 }
 
+/// sin_smallest_angle(a, b, c), the same bits, where it may be below `bound`
+/// (at least 0); where it is certainly above, 2, found without the square
+/// roots and the division: the squared sine exceeds bound^2 with a margin of
+/// 1e-9, far beyond the rounding of either, in the range where nothing
+/// underflows or overflows. A min over triangles that only needs the values
+/// below the min so far (star_min_sine) gets the same min.
+inline double sin_smallest_angle_below(const Vec3& a, const Vec3& b, const Vec3& c, double bound) {
+  const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
+  const double shortest = std::min({l0, l1, l2});
+  const double p2 = std::max(l0 * l1, std::max(l1 * l2, l2 * l0));  // the two longer sides, squared
+  const double x2 = norm2(cross(b - a, c - a));                     // twice the area, squared
+  const double b2 = bound * bound, t = b2 * p2 * (1 + 1e-9);
+  if (b2 > 1e-300 && t > 1e-290 && t < 1e290 && shortest > 0 && x2 > t) return 2.0;
+  const double product = std::sqrt(p2);
+  if (!(product > 0) || !(shortest > 0)) return 0.0;
+  return std::sqrt(x2) / product;
+}
+
 /// The angle of triangle (a, b, c) at corner k (0: a, 1: b, 2: c) in degrees,
 /// by atan2, which stays accurate for the needles where a cosine is 1.
 inline double corner_angle_degrees(const Vec3& a, const Vec3& b, const Vec3& c, int k) {

@@ -420,7 +420,7 @@ inline double star_min_sine(const Star& s, const Vec3& v, double floor, int& fir
   double q = 1.0;
   const int n = s.ring.n;
   for (int j = 0, k = first; j < n; ++j, k = k + 1 == n ? 0 : k + 1) {
-    q = std::min(q, sin_smallest_angle(v, s.ring(k), s.ring(s.ring.next(k))));
+    q = std::min(q, sin_smallest_angle_below(v, s.ring(k), s.ring(s.ring.next(k)), q));
     if (q <= floor) {
       first = k;
       break;
