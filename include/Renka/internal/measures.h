@@ -107,22 +107,13 @@ inline double cos_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return corner_cosine(ab, bc, ca, dab, dbc, dca, k);
 }
 
-/// Sine of the smallest angle of triangle (a, b, c): twice its area over the
-/// two longer sides, accurate for needles (where a cosine rounds to 1).
-inline double sin_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
-  const double shortest = std::min({l0, l1, l2});
-  const double product = std::sqrt(std::max(l0 * l1, std::max(l1 * l2, l2 * l0)));  // the two longer sides
-  if (!(product > 0) || !(shortest > 0)) return 0.0;
-  return norm(cross(b - a, c - a)) / product;
-}
-
-/// sin_smallest_angle(a, b, c), the same bits, where it may be below `bound`
-/// (at least 0); where it is certainly above, 2, found without the square
-/// roots and the division: the squared sine exceeds bound^2 with a margin of
-/// 1e-9, far beyond the rounding of either, in the range where nothing
-/// underflows or overflows. A min over triangles that only needs the values
-/// below the min so far (star_min_sine) gets the same min.
+/// Sine of the smallest angle of triangle (a, b, c), where it may be below
+/// `bound` (at least 0): twice its area over the two longer sides, accurate
+/// for needles (where a cosine rounds to 1). Where it is certainly above, 2,
+/// found without the square roots and the division: the squared sine exceeds
+/// bound^2 with a margin of 1e-9, far beyond the rounding of either, in the
+/// range where nothing underflows or overflows. A min over triangles that
+/// only needs the values below the min so far (star_min_sine) gets the same min.
 inline double sin_smallest_angle_below(const Vec3& a, const Vec3& b, const Vec3& c, double bound) {
   const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
   const double shortest = std::min({l0, l1, l2});
@@ -133,6 +124,11 @@ inline double sin_smallest_angle_below(const Vec3& a, const Vec3& b, const Vec3&
   const double product = std::sqrt(p2);
   if (!(product > 0) || !(shortest > 0)) return 0.0;
   return std::sqrt(x2) / product;
+}
+
+/// Sine of the smallest angle of triangle (a, b, c).
+inline double sin_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return sin_smallest_angle_below(a, b, c, 0.0);
 }
 
 /// The angle of triangle (a, b, c) at corner k (0: a, 1: b, 2: c) in degrees,
