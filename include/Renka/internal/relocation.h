@@ -35,8 +35,8 @@ struct Ring {
 /// Tangent basis e1, e2 = n x e1; e1 from the ring edge whose projection onto
 /// the plane is longest, so that a tiny edge never sets the frame.
 inline bool tangent_basis(const Vec3& p0, const Ring& ring, const Vec3& nrm, Vec3& e1, Vec3& e2) {
-  // copies, written back once: stores into e1 could alias p0 or nrm, which
-  // would make every step reload them and wait for the store before
+  // copies, e1 written once: a store into e1 could alias p0 or nrm, which made
+  // every step of the loop reload them
   const Vec3 c = p0, n = nrm;
   Vec3 longest;
   double best = 0;
