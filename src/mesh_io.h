@@ -13,6 +13,8 @@
 #include <CGAL/boost/graph/IO/STL.h>
 
 #include <algorithm>
+#include <charconv>
+#include <type_traits>
 #include <cmath>
 #include <cstdio>
 #include <cctype>
@@ -92,81 +94,71 @@ using renka_io::supported_extension;
 using renka_io::check_soup;
 
 /// Builds `mesh` from a triangle soup that check_soup accepted (oriented,
-/// manifold), in time linear in its size for bounded valence (k log k at a
-/// vertex of valence k): CGAL's add_face searches the halfedges around a
-/// vertex, which costs O(valence) per face (a cone's apex of 40 000
-/// triangles: seconds). The vertices keep the soup's order; the
-/// halfedge of a border vertex is its incoming border halfedge, as add_face
-/// leaves it.
-inline void build_mesh(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& tris, Mesh& mesh) {
+/// manifold) and the twins it returned, in time linear in its size: CGAL's
+/// add_face searches the halfedges around a vertex, which costs O(valence)
+/// per face (a cone's apex of 40 000 triangles: seconds), and adding the
+/// elements one by one grows every property array once per element. The
+/// elements are numbered as CGAL::Euler::add_face numbers them, face by face:
+/// the vertices in the soup's order, an edge when its first corner comes, its
+/// first halfedge along that corner; a face's halfedge is its last, a
+/// vertex's the last halfedge into it (for a border vertex, its incoming
+/// border halfedge).
+inline void build_mesh(const renka_io::Soup& soup, std::vector<std::uint32_t> twin, Mesh& mesh) {
   using V = Mesh::Vertex_index;
   using H = Mesh::Halfedge_index;
+  using F = Mesh::Face_index;
+  using size_type = Mesh::size_type;
+  const auto& tris = soup.triangles;
+  const std::size_t nv = soup.points.size(), nc = 3 * tris.size();
+  auto new_edge = [&](std::size_t c) { return twin[c] == renka_io::no_twin || twin[c] > c; };
+  size_type ne = 0;
+  for (std::size_t c = 0; c < nc; ++c) ne += new_edge(c);
+  if (ne >= renka_io::no_twin / 2) throw Bad_input("the mesh has 2^31 edges or more");
   mesh.clear();
-  const std::size_t nv = points.size(), nc = 3 * tris.size();
-  mesh.reserve(Mesh::size_type(nv), Mesh::size_type(nc / 2 + 3), Mesh::size_type(tris.size()));
-  for (const Point& p : points) mesh.add_vertex(p);
-  // corner c = 3 f + k is the directed edge tris[f][k] -> tris[f][k + 1]; by
-  // source vertex, sorted by target, so that a twin is found by binary search
-  auto source_of = [&](std::size_t c) { return tris[c / 3][c % 3]; };
-  auto target_of = [&](std::size_t c) { return tris[c / 3][(c % 3 + 1) % 3]; };
-  std::vector<std::size_t> begin(nv + 1, 0), out(nc);
-  for (std::size_t c = 0; c < nc; ++c) ++begin[source_of(c) + 1];
-  for (std::size_t i = 0; i < nv; ++i) begin[i + 1] += begin[i];
-  {
-    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
-    for (std::size_t c = 0; c < nc; ++c) out[fill[source_of(c)]++] = c;
+  mesh.resize(size_type(nv), ne, size_type(tris.size()));
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto& p = soup.points[i];
+    mesh.point(V(size_type(i))) = Point(p[0], p[1], p[2]);
   }
-  for (std::size_t v = 0; v < nv; ++v)
-    std::sort(out.begin() + std::ptrdiff_t(begin[v]), out.begin() + std::ptrdiff_t(begin[v + 1]),
-              [&](std::size_t x, std::size_t y) { return target_of(x) < target_of(y); });
-  auto twin_of = [&](std::size_t c) {  // the corner b -> a of corner c = a -> b, or nc
-    const std::size_t a = source_of(c), b = target_of(c);
-    const auto first = out.begin() + std::ptrdiff_t(begin[b]), last = out.begin() + std::ptrdiff_t(begin[b + 1]);
-    const auto it = std::lower_bound(first, last, a, [&](std::size_t x, std::size_t w) { return target_of(x) < w; });
-    return it != last && target_of(*it) == a ? *it : nc;
-  };
-  std::vector<H> half(nc, Mesh::null_halfedge());
+  // corner c's halfedge runs along it: a new edge's first (2 e), or its twin's
+  // opposite; `half` takes the place of `twin`, read at c before it is overwritten
+  std::vector<std::uint32_t>& half = twin;
+  std::vector<H> border;  // the border halfedges, in increasing order
+  size_type e = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t t = twin[c];
+    const H h(new_edge(c) ? 2 * e++ : half[t] ^ 1);
+    half[c] = std::uint32_t(h);
+    if (t == renka_io::no_twin) {  // the border halfedge beside it
+      mesh.set_target(mesh.opposite(h), V(size_type(tris[c / 3][c % 3])));
+      mesh.set_face(mesh.opposite(h), Mesh::null_face());
+      border.push_back(mesh.opposite(h));
+    }
+    mesh.set_target(h, V(size_type(tris[c / 3][(c % 3 + 1) % 3])));
+    mesh.set_face(h, F(size_type(c / 3)));
+  }
   for (std::size_t f = 0; f < tris.size(); ++f) {
-    const auto face = mesh.add_face();
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t c = 3 * f + std::size_t(k), t = twin_of(c);
-      H h;
-      if (t != nc && half[t] != Mesh::null_halfedge()) {
-        h = mesh.opposite(half[t]);
-      } else {
-        h = mesh.add_edge(V(Mesh::size_type(source_of(c))), V(Mesh::size_type(target_of(c))));  // h: a -> b
-        mesh.set_face(mesh.opposite(h), Mesh::null_face());
-      }
-      half[c] = h;
-      mesh.set_face(h, face);
-    }
-    for (int k = 0; k < 3; ++k) {
-      const H h = half[3 * f + std::size_t(k)];
-      mesh.set_next(h, half[3 * f + std::size_t((k + 1) % 3)]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const H h(half[3 * f + k]);
+      mesh.set_next(h, H(half[3 * f + (k + 1) % 3]));
       mesh.set_halfedge(mesh.target(h), h);
     }
-    mesh.set_halfedge(face, half[3 * f + 2]);  // as CGAL::Euler::add_face leaves it
+    mesh.set_halfedge(F(size_type(f)), H(half[3 * f + 2]));
   }
-  // border halfedges: each border vertex has one incoming and one outgoing
+  // each border vertex has one incoming and one outgoing border halfedge
   std::vector<H> out_border(nv, Mesh::null_halfedge());
-  for (auto h : mesh.halfedges())
-    if (mesh.is_border(h)) out_border[std::size_t(mesh.source(h))] = h;
-  for (auto h : mesh.halfedges())
-    if (mesh.is_border(h)) {
-      mesh.set_next(h, out_border[std::size_t(mesh.target(h))]);
-      mesh.set_halfedge(mesh.target(h), h);
-    }
+  for (H h : border) out_border[std::size_t(mesh.source(h))] = h;
+  for (H h : border) {
+    mesh.set_next(h, out_border[std::size_t(mesh.target(h))]);
+    mesh.set_halfedge(mesh.target(h), h);
+  }
 }
 
 /// Builds `mesh` from `soup` (emptied) once check_soup accepts it; throws
 /// Bad_input naming the fault.
 inline void mesh_from_soup(renka_io::Soup& soup, Mesh& mesh) {
-  renka_io::check_soup(soup);
-  std::vector<Point> points;
-  points.reserve(soup.points.size());
-  for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
-  soup.points = {};
-  build_mesh(points, soup.triangles, mesh);
+  build_mesh(soup, renka_io::check_soup(soup), mesh);
+  soup = {};
   // CGAL's validity test also rejects isolated vertices, which are kept (and never moved)
   bool isolated = false;
   for (auto v : mesh.vertices()) isolated = isolated || mesh.is_isolated(v);
@@ -319,6 +311,58 @@ class Atomic_file {
   std::unique_ptr<std::ostream> stream_;
 };
 
+/// Writes `mesh` (no removed elements) as ASCII OFF, the same bytes as
+/// CGAL::IO::write_OFF with 17 digits writes (its layout, and std::to_chars
+/// with 17 significant digits prints what a stream of precision 17 prints),
+/// in blocks through a buffer: CGAL's writer looks up every corner's vertex
+/// number in a flat_map and formats through the stream (on a 1M-vertex
+/// sphere a third of the tool's time outside the library).
+inline bool write_off(std::ostream& os, const Mesh& mesh) {
+  std::string buf;
+  constexpr std::size_t block = std::size_t(1) << 20;
+  buf.reserve(block + 256);
+  auto flush = [&](bool always) {
+    if (always || buf.size() >= block) {
+      os.write(buf.data(), std::streamsize(buf.size()));
+      buf.clear();
+    }
+    return bool(os);
+  };
+  auto put_number = [&](auto x) {
+    char tmp[32];
+    std::to_chars_result r;
+    if constexpr (std::is_floating_point_v<decltype(x)>) r = std::to_chars(tmp, tmp + sizeof tmp, x, std::chars_format::general, 17);
+    else r = std::to_chars(tmp, tmp + sizeof tmp, x);
+    buf.append(tmp, r.ptr);
+  };
+  buf += "OFF\n";
+  put_number(std::size_t(mesh.number_of_vertices()));
+  buf += ' ';
+  put_number(std::size_t(mesh.number_of_faces()));
+  buf += " 0\n";
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    for (int k = 0; k < 3; ++k) {
+      buf += k == 0 ? '\n' : ' ';
+      put_number(double(p[k]));
+    }
+    if (!flush(false)) return false;
+  }
+  buf += '\n';
+  for (auto f : mesh.faces()) {
+    put_number(std::size_t(CGAL::halfedges_around_face(mesh.halfedge(f), mesh).size()));
+    buf += ' ';
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      buf += ' ';
+      put_number(std::size_t(mesh.target(h)));
+    }
+    buf += '\n';
+    if (!flush(false)) return false;
+  }
+  buf += '\n';
+  return flush(true) && bool(os.flush());
+}
+
 /// Writes `mesh` to `file` in the format of its extension (ASCII with 17
 /// digits; PLY and STL binary, as CGAL writes them by default). With
 /// `with_properties` (PLY only) the mesh's simple vertex properties are
@@ -339,7 +383,7 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
       CGAL::IO::set_mode(os, CGAL::IO::BINARY);
       ok = CGAL::IO::write_STL(os, mesh, np);
     } else if (ext == "off") {
-      ok = CGAL::IO::write_OFF(os, mesh, np);
+      ok = mesh.has_garbage() ? CGAL::IO::write_OFF(os, mesh, np) : write_off(os, mesh);
     } else if (ext == "obj") {
       ok = CGAL::IO::write_OBJ(os, mesh, np);
     } else if (ext == "ts") {

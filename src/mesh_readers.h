@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -56,18 +57,22 @@ inline std::string read_bytes(const std::string& path) {
   if (S_ISDIR(st.st_mode)) throw Bad_input("is a directory, not a mesh file");
   const bool regular = S_ISREG(st.st_mode);
   if (!regular && !S_ISFIFO(st.st_mode)) throw Bad_input("is a device or socket, not a mesh file");
-  std::string bytes;
-  if (regular) bytes.reserve(std::size_t(st.st_size));
-  char buffer[1 << 16];
+  // read straight into the string: a regular file at its size, more in
+  // blocks (a pipe, a file that grows)
+  const std::size_t limit = regular ? std::size_t(st.st_size) + (1 << 20) : max_pipe_bytes;
+  constexpr std::size_t block = std::size_t(1) << 16;
+  std::string bytes(regular ? std::size_t(st.st_size) : block, '\0');
+  std::size_t used = 0;
   for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (used == bytes.size()) bytes.resize(used + block);
+    const ssize_t n = ::read(fd, &bytes[used], bytes.size() - used);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw Bad_input(std::string("cannot read the file (") + std::strerror(errno) + ")");
     if (n == 0) break;
-    if (bytes.size() + std::size_t(n) > (regular ? std::size_t(st.st_size) + (1 << 20) : max_pipe_bytes))
-      throw Bad_input(regular ? "the file grows while it is read" : "the pipe delivers more than 2 GiB");
-    bytes.append(buffer, std::size_t(n));
+    used += std::size_t(n);
+    if (used > limit) throw Bad_input(regular ? "the file grows while it is read" : "the pipe delivers more than 2 GiB");
   }
+  bytes.resize(used);
   if (bytes.empty()) throw Bad_input("the file is empty");
   return bytes;
 }
@@ -129,7 +134,11 @@ inline std::string shown(std::string_view t) {
   return s;
 }
 
-inline double number(std::string_view t, const std::string& where) {
+/// The number and the integer of token `t`; `source.where()` (a line) is
+/// asked only for a message, so that a file's millions of tokens build no
+/// strings.
+template <typename Source>
+double number(std::string_view t, const Source& source) {
   if (!t.empty() && t[0] == '+') t.remove_prefix(1);
   double v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
@@ -140,24 +149,25 @@ inline double number(std::string_view t, const std::string& where) {
     return tiny ? 0.0 : HUGE_VAL;
   }
   if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
-    throw Bad_input("'" + shown(t) + "' is not a number" + where);
+    throw Bad_input("'" + shown(t) + "' is not a number" + source.where());
   return v;
 }
 
-inline long long integer(std::string_view t, const char* what, const std::string& where) {
+template <typename Source>
+long long integer(std::string_view t, const char* what, const Source& source) {
   if (!t.empty() && t[0] == '+') t.remove_prefix(1);
   long long v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
-    throw Bad_input(std::string("the ") + what + " '" + shown(t) + "' is not an integer" + where);
+    throw Bad_input(std::string("the ") + what + " '" + shown(t) + "' is not an integer" + source.where());
   return v;
 }
 
 /// A count that must fit in `bytes` when each entry takes `entry_bytes`.
-inline std::size_t count(std::string_view t, const char* what, std::size_t bytes, std::size_t entry_bytes,
-                         const std::string& where) {
-  const long long v = integer(t, what, where);
-  if (v < 0) throw Bad_input(std::string("the ") + what + " " + shown(t) + " is negative" + where);
+template <typename Source>
+std::size_t count(std::string_view t, const char* what, std::size_t bytes, std::size_t entry_bytes, const Source& source) {
+  const long long v = integer(t, what, source);
+  if (v < 0) throw Bad_input(std::string("the ") + what + " " + shown(t) + " is negative" + source.where());
   if (entry_bytes > 0 && std::size_t(v) > bytes / entry_bytes)
     throw Bad_input(std::string("the ") + what + " (" + shown(t) + ") cannot fit in a file of " +
                     std::to_string(bytes) + " bytes");
@@ -196,9 +206,9 @@ inline Soup parse_off(std::string_view text) {
   }
   if (counts.size() < 2 || counts.size() > 3) throw Bad_input("the OFF header needs vertex and face counts" + in.where());
   // an entry takes at least 6 bytes ("0 0 0\n"), a face 8 ("3 0 1 2\n")
-  const std::size_t nv = count(counts[0], "vertex count", text.size(), 6, in.where());
-  const std::size_t nf = count(counts[1], "face count", text.size(), 8, in.where());
-  if (counts.size() == 3) count(counts[2], "edge count", text.size(), 0, in.where());
+  const std::size_t nv = count(counts[0], "vertex count", text.size(), 6, in);
+  const std::size_t nf = count(counts[1], "face count", text.size(), 8, in);
+  if (counts.size() == 3) count(counts[2], "edge count", text.size(), 0, in);
   Soup s;
   s.points.reserve(nv);
   s.triangles.reserve(nf);
@@ -209,11 +219,11 @@ inline Soup parse_off(std::string_view text) {
       throw Bad_input("vertex " + std::to_string(i) + " has " +
                       (in.truncated ? std::string("over 32") : std::to_string(in.tokens.size())) +
                       " values (at most 12: coordinates, normal, colour, texture)" + in.where());
-    s.points.push_back({number(in.tokens[0], in.where()), number(in.tokens[1], in.where()), number(in.tokens[2], in.where())});
+    s.points.push_back({number(in.tokens[0], in), number(in.tokens[1], in), number(in.tokens[2], in)});
   }
   for (std::size_t f = 0; f < nf; ++f) {
     if (!in.next()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
-    const long long k = integer(in.tokens[0], "vertex count of a face", in.where());
+    const long long k = integer(in.tokens[0], "vertex count of a face", in);
     if (k != 3) not_a_triangle(f, k);
     if (in.tokens.size() < 4) throw Bad_input("face " + std::to_string(f) + " lists fewer than 3 vertices" + in.where());
     if (in.tokens.size() > 8 || in.truncated)
@@ -221,7 +231,7 @@ inline Soup parse_off(std::string_view text) {
                       (in.truncated ? std::string("over 28") : std::to_string(in.tokens.size() - 4)) +
                       " values after its vertices (at most 4: a colour)" + in.where());
     std::array<std::size_t, 3> t{};
-    for (int j = 0; j < 3; ++j) t[j] = vertex_index(integer(in.tokens[j + 1], "vertex index", in.where()), f, nv);
+    for (int j = 0; j < 3; ++j) t[j] = vertex_index(integer(in.tokens[j + 1], "vertex index", in), f, nv);
     s.triangles.push_back(t);
   }
   if (in.next())
@@ -242,14 +252,14 @@ inline Soup parse_obj(std::string_view text) {
     if (in.truncated) throw Bad_input("a line of more than 32 values" + in.where());
     if (key == "v") {
       if (in.tokens.size() < 4) throw Bad_input("vertex " + std::to_string(s.points.size()) + " has fewer than 3 coordinates" + in.where());
-      s.points.push_back({number(in.tokens[1], in.where()), number(in.tokens[2], in.where()), number(in.tokens[3], in.where())});
+      s.points.push_back({number(in.tokens[1], in), number(in.tokens[2], in), number(in.tokens[3], in)});
     } else if (key == "f") {
       const std::size_t f = faces.size();
       if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
       std::array<long long, 3> t{};
       for (int j = 0; j < 3; ++j) {
         const std::string_view corner = in.tokens[j + 1];
-        t[j] = integer(corner.substr(0, corner.find('/')), "vertex index", in.where());
+        t[j] = integer(corner.substr(0, corner.find('/')), "vertex index", in);
         if (t[j] == 0) throw Bad_input("face " + std::to_string(f) + " refers to vertex 0 (OBJ counts from 1)" + in.where());
       }
       faces.push_back({t, s.points.size()});
@@ -285,7 +295,8 @@ struct Ply_type {
   bool integer = false, is_signed = false;
 };
 
-inline Ply_type ply_type(std::string_view name, const std::string& where) {
+template <typename Source>
+Ply_type ply_type(std::string_view name, const Source& source) {
   if (name == "char" || name == "int8") return {1, true, true};
   if (name == "uchar" || name == "uint8") return {1, true, false};
   if (name == "short" || name == "int16") return {2, true, true};
@@ -294,7 +305,7 @@ inline Ply_type ply_type(std::string_view name, const std::string& where) {
   if (name == "uint" || name == "uint32") return {4, true, false};
   if (name == "float" || name == "float32") return {4, false, true};
   if (name == "double" || name == "float64") return {8, false, true};
-  throw Bad_input("'" + shown(name) + "' is not a PLY type" + where);
+  throw Bad_input("'" + shown(name) + "' is not a PLY type" + source.where());
 }
 
 struct Ply_property {
@@ -321,8 +332,8 @@ class Ply_body {
   double value(const Ply_type& t) {
     if (ascii()) {
       const std::string_view tok = token();
-      if (t.integer) return double(integer(tok, "PLY integer", where()));
-      return number(tok, where());
+      if (t.integer) return double(integer(tok, "PLY integer", *this));
+      return number(tok, *this);
     }
     if (left() < std::size_t(t.bytes)) throw Bad_input("the file ends inside the PLY data");
     unsigned char b[8];
@@ -404,18 +415,18 @@ inline Soup parse_ply(std::string_view text) {
       if (format == -2) throw Bad_input("'" + shown(t[1]) + "' is not a PLY format" + head.where());
     } else if (t[0] == "element") {
       if (t.size() != 3) throw Bad_input("a PLY element line needs a name and a count" + head.where());
-      elements.push_back({std::string(t[1]), count(t[2], "element count", body_bytes, 0, head.where()), {}});
+      elements.push_back({std::string(t[1]), count(t[2], "element count", body_bytes, 0, head), {}});
     } else if (t[0] == "property") {
       if (elements.empty()) throw Bad_input("a PLY property comes before any element" + head.where());
       Ply_property p;
       if (t.size() == 5 && t[1] == "list") {
         p.list = true;
-        p.count_type = ply_type(t[2], head.where());
-        p.type = ply_type(t[3], head.where());
+        p.count_type = ply_type(t[2], head);
+        p.type = ply_type(t[3], head);
         p.name = std::string(t[4]);
         if (!p.count_type.integer) throw Bad_input("a PLY list count of type " + shown(t[2]) + head.where());
       } else if (t.size() == 3) {
-        p.type = ply_type(t[1], head.where());
+        p.type = ply_type(t[1], head);
         p.name = std::string(t[2]);
       } else {
         throw Bad_input("a PLY property line needs a type and a name" + head.where());
@@ -544,8 +555,8 @@ inline Soup parse_ascii_stl(std::string_view text) {
       if (corners < 0) throw Bad_input("'vertex' outside a facet" + in.where());
       if (in.tokens.size() != 4) throw Bad_input("an STL vertex needs 3 coordinates" + in.where());
       if (corners == 3) not_a_triangle(f, 4);
-      t[std::size_t(corners++)] = merge.index({number(in.tokens[1], in.where()), number(in.tokens[2], in.where()),
-                                               number(in.tokens[3], in.where())}, s);
+      t[std::size_t(corners++)] = merge.index({number(in.tokens[1], in), number(in.tokens[2], in),
+                                               number(in.tokens[3], in)}, s);
     } else if (key == "endfacet") {
       if (corners != 3) not_a_triangle(f, corners < 0 ? 0 : corners);
       s.triangles.push_back(t);
@@ -622,12 +633,12 @@ inline Soup parse_ts(std::string_view text) {
       in_header = in.tokens.back().find('}') == std::string_view::npos;
     } else if (key == "VRTX" || key == "PVRTX") {
       if (in.tokens.size() < 5) throw Bad_input("a " + std::string(key) + " line needs an id and 3 coordinates" + in.where());
-      const long long k = integer(in.tokens[1], "vertex id", in.where());
+      const long long k = integer(in.tokens[1], "vertex id", in);
       if (!id.emplace(k, s.points.size()).second) throw Bad_input("vertex id " + std::to_string(k) + " is defined twice" + in.where());
-      s.points.push_back({number(in.tokens[2], in.where()), number(in.tokens[3], in.where()), number(in.tokens[4], in.where())});
+      s.points.push_back({number(in.tokens[2], in), number(in.tokens[3], in), number(in.tokens[4], in)});
     } else if (key == "ATOM" || key == "PATOM") {
       if (in.tokens.size() < 3) throw Bad_input("an ATOM line needs two vertex ids" + in.where());
-      const long long k = integer(in.tokens[1], "vertex id", in.where()), ref = integer(in.tokens[2], "vertex id", in.where());
+      const long long k = integer(in.tokens[1], "vertex id", in), ref = integer(in.tokens[2], "vertex id", in);
       const auto it = id.find(ref);
       if (it == id.end()) throw Bad_input("ATOM " + std::to_string(k) + " refers to vertex id " + std::to_string(ref) + ", not defined before" + in.where());
       if (!id.emplace(k, it->second).second) throw Bad_input("vertex id " + std::to_string(k) + " is defined twice" + in.where());
@@ -636,7 +647,7 @@ inline Soup parse_ts(std::string_view text) {
       if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
       std::array<std::size_t, 3> t{};
       for (int j = 0; j < 3; ++j) {
-        const long long k = integer(in.tokens[std::size_t(j) + 1], "vertex id", in.where());
+        const long long k = integer(in.tokens[std::size_t(j) + 1], "vertex id", in);
         const auto it = id.find(k);
         if (it == id.end()) throw Bad_input("face " + std::to_string(f) + " refers to vertex id " + std::to_string(k) + ", not defined before it" + in.where());
         t[std::size_t(j)] = it->second;
@@ -647,9 +658,15 @@ inline Soup parse_ts(std::string_view text) {
   return s;
 }
 
+/// The corner c = 3 f + k of a soup is triangle f's directed edge from its
+/// vertex k to its vertex k + 1 (mod 3); its twin is the corner of the same
+/// edge the other way, or no_twin on the border.
+constexpr std::uint32_t no_twin = std::numeric_limits<std::uint32_t>::max();
+
 /// Checks that a triangle soup is an oriented 2-manifold mesh, with a message
-/// naming the first fault found.
-inline void check_soup(const Soup& soup) {
+/// naming the first fault found; returns the twin of every corner, which a
+/// mesh is built from (build_mesh).
+inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
   const auto& points = soup.points;
   const auto& polys = soup.triangles;
   if (polys.empty()) throw Bad_input("the mesh has no faces");
@@ -669,58 +686,89 @@ inline void check_soup(const Soup& soup) {
     if (p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
       throw Bad_input("face " + std::to_string(f) + " repeats a vertex");
   }
-  if (np > std::size_t(std::numeric_limits<std::uint32_t>::max())) throw Bad_input("the mesh has more than 2^32 vertices");
-  // the corners around each vertex v, in CSR: for each face (v, b, c), its
-  // directed edge v -> b and the link edge b -> c. Each vertex's corners are
-  // sorted by b, so that a directed edge twice is two neighbours, and the link
-  // is walked by binary search: linear in the soup for bounded valence, and
-  // k log k at a vertex of valence k (a cone's apex), with no hash table.
+  if (np >= std::size_t(no_twin)) throw Bad_input("the mesh has 2^32 vertices or more");
+  if (polys.size() >= std::size_t(no_twin / 3)) throw Bad_input("the mesh has 2^32 / 3 faces or more");
+  // the corners at each vertex v, in CSR: for each face (v, b, c), its
+  // directed edge v -> b (corner id) and the link edge b -> c. Each vertex's
+  // corners are sorted by b, so that a directed edge twice is two neighbours,
+  // and a twin and the link are found by search: linear in the soup for
+  // bounded valence, k log k at a vertex of valence k (a cone's apex), with no
+  // hash table.
   struct Corner {
     std::uint32_t from, to;  // the link edge b -> c
-    std::size_t face;
+    std::uint32_t id;        // 3 f + k
   };
-  std::vector<std::size_t> begin(np + 1, 0);
+  const std::uint32_t nc = std::uint32_t(3 * polys.size());
+  std::vector<std::uint32_t> begin(np + 1, 0);
   for (const auto& p : polys)
     for (std::size_t v : p) ++begin[v + 1];
   for (std::size_t i = 0; i < np; ++i) begin[i + 1] += begin[i];
-  std::vector<Corner> corner(begin[np]);
+  // every entry written once below: no zeroing pass over the largest array
+  const std::unique_ptr<Corner[]> corner(new Corner[nc]);
   {
-    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
-    for (std::size_t f = 0; f < polys.size(); ++f)
-      for (int k = 0; k < 3; ++k)
-        corner[fill[polys[f][k]]++] = {std::uint32_t(polys[f][(k + 1) % 3]), std::uint32_t(polys[f][(k + 2) % 3]), f};
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+    for (std::uint32_t c = 0; c < nc; ++c) {
+      const auto& p = polys[c / 3];
+      const std::uint32_t k = c % 3;
+      corner[fill[p[k]]++] = {std::uint32_t(p[(k + 1) % 3]), std::uint32_t(p[(k + 2) % 3]), c};
+    }
   }
+  // a vertex of at most this many corners searches them one by one
+  constexpr std::size_t small = 16;
+  auto find_from = [](const Corner* first, const Corner* last, std::uint32_t u) -> const Corner* {
+    if (std::size_t(last - first) <= small) {
+      for (const Corner* c = first; c != last; ++c)
+        if (c->from == u) return c;
+      return nullptr;
+    }
+    const Corner* c = std::lower_bound(first, last, u, [](const Corner& x, std::uint32_t w) { return x.from < w; });
+    return c != last && c->from == u ? c : nullptr;
+  };
   std::vector<std::uint32_t> tos;
   for (std::size_t v = 0; v < np; ++v) {
-    Corner* const first = corner.data() + begin[v];
-    Corner* const last = corner.data() + begin[v + 1];
+    Corner* const first = corner.get() + begin[v];
+    Corner* const last = corner.get() + begin[v + 1];
     const std::size_t n = std::size_t(last - first);
     if (n == 0) continue;  // isolated vertex: kept, never moved
-    std::sort(first, last, [](const Corner& x, const Corner& y) { return x.from != y.from ? x.from < y.from : x.face < y.face; });
+    // by b, ties by face (one corner per face at v: by id)
+    auto by_from = [](const Corner& x, const Corner& y) { return x.from != y.from ? x.from < y.from : x.id < y.id; };
+    if (n <= small) {
+      for (Corner* c = first + 1; c != last; ++c)
+        for (Corner* d = c; d != first && by_from(*d, d[-1]); --d) std::swap(*d, d[-1]);
+    } else {
+      std::sort(first, last, by_from);
+    }
     for (const Corner* c = first; c + 1 < last; ++c)
       if (c->from == c[1].from)
-        throw Bad_input("faces " + std::to_string(c->face) + " and " + std::to_string(c[1].face) +
+        throw Bad_input("faces " + std::to_string(c->id / 3) + " and " + std::to_string(c[1].id / 3) +
                         " both run along edge " + std::to_string(v) + "-" + std::to_string(c->from) +
                         " in the same direction (inconsistent orientation, a duplicate face, or a "
                         "non-manifold edge)");
-    auto link_from = [&](std::uint32_t u) -> const Corner* {
-      const Corner* c = std::lower_bound(first, last, u, [](const Corner& x, std::uint32_t w) { return x.from < w; });
-      return c != last && c->from == u ? c : nullptr;
-    };
     // start at the link vertex without predecessor (open fan), else anywhere
-    tos.clear();
-    for (const Corner* c = first; c != last; ++c) tos.push_back(c->to);
-    std::sort(tos.begin(), tos.end());
     std::uint32_t start = first->from;
-    for (const Corner* c = first; c != last; ++c)
-      if (!std::binary_search(tos.begin(), tos.end(), c->from)) {
-        start = c->from;
-        break;
+    if (n <= small) {
+      for (const Corner* c = first; c != last; ++c) {
+        bool preceded = false;
+        for (const Corner* d = first; d != last && !preceded; ++d) preceded = d->to == c->from;
+        if (!preceded) {
+          start = c->from;
+          break;
+        }
       }
+    } else {
+      tos.clear();
+      for (const Corner* c = first; c != last; ++c) tos.push_back(c->to);
+      std::sort(tos.begin(), tos.end());
+      for (const Corner* c = first; c != last; ++c)
+        if (!std::binary_search(tos.begin(), tos.end(), c->from)) {
+          start = c->from;
+          break;
+        }
+    }
     std::size_t walked = 0;
     std::uint32_t cur = start;
     while (walked <= n) {
-      const Corner* c = link_from(cur);
+      const Corner* c = find_from(first, last, cur);
       if (!c) break;
       cur = c->to;
       ++walked;
@@ -730,6 +778,15 @@ inline void check_soup(const Soup& soup) {
       throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
                       "more than one fan)");
   }
+  // the twin of corner v -> b: the corner at b from v
+  std::vector<std::uint32_t> twin(nc);  // each corner's entry written once
+  for (std::size_t v = 0; v < np; ++v)
+    for (std::uint32_t e = begin[v]; e < begin[v + 1]; ++e) {
+      const std::uint32_t b = corner[e].from;
+      const Corner* t = find_from(corner.get() + begin[b], corner.get() + begin[b + 1], std::uint32_t(v));
+      twin[corner[e].id] = t ? t->id : no_twin;
+    }
+  return twin;
 }
 
 /// The formats read (and written), by lower-case file extension.

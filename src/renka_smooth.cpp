@@ -1,8 +1,10 @@
 // renka-smooth: command-line front end of Renka::smooth_mesh.
+#include "huge_pages.h"
 #include "smooth_run.h"
 
 #include <Renka/version.h>
 
+#include <chrono>
 #include <climits>
 #include <csignal>
 #include <memory>
@@ -222,10 +224,21 @@ void check_paths(const Options& o) {
   if (report == output) throw Usage_error("--report names the OUTPUT file");
 }
 
+/// Wall-clock seconds of the tool's steps around the library's run.
+struct Tool_seconds {
+  double read = 0, quality = 0, hausdorff = 0, write = 0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 nlohmann::json report_json(const Options& o, const Renka::Smoothing_report& rep, const Renka::Mesh_quality& before,
-                           const Renka::Mesh_quality& after, double h) {
+                           const Renka::Mesh_quality& after, double h, const Tool_seconds& t) {
   const renka_cli::Run_description d{o.input, o.output, o.method_name, o.seed_settings, o.s.number_of_threads};
-  return renka_cli::report_json(d, rep, before, after, h);
+  nlohmann::json j = renka_cli::report_json(d, rep, before, after, h);
+  j["tool_seconds"] = {{"read", t.read}, {"quality", t.quality}, {"hausdorff", t.hausdorff}, {"write", t.write}};
+  return j;
 }
 
 }  // namespace
@@ -244,8 +257,11 @@ int main(int argc, char** argv) {
     return 3;
   }
   renka_cli::Mesh mesh;
+  Tool_seconds tool;
+  auto clock = std::chrono::steady_clock::now();
   try {
     renka_cli::read_mesh(o.input, mesh);
+    tool.read = seconds_since(clock);
   } catch (const renka_cli::Bad_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
     return 2;
@@ -258,7 +274,9 @@ int main(int argc, char** argv) {
   const bool with_h = !o.report.empty();
   std::optional<renka_cli::Mesh> original;
   if (with_h) original = mesh;
+  clock = std::chrono::steady_clock::now();
   const Renka::Mesh_quality before = Renka::mesh_quality(mesh);
+  tool.quality = seconds_since(clock);
   const bool progress = !o.quiet && ::isatty(2);
 
   const Renka::internal::Settings& st = o.s;
@@ -289,8 +307,12 @@ int main(int argc, char** argv) {
   if (progress) std::fprintf(stderr, "\n");
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
+  clock = std::chrono::steady_clock::now();
   const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density);
+  tool.quality += seconds_since(clock);
+  clock = std::chrono::steady_clock::now();
   const double h = with_h ? Renka::hausdorff_percent(*original, mesh) : 0.0;
+  tool.hausdorff = seconds_since(clock);
   original.reset();
 
   auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
@@ -303,16 +325,18 @@ int main(int argc, char** argv) {
   try {
     // both files through temporaries; renamed only when both are written
     renka_cli::Atomic_file out(o.output, 0);
+    clock = std::chrono::steady_clock::now();
     renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density);
+    tool.write = seconds_since(clock);
     std::unique_ptr<renka_cli::Atomic_file> report;
     if (!o.report.empty() && o.report != "-") {
       report = std::make_unique<renka_cli::Atomic_file>(o.report, 1);
-      report->stream() << report_json(o, rep, before, after, h).dump(2) << "\n";
+      report->stream() << report_json(o, rep, before, after, h, tool).dump(2) << "\n";
       report->finish(true);
     }
     out.commit();
     if (report) report->commit();
-    if (o.report == "-") std::cout << report_json(o, rep, before, after, h).dump(2) << std::endl;
+    if (o.report == "-") std::cout << report_json(o, rep, before, after, h, tool).dump(2) << std::endl;
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 3;

@@ -6,6 +6,7 @@
 #include <Renka/smooth_mesh.h>
 
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -16,17 +17,19 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace renka_cli;
   renka_io::Soup soup;
+  std::vector<std::uint32_t> twin;
   try {  // the tool's own OFF reader and check
     soup = renka_io::parse_off(std::string_view(reinterpret_cast<const char*>(data), size));
     if (soup.points.size() > 20000 || soup.triangles.size() > 40000) return 0;  // bounded work per input
-    check_soup(soup);
+    twin = check_soup(soup);
   } catch (const Bad_input&) {
     return 0;
   }
-  std::vector<Point> points;
-  for (const auto& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
   Mesh mesh;
-  build_mesh(points, soup.triangles, mesh);  // as the tool builds it
+  build_mesh(soup, twin, mesh);  // as the tool builds it
+  if (!CGAL::is_valid_polygon_mesh(mesh) && std::none_of(mesh.vertices().begin(), mesh.vertices().end(),
+                                                         [&](Mesh::Vertex_index v) { return mesh.is_isolated(v); }))
+    std::abort();  // check_soup accepted what is not a mesh
   const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces();
   try {
     Renka::smooth_mesh(mesh, Renka::parameters::number_of_iterations(2).check_validity(true));

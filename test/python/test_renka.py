@@ -115,6 +115,10 @@ def test_same_result_and_report_as_the_tool(options):
             assert sorted(a) == sorted(b), where
             for key in a:
                 same_keys(a[key], b[key], where + "." + key)
+    # the tool's own steps (reading, the figures, h, writing) are timed in the tool's report only
+    tool_steps = tool_report.pop("tool_seconds")
+    assert sorted(tool_steps) == ["hausdorff", "quality", "read", "write"]
+    assert all(t >= 0 for t in tool_steps.values())
     same_keys(report, tool_report, "report")
     for key in ("seconds", "input_file", "output_file"):
         report.pop(key), tool_report.pop(key)
