@@ -20,6 +20,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -201,6 +202,49 @@ TEST(Readers, ToolBuildsTheMeshCgalsReaderBuilds) {
     for (auto h : a.halfedges())
       differ += a.next(h) != b.next(h) || a.target(h) != b.target(h) || a.face(h) != b.face(h);
     EXPECT_EQ(differ, 0u) << name;
+  }
+}
+
+TEST(Readers, TwinsPairTheCornersOfEachEdge) {
+  // check_soup's twins, from which build_mesh makes the halfedges: an
+  // involution pairing a -> b with b -> a, and no twin exactly on the border
+  for (const char* name : {"mesh_with_border.off", "elephant-with-holes.off", "cow.off"}) {
+    const std::string bytes = renka_io::read_bytes(std::string(RENKA_DATA_DIR) + "/" + name);
+    const renka_io::Soup soup = renka_io::parse("off", bytes);
+    const std::vector<std::uint32_t> twin = renka_io::check_soup(soup);
+    ASSERT_EQ(twin.size(), 3 * soup.triangles.size()) << name;
+    auto from = [&](std::size_t c) { return soup.triangles[c / 3][c % 3]; };
+    auto to = [&](std::size_t c) { return soup.triangles[c / 3][(c % 3 + 1) % 3]; };
+    std::size_t bad = 0, border = 0;
+    for (std::size_t c = 0; c < twin.size(); ++c) {
+      if (twin[c] == renka_io::no_twin) {
+        ++border;
+        continue;
+      }
+      bad += twin[twin[c]] != c || from(twin[c]) != to(c) || to(twin[c]) != from(c);
+    }
+    EXPECT_EQ(bad, 0u) << name;
+    Mesh m;
+    renka_cli::read_mesh(std::string(RENKA_DATA_DIR) + "/" + name, m);
+    std::size_t mesh_border = 0;
+    for (auto h : m.halfedges()) mesh_border += m.is_border(h);
+    EXPECT_EQ(border, mesh_border) << name;
+  }
+}
+
+TEST(Writers, OffBytesAsCgalWritesThem) {
+  // the tool's OFF writer gives the bytes of CGAL's write_OFF with 17 digits,
+  // on a smoothed mesh (coordinates of 17 digits, negative ones, zeros) and
+  // one with a border
+  for (const char* name : {"cow.off", "mesh_with_border.off"}) {
+    Mesh m = load_cgal_mesh(name);
+    Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(2));
+    m.point(*m.vertices().begin()) = renka_cli::Point(0.0, -0.0, 1e-300);
+    std::ostringstream ours, cgal;
+    ASSERT_TRUE(renka_cli::write_off(ours, m));
+    cgal.precision(17);
+    ASSERT_TRUE(CGAL::IO::write_OFF(cgal, m, CGAL::parameters::stream_precision(17)));
+    EXPECT_EQ(ours.str(), cgal.str()) << name;
   }
 }
 
