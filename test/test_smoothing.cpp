@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -202,7 +203,23 @@ TEST(Readers, ToolBuildsTheMeshCgalsReaderBuilds) {
     for (auto h : a.halfedges())
       differ += a.next(h) != b.next(h) || a.target(h) != b.target(h) || a.face(h) != b.face(h);
     EXPECT_EQ(differ, 0u) << name;
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(b)) << name;
   }
+}
+
+TEST(Readers, EveryAcceptedFileMakesAValidHalfedgeMesh) {
+  // the tool does not run CGAL's validity test on what it builds
+  // (mesh_from_soup): it is run here on every file of test/data/accepted
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(RENKA_SOURCE_DIR) + "/test/data/accepted")) {
+    Mesh m;
+    renka_cli::read_mesh(entry.path().string(), m);
+    bool isolated = false;  // CGAL's test also refuses isolated vertices, which the tool keeps
+    for (auto v : m.vertices()) isolated = isolated || m.is_isolated(v);
+    EXPECT_TRUE(isolated || CGAL::is_valid_polygon_mesh(m)) << entry.path();
+    ++files;
+  }
+  EXPECT_GE(files, 10u);
 }
 
 TEST(Readers, TwinsPairTheCornersOfEachEdge) {
