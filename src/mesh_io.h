@@ -125,19 +125,24 @@ inline void build_mesh(const renka_io::Soup& soup, std::vector<std::uint32_t> tw
   std::vector<std::uint32_t>& half = twin;
   std::vector<H> border;  // the border halfedges, in increasing order
   size_type e = 0;
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::uint32_t t = twin[c];
-    const H h(new_edge(c) ? 2 * e++ : half[t] ^ 1);
-    half[c] = std::uint32_t(h);
-    if (t == renka_io::no_twin) {  // the border halfedge beside it
-      mesh.set_target(mesh.opposite(h), V(size_type(tris[c / 3][c % 3])));
-      mesh.set_face(mesh.opposite(h), Mesh::null_face());
-      border.push_back(mesh.opposite(h));
-    }
-    mesh.set_target(h, V(size_type(tris[c / 3][(c % 3 + 1) % 3])));
-    mesh.set_face(h, F(size_type(c / 3)));
-  }
+  constexpr std::size_t ahead = 48;  // corners: the twin's halfedge asked of memory this early (a file in random order)
   for (std::size_t f = 0; f < tris.size(); ++f) {
+#if defined(__GNUC__)
+    for (std::size_t c = 3 * f + ahead; c < 3 * f + ahead + 3 && c < nc; ++c)
+      if (twin[c] < c) __builtin_prefetch(&half[twin[c]]);
+#endif
+    for (std::size_t k = 0, c = 3 * f; k < 3; ++k, ++c) {
+      const std::uint32_t t = twin[c];
+      const H h(new_edge(c) ? 2 * e++ : half[t] ^ 1);
+      half[c] = std::uint32_t(h);
+      if (t == renka_io::no_twin) {  // the border halfedge beside it
+        mesh.set_target(mesh.opposite(h), V(size_type(tris[f][k])));
+        mesh.set_face(mesh.opposite(h), Mesh::null_face());
+        border.push_back(mesh.opposite(h));
+      }
+      mesh.set_target(h, V(size_type(tris[f][(k + 1) % 3])));
+      mesh.set_face(h, F(size_type(f)));
+    }
     for (std::size_t k = 0; k < 3; ++k) {
       const H h(half[3 * f + k]);
       mesh.set_next(h, H(half[3 * f + (k + 1) % 3]));

@@ -336,6 +336,16 @@ class Ply_body {
       return number(tok, *this);
     }
     if (left() < std::size_t(t.bytes)) throw Bad_input("the file ends inside the PLY data");
+    if (format_ == 1 && little_endian_host) {  // the machine's order: each type read as itself
+      const char* at = body_.data() + pos_;
+      pos_ += std::size_t(t.bytes);
+      if (!t.integer) return t.bytes == 4 ? double(load<float>(at)) : load<double>(at);
+      switch (t.bytes) {
+        case 1: return t.is_signed ? double(load<std::int8_t>(at)) : double(load<std::uint8_t>(at));
+        case 2: return t.is_signed ? double(load<std::int16_t>(at)) : double(load<std::uint16_t>(at));
+        default: return t.is_signed ? double(load<std::int32_t>(at)) : double(load<std::uint32_t>(at));
+      }
+    }
     unsigned char b[8];
     std::memcpy(b, body_.data() + pos_, std::size_t(t.bytes));
     pos_ += std::size_t(t.bytes);
@@ -365,6 +375,18 @@ class Ply_body {
   std::string where() const { return ascii() ? " (line " + std::to_string(line_) + ")" : ""; }
 
  private:
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__)
+  static constexpr bool little_endian_host = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
+#else
+  static constexpr bool little_endian_host = false;  // not known: byte by byte
+#endif
+  /// A value of type T from the bytes at `at`, in this machine's order.
+  template <typename T>
+  static T load(const char* at) {
+    T v;
+    std::memcpy(&v, at, sizeof v);
+    return v;
+  }
   std::string_view token() {
     while (pos_ < body_.size() && (is_space(body_[pos_]) || body_[pos_] == '\n')) {
       if (body_[pos_] == '\n') ++line_;
@@ -724,7 +746,12 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
     const Corner* c = std::lower_bound(first, last, u, [](const Corner& x, std::uint32_t w) { return x.from < w; });
     return c != last && c->from == u ? c : nullptr;
   };
-  std::vector<std::uint32_t> tos;
+  // The twin of corner v -> b is found at v too, where the memory is at hand:
+  // the face with edge b -> v has its corner at v with link edge x -> b, and
+  // in that face the corner before v's is b's (the edge b -> v).
+  auto corner_before = [](std::uint32_t c) { return c % 3 == 0 ? c + 2 : c - 1; };
+  std::vector<std::uint32_t> twin(nc);  // each corner's entry written once
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> tos;  // (to, id), sorted, at a vertex of many corners
   for (std::size_t v = 0; v < np; ++v) {
     Corner* const first = corner.get() + begin[v];
     Corner* const last = corner.get() + begin[v + 1];
@@ -744,27 +771,28 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
                         " both run along edge " + std::to_string(v) + "-" + std::to_string(c->from) +
                         " in the same direction (inconsistent orientation, a duplicate face, or a "
                         "non-manifold edge)");
+    // the corner at v whose link edge ends at u, or null
+    auto find_to = [&](std::uint32_t u) -> const Corner* {
+      if (n <= small) {
+        for (const Corner* d = first; d != last; ++d)
+          if (d->to == u) return d;
+        return nullptr;
+      }
+      const auto it = std::lower_bound(tos.begin(), tos.end(), std::make_pair(u, std::uint32_t(0)));
+      return it != tos.end() && it->first == u ? first + it->second : nullptr;
+    };
+    if (n > small) {
+      tos.clear();
+      for (const Corner* c = first; c != last; ++c) tos.emplace_back(c->to, std::uint32_t(c - first));
+      std::sort(tos.begin(), tos.end());
+    }
     // start at the link vertex without predecessor (open fan), else anywhere
     std::uint32_t start = first->from;
-    if (n <= small) {
-      for (const Corner* c = first; c != last; ++c) {
-        bool preceded = false;
-        for (const Corner* d = first; d != last && !preceded; ++d) preceded = d->to == c->from;
-        if (!preceded) {
-          start = c->from;
-          break;
-        }
+    for (const Corner* c = first; c != last; ++c)
+      if (!find_to(c->from)) {
+        start = c->from;
+        break;
       }
-    } else {
-      tos.clear();
-      for (const Corner* c = first; c != last; ++c) tos.push_back(c->to);
-      std::sort(tos.begin(), tos.end());
-      for (const Corner* c = first; c != last; ++c)
-        if (!std::binary_search(tos.begin(), tos.end(), c->from)) {
-          start = c->from;
-          break;
-        }
-    }
     std::size_t walked = 0;
     std::uint32_t cur = start;
     while (walked <= n) {
@@ -777,15 +805,11 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
     if (walked != n)
       throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
                       "more than one fan)");
-  }
-  // the twin of corner v -> b: the corner at b from v
-  std::vector<std::uint32_t> twin(nc);  // each corner's entry written once
-  for (std::size_t v = 0; v < np; ++v)
-    for (std::uint32_t e = begin[v]; e < begin[v + 1]; ++e) {
-      const std::uint32_t b = corner[e].from;
-      const Corner* t = find_from(corner.get() + begin[b], corner.get() + begin[b + 1], std::uint32_t(v));
-      twin[corner[e].id] = t ? t->id : no_twin;
+    for (const Corner* c = first; c != last; ++c) {
+      const Corner* d = find_to(c->from);
+      twin[c->id] = d ? corner_before(d->id) : no_twin;
     }
+  }
   return twin;
 }
 
