@@ -282,7 +282,8 @@ def main():
         if a and b:
             md.append(f"| {name} | {a['seconds'] / a['nit']:.3f} | {b['seconds'] / b['nit']:.3f} | {seed_s} |")
     md += ["", "At 100K and 1M vertices, on one and two threads, beside CGAL's `tangential_relaxation`:",
-           "[scale.md](scale.md) (`SCALE_DOC=doc/scale.md bash benchmarks/scale.sh`).", ""]
+           "[scale.md](scale.md) (`SCALE_DOC=doc/scale.md bash benchmarks/scale.sh`).", "",
+           "Reading and writing the 1M sphere's files: [io.md](io.md) (`IO_DOC=doc/io.md bash benchmarks/io.sh`).", ""]
 
     # convergence plots on the elephant (seed Figures 8-9), ours and the peers
     colours = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"]
