@@ -320,8 +320,8 @@ class Atomic_file {
 /// CGAL::IO::write_OFF with 17 digits writes (its layout, and std::to_chars
 /// with 17 significant digits prints what a stream of precision 17 prints),
 /// in blocks through a buffer: CGAL's writer looks up every corner's vertex
-/// number in a flat_map and formats through the stream (on a 1M-vertex
-/// sphere a third of the tool's time outside the library).
+/// number in a flat_map and formats through the stream (on the 1M-vertex
+/// Hilbert sphere about 0.8 s of `perf` samples, against 0.25 s for this).
 inline bool write_off(std::ostream& os, const Mesh& mesh) {
   std::string buf;
   constexpr std::size_t block = std::size_t(1) << 20;
