@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -109,7 +110,7 @@ namespace internal {
 /// The largest distance from points sampled on the triangles of `a` to the
 /// surface of `b` (both in one unit frame). Deterministic: each triangle is
 /// sampled on a barycentric grid of spacing about `spacing` (at most `cap`
-/// subdivisions), vertices and edges included. A sample is measured exactly
+/// subdivisions), vertices and edges included, each vertex once. A sample is measured exactly
 /// (an AABB tree of b) only when it could raise the maximum: its distance to
 /// a triangle of b at the same vertex (when the meshes have the same vertices,
 /// as a smoothed mesh and its input) or to the last nearest triangle is an
@@ -145,38 +146,52 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   // meshes coincide no sample needs the tree (which is slow at a vertex of high valence)
   double worst2 = 1e-6 * spacing * spacing;
   std::size_t last = 0;  // the triangle of b nearest to the last sample measured exactly
+  // raises worst2 to the distance of sample q, unless a bound shows it cannot:
+  // q's distances to the triangles of b at vertex c (shared meshes) and to the last nearest one
+  auto measure = [&](const K::Point_3& q, Index c) {
+    double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
+    std::size_t hint = last;  // the nearest triangle known: the tree's query starts from it
+    if (shared)  // at most 32 of them
+      for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {
+        const double d = CGAL::squared_distance(q, triangles[around[k]]);
+        if (d < bound) {
+          bound = d;
+          hint = around[k];
+        }
+      }
+    if (bound <= worst2) return;
+    // a hint far from q (the last sample's triangle, when the faces come in
+    // random order) made each query visit much of the tree: on a 1M-vertex
+    // random sphere the report's h did not end in 20 minutes
+    const auto near = triangles.cbegin() + std::ptrdiff_t(hint);
+    const auto hit = tree.closest_point_and_primitive(q, {near->vertex(0), near});
+    last = std::size_t(hit.second - triangles.cbegin());
+    // the distance to the triangle found, by CGAL::squared_distance, which takes a
+    // degenerate triangle by its sides (the tree's projection does not)
+    worst2 = std::max(worst2, std::min(bound, CGAL::squared_distance(q, *hit.second)));
+  };
+  // each vertex once (a grid's corners; on a mesh of a million triangles, the
+  // only samples), then each triangle's other grid points
+  std::vector<std::uint8_t> used(pa.size(), 0);
+  for (const auto& t : ta)
+    for (Index v : t) used[v] = 1;
+  for (std::size_t v = 0; v < pa.size(); ++v)
+    if (used[v]) measure(point(pa[v]), shared ? Index(v) : Index(0));
   for (const auto& t : ta) {
     const Vec3 &p0 = pa[t[0]], &p1 = pa[t[1]], &p2 = pa[t[2]];
     const double longest = std::sqrt(std::max({norm2(p1 - p0), norm2(p2 - p1), norm2(p0 - p2)}));
     const int n = std::max(1, std::min(cap, int(std::ceil(longest / spacing))));
+    if (n == 1) continue;  // only the corners
+    // the fan of the corner of fewest triangles
+    Index c = t[0];
+    if (shared)
+      for (Index x : t)
+        if (first[x + 1] - first[x] < first[c + 1] - first[c]) c = x;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
+        if ((i == 0 && j == 0) || i == n || j == n) continue;  // a corner
         const double u = double(i) / n, v = double(j) / n;
-        const K::Point_3 q = point(p0 + u * (p1 - p0) + v * (p2 - p0));
-        double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
-        std::size_t hint = last;  // the nearest triangle known: the tree's query starts from it
-        if (shared) {  // the fan of the corner of fewest triangles, at most 32 of them
-          Index c = t[0];
-          for (Index x : t)
-            if (first[x + 1] - first[x] < first[c + 1] - first[c]) c = x;
-          for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {
-            const double d = CGAL::squared_distance(q, triangles[around[k]]);
-            if (d < bound) {
-              bound = d;
-              hint = around[k];
-            }
-          }
-        }
-        if (bound <= worst2) continue;
-        // a hint far from q (the last sample's triangle, when the faces come in
-        // random order) made each query visit much of the tree: on a 1M-vertex
-        // random sphere the report's h did not end in 20 minutes
-        const auto near = triangles.cbegin() + std::ptrdiff_t(hint);
-        const auto hit = tree.closest_point_and_primitive(q, {near->vertex(0), near});
-        last = std::size_t(hit.second - triangles.cbegin());
-        // the distance to the triangle found, by CGAL::squared_distance, which takes a
-        // degenerate triangle by its sides (the tree's projection does not)
-        worst2 = std::max(worst2, std::min(bound, CGAL::squared_distance(q, *hit.second)));
+        measure(point(p0 + u * (p1 - p0) + v * (p2 - p0)), c);
       }
   }
   return worst2 > 1e-6 * spacing * spacing ? std::sqrt(worst2) : 0.0;
