@@ -3,7 +3,7 @@
 // "madvise", Debian's default). A run on a large mesh fills hundreds of MB of
 // fresh memory: reading the file, checking and building the mesh, the run's
 // set-up and the Hausdorff figure's samples, and in a virtual machine each 4 KiB
-// page's first touch costs microseconds. Huge pages take 512 times fewer.
+// page's first touch costs microseconds; a 2 MiB page is one first touch for 512 of them.
 // Include this header in exactly one translation unit of a program: it
 // replaces the global operator new.
 #ifndef RENKA_SRC_HUGE_PAGES_H

@@ -162,10 +162,10 @@ inline void build_mesh(const renka_io::Soup& soup, std::vector<std::uint32_t> tw
 /// Builds `mesh` from `soup` (emptied) once check_soup accepts it; throws
 /// Bad_input naming the fault. What check_soup accepts build_mesh makes a
 /// valid halfedge mesh, with no second check at run time (CGAL's validity
-/// test took a sixth of reading a 1M-vertex file): the tests read every mesh
-/// of test/data/accepted and of libcgal-demo they use through it and check
-/// CGAL's test on the result, and the fuzzer (fuzz_smooth) does on every soup
-/// it finds accepted.
+/// test took a sixth of reading a 1M-vertex file): the tests run CGAL's test
+/// on what it builds from every file of test/data/accepted and from four
+/// meshes of libcgal-demo, and the fuzzer (fuzz_smooth) on every soup it
+/// finds accepted.
 inline void mesh_from_soup(renka_io::Soup& soup, Mesh& mesh) {
   build_mesh(soup, renka_io::check_soup(soup), mesh);
   soup = {};
