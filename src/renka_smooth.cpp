@@ -4,7 +4,6 @@
 
 #include <Renka/version.h>
 
-#include <chrono>
 #include <climits>
 #include <csignal>
 #include <memory>
@@ -224,14 +223,10 @@ void check_paths(const Options& o) {
   if (report == output) throw Usage_error("--report names the OUTPUT file");
 }
 
-/// Wall-clock seconds of the tool's steps around the library's run.
+/// Wall-clock seconds of the tool's steps around the library's run (each a Stopwatch's total).
 struct Tool_seconds {
   double read = 0, quality = 0, hausdorff = 0, write = 0;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::json report_json(const Options& o, const Renka::Smoothing_report& rep, const Renka::Mesh_quality& before,
                            const Renka::Mesh_quality& after, double h, const Tool_seconds& t) {
@@ -258,10 +253,9 @@ int main(int argc, char** argv) {
   }
   renka_cli::Mesh mesh;
   Tool_seconds tool;
-  auto clock = std::chrono::steady_clock::now();
   try {
+    const Renka::internal::Stopwatch watch(tool.read);
     renka_cli::read_mesh(o.input, mesh);
-    tool.read = seconds_since(clock);
   } catch (const renka_cli::Bad_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
     return 2;
@@ -274,9 +268,10 @@ int main(int argc, char** argv) {
   const bool with_h = !o.report.empty();
   std::optional<renka_cli::Mesh> original;
   if (with_h) original = mesh;
-  clock = std::chrono::steady_clock::now();
-  const Renka::Mesh_quality before = Renka::mesh_quality(mesh);
-  tool.quality = seconds_since(clock);
+  const Renka::Mesh_quality before = [&] {
+    const Renka::internal::Stopwatch watch(tool.quality);
+    return Renka::mesh_quality(mesh);
+  }();
   const bool progress = !o.quiet && ::isatty(2);
 
   const Renka::internal::Settings& st = o.s;
@@ -307,12 +302,14 @@ int main(int argc, char** argv) {
   if (progress) std::fprintf(stderr, "\n");
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
-  clock = std::chrono::steady_clock::now();
-  const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density);
-  tool.quality += seconds_since(clock);
-  clock = std::chrono::steady_clock::now();
-  const double h = with_h ? Renka::hausdorff_percent(*original, mesh) : 0.0;
-  tool.hausdorff = seconds_since(clock);
+  const Renka::Mesh_quality after = [&] {
+    const Renka::internal::Stopwatch watch(tool.quality);
+    return renka_cli::result_quality(mesh, st, density);
+  }();
+  const double h = [&] {
+    const Renka::internal::Stopwatch watch(tool.hausdorff);
+    return with_h ? Renka::hausdorff_percent(*original, mesh) : 0.0;
+  }();
   original.reset();
 
   auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
@@ -325,9 +322,10 @@ int main(int argc, char** argv) {
   try {
     // both files through temporaries; renamed only when both are written
     renka_cli::Atomic_file out(o.output, 0);
-    clock = std::chrono::steady_clock::now();
-    renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density);
-    tool.write = seconds_since(clock);
+    {
+      const Renka::internal::Stopwatch watch(tool.write);
+      renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density);
+    }
     std::unique_ptr<renka_cli::Atomic_file> report;
     if (!o.report.empty() && o.report != "-") {
       report = std::make_unique<renka_cli::Atomic_file>(o.report, 1);
