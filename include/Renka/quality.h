@@ -91,7 +91,8 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   // in the unit frame: no squared area overflows or underflows at any scale
   const internal::Unit_frame frame = internal::Unit_frame::of(pos);
   for (internal::Vec3& p : pos) p = frame.to_unit(p);
-  const internal::Mesh_figures fig = internal::measure_triangles(pos, tri, has_density ? density.data() : nullptr, true);
+  const internal::Mesh_figures fig = internal::measure_triangles(pos, tri, has_density ? density.data() : nullptr,
+                                                                   internal::Figure_set::quality);
   Mesh_quality out;
   if (fig.triangles == 0) return out;
   out.q_min = fig.q_min;

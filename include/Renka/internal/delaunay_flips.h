@@ -176,9 +176,12 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
 /// The cyclic 1-rings of the vertices `movable(i)` keeps, from `ct`, into `m`
 /// (as build_connectivity makes them from the mesh; each ring starts at
 /// ct.corner_of), on `threads` threads (the rings are the same). A mover's
-/// star is closed inside the part.
+/// star is closed inside the part. With `touched` (lawson_flips' marks, the
+/// rings in `m` those of the table before its flips), only the rings of the
+/// vertices marked are walked, the others copied: the same rings.
 template <typename Movable>
-void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arrays& m, int threads = 1) {
+void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arrays& m, int threads = 1,
+                        const std::vector<std::uint8_t>* touched = nullptr) {
   // calls f(corner) for the corners at vertex i, around it: triangle (v, a, b)
   // at corner c, a enters the ring; the next triangle around v lies across
   // (v, b), the edge opposite a
@@ -204,7 +207,8 @@ void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arr
     if (has_ring(i)) around(i, [&](Index) { ++n; });
     return n;
   };
-  fill_rings(m, ct.opp.size(), threads, degree, walk);
+  if (touched) refill_rings(m, *touched, threads, degree, walk);
+  else fill_rings(m, ct.opp.size(), threads, degree, walk);
 }
 
 /// Whether Lawson may flip the edge ab of the quad with apexes c (beside a,b
@@ -266,11 +270,14 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 /// (one that leaves the input surface), `edge_exists(c, d)` whether the mesh
 /// has the edge already (then no flip); `on_flip(a, b, h)` is called before
 /// edge ab flips, h the number of its halfedge from a to b (Corner_table::side)
-/// or no_index. Returns the number of flips.
+/// or no_index. Returns the number of flips. With `touched` (by vertex, all
+/// 0 on entry), marks every vertex whose 1-ring, or the apex across one of
+/// its star's outer edges, a flip changed: the quad's four corners and the
+/// apexes across its four sides.
 template <typename Movable, typename NewEdgeAllowed, typename EdgeExists, typename OnFlip>
 std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const Flip_options& opt, const Movable& movable,
                          const NewEdgeAllowed& new_edge_allowed, const EdgeExists& edge_exists, const OnFlip& on_flip,
-                         int threads = 1) {
+                         int threads = 1, std::vector<std::uint8_t>* touched = nullptr) {
   using CT = Corner_table;
   const Index nc_all = Index(ct.opp.size());
   // whether the edge opposite corner c (its first corner) is to flip, by the quad alone
@@ -331,6 +338,11 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     ct.corner_of[A] = t + 1;
     ct.corner_of[D] = t + 2;
     ct.corner_of[B] = u + 1;
+    if (touched) {
+      for (Index v : {A, B, C, D}) (*touched)[v] = 1;
+      for (Index k : {t, t + 2, u, u + 2})
+        if (const Index x = ct.across(k); x != no_index) (*touched)[x] = 1;
+    }
     auto queue = [&](Index k) {
       if (!queued[k]) {
         queued[k] = 1;

@@ -31,7 +31,15 @@ struct Triangle_measure {
 /// The corner (0: a, 1: b, 2: c) of the smallest angle, opposite the shortest
 /// side; from the squared sides.
 inline int smallest_corner(double lab, double lbc, double lca) {
-  return (lab <= lbc && lab <= lca) ? 2 : (lbc <= lca ? 0 : 1);
+  // selects, not branches: on an irregular mesh the corner is a coin toss
+  const int k = lbc <= lca ? 0 : 1;
+  return ((lab <= lbc) & (lab <= lca)) ? 2 : k;
+}
+
+/// The corner of the largest angle, opposite the longest side; from the squared sides.
+inline int largest_corner(double lab, double lbc, double lca) {
+  const int k = lbc >= lca ? 0 : 1;
+  return ((lab >= lbc) & (lab >= lca)) ? 2 : k;
 }
 
 /// Cosine of the angle at corner k, from the edge vectors ab = b - a, bc, ca
@@ -43,7 +51,8 @@ inline double corner_cosine(const Vec3& ab, const Vec3& bc, const Vec3& ca, doub
   return -dot(bc, ca) / (dbc * dca);
 }
 
-inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+/// Without `with_angles` the cosines stay 1 and -1 (the scale figures do not read them).
+inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec3& c, bool with_angles = true) {
   Triangle_measure t;
   const Vec3 ab = b - a, bc = c - b, ca = a - c;
   const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
@@ -53,17 +62,9 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
   t.twice_area = norm(cross(ab, ca));
   t.smallest_corner = smallest_corner(lab, lbc, lca);
   // the largest angle is opposite the longest side
-  if (lab >= lbc && lab >= lca) {
-    t.largest_corner = 2;
-    t.longest = t.ab;
-  } else if (lbc >= lca) {
-    t.largest_corner = 0;
-    t.longest = t.bc;
-  } else {
-    t.largest_corner = 1;
-    t.longest = t.ca;
-  }
-  if (t.ab > 0 && t.bc > 0 && t.ca > 0) {
+  t.largest_corner = largest_corner(lab, lbc, lca);
+  t.longest = t.largest_corner == 2 ? t.ab : (t.largest_corner == 0 ? t.bc : t.ca);
+  if (with_angles && t.ab > 0 && t.bc > 0 && t.ca > 0) {
     t.cos_smallest = corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, t.smallest_corner);
     t.cos_largest = corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, t.largest_corner);
   }
@@ -161,21 +162,28 @@ struct Mesh_figures {
   double area = 0;                // total area (Figure_sum with_quality)
 };
 
-/// Sums triangles into Mesh_figures; add() in a fixed order gives fixed bits.
-/// The radius ratio q and the area are summed only `with_quality` (the sweeps do not read them).
+/// Which figures a Figure_sum makes: the scale (triangles, degenerate ones,
+/// twice_area_max, mean_edge, mean_diameter: what a sweep reads); those and
+/// the angles and sigma (what an iteration records); those and q and the area.
+enum class Figure_set { scale, iteration, quality };
+
+/// Sums triangles into Mesh_figures; add() in a fixed order gives fixed bits,
+/// the same bits of a figure whichever set includes it.
 class Figure_sum {
  public:
-  explicit Figure_sum(bool with_quality = true) : with_q_(with_quality) {}
+  explicit Figure_sum(Figure_set set = Figure_set::quality)
+      : with_angles_(set != Figure_set::scale), with_q_(set == Figure_set::quality) {}
 
   /// Adds triangle (a, b, c), its area weighted by `weight` in sigma; the
   /// corners must outlive result(), which reads those of the extreme triangles.
   void add(const Vec3& a, const Vec3& b, const Vec3& c, double weight) {
-    const Triangle_measure t = measure_triangle(a, b, c);
+    const Triangle_measure t = measure_triangle(a, b, c, with_angles_);
     f_.triangles += 1;
     f_.degenerate += t.twice_area > 0 ? 0 : 1;
     sum_edge_ += t.ab + t.bc + t.ca;
     sum_diameter_ += t.longest;
     f_.twice_area_max = std::max(f_.twice_area_max, t.twice_area);
+    if (!with_angles_) return;
     if (t.cos_smallest > f_.max_cos_min_angle) {
       f_.max_cos_min_angle = t.cos_smallest;
       smallest_ = {&a, &b, &c};
@@ -247,7 +255,7 @@ class Figure_sum {
   static double extreme_angle(const std::array<const Vec3*, 3>& t, int corner) {
     return corner_angle_degrees(*t[0], *t[1], *t[2], corner);
   }
-  bool with_q_;
+  bool with_angles_, with_q_;
   Mesh_figures f_;
   double sum_edge_ = 0, sum_diameter_ = 0, sum_r_ = 0, sum_rr_ = 0, sum_q_ = 0;
   double q_min_ = 1e300, min_cos_max_angle_ = 1;
@@ -269,8 +277,8 @@ inline void sum_triangles(const std::vector<Vec3>& pos, const std::vector<std::a
 /// Figures of the triangles `tri` of the points `pos`; `density` (by point)
 /// may be null for uniform density.
 inline Mesh_figures measure_triangles(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
-                                      const double* density, bool with_quality) {
-  Figure_sum sum(with_quality);
+                                      const double* density, Figure_set set) {
+  Figure_sum sum(set);
   sum_triangles(pos, tri, density, 0, tri.size(), sum);
   return sum.result();
 }

@@ -28,6 +28,9 @@ struct Mesh_arrays {
   std::vector<std::array<Index, 3>> tri;  // triangles of the mesh
   std::size_t max_ring = 0;               // largest 1-ring
   bool with_outer = false;                // build `outer` too
+  // refill_rings writes the new rings here, then swaps them in (kept, so that
+  // a refill after each Lawson pass allocates nothing)
+  std::vector<Index> spare_begin, spare_ring, spare_outer;
 };
 
 /// Spreads the low 21 bits of x to every third bit (for morton_order).
@@ -111,6 +114,53 @@ void fill_rings(Mesh_arrays& m, std::size_t reserve, int threads, const Degree& 
   });
 }
 
+/// fill_rings() when only the vertices `touched` marks can have new rings:
+/// theirs are walked, the others' copied from the rings `m` has (runs of
+/// consecutive unmarked vertices in one copy each). The same rings as
+/// fill_rings() makes, for the cost of a copy of the arrays: after a Lawson
+/// pass on a smoothed mesh, a few vertices in a hundred are marked.
+template <typename Degree, typename Walk>
+void refill_rings(Mesh_arrays& m, const std::vector<std::uint8_t>& touched, int threads, const Degree& degree,
+                  const Walk& walk) {
+  const std::size_t nv = m.pos.size();
+  const std::vector<Index>& old_begin = m.ring_begin;
+  std::vector<Index>& begin = m.spare_begin;
+  begin.resize(nv + 1);
+  begin[0] = 0;
+  m.max_ring = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const Index n = touched[i] ? Index(degree(i)) : old_begin[i + 1] - old_begin[i];
+    m.max_ring = std::max<std::size_t>(m.max_ring, n);
+    begin[i + 1] = begin[i] + n;
+  }
+  m.spare_ring.resize(begin[nv]);
+  m.spare_outer.resize(m.with_outer ? begin[nv] : 0);
+  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    std::size_t i = lo;
+    while (i < hi) {
+      if (touched[i]) {
+        Index k = begin[i];
+        walk(i, [&](Index v, Index across) {
+          m.spare_ring[k] = v;
+          if (m.with_outer) m.spare_outer[k] = across;
+          ++k;
+        });
+        ++i;
+        continue;
+      }
+      const std::size_t first = i;
+      while (i < hi && !touched[i]) ++i;
+      const auto from = std::ptrdiff_t(old_begin[first]), to = std::ptrdiff_t(old_begin[i]);
+      std::copy(m.ring.begin() + from, m.ring.begin() + to, m.spare_ring.begin() + std::ptrdiff_t(begin[first]));
+      if (m.with_outer)
+        std::copy(m.outer.begin() + from, m.outer.begin() + to, m.spare_outer.begin() + std::ptrdiff_t(begin[first]));
+    }
+  });
+  m.ring_begin.swap(m.spare_begin);
+  m.ring.swap(m.spare_ring);
+  m.outer.swap(m.spare_outer);
+}
+
 /// Rebuilds `ring_begin`, `ring`, `tri` (and `outer`) from the mesh: a ring for each
 /// vertex the region lets move, a triangle for each face it selects (the
 /// figures are those of the part smoothed). `vindex(v)` maps a vertex to its
@@ -158,8 +208,9 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
 }
 
 /// Figures of the triangles of `m`; `density` may be null (uniform density).
-inline Mesh_figures compute_figures(const Mesh_arrays& m, const double* density) {
-  return measure_triangles(m.pos, m.tri, density, false);
+inline Mesh_figures compute_figures(const Mesh_arrays& m, const double* density,
+                                    Figure_set set = Figure_set::iteration) {
+  return measure_triangles(m.pos, m.tri, density, set);
 }
 
 }  // namespace internal

@@ -38,16 +38,22 @@ inline bool tangent_basis(const Vec3& p0, const Ring& ring, const Vec3& nrm, Vec
   // copies, e1 written once: a store into e1 could alias p0 or nrm, which made
   // every step of the loop reload them
   const Vec3 c = p0, n = nrm;
-  Vec3 longest;
-  double best = 0;
-  for (int k = 0; k < ring.n; ++k) {
+  auto projected = [&](int k) {
     const Vec3 d = ring(k) - c;
-    const Vec3 t = d - dot(d, n) * n;
-    const double l = norm2(t);
-    if (l > best) { best = l; longest = t; }
+    return d - dot(d, n) * n;
+  };
+  // the index of the longest, chosen without a branch (a random ring
+  // mispredicts one in three: a sixth of the sweep's time on a random
+  // sphere), and its projection made again after the loop, to the same bits
+  double best = 0;
+  int longest = 0;
+  for (int k = 0; k < ring.n; ++k) {
+    const double l = norm2(projected(k));
+    longest = l > best ? k : longest;
+    best = l > best ? l : best;
   }
   if (!(best > 0)) return false;
-  e1 = (1.0 / std::sqrt(best)) * longest;
+  e1 = (1.0 / std::sqrt(best)) * projected(longest);
   e2 = cross(n, e1);
   return true;
 }

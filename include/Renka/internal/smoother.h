@@ -326,6 +326,7 @@ class Smoother {
   void rebuild_rings() {
     build_connectivity(tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_, *region_, m_, threads_);
     corners_stale_ = true;
+    rings_from_table_ = false;
   }
 
   /// Cosine of the smallest angle of the triangles a run can change, those with
@@ -519,11 +520,21 @@ class Smoother {
   const double* density() const { return density_.empty() ? nullptr : density_.data(); }
 
   /// The figures of the current triangles (on threads_ threads when more than one).
-  Mesh_figures figures() const {
+  Mesh_figures figures(Figure_set set = Figure_set::iteration) const {
 #ifdef CGAL_LINKED_WITH_TBB
-    if (threads_ > 1) return parallel_figures(m_, density(), threads_);
+    if (threads_ > 1) return parallel_figures(m_, density(), threads_, set);
 #endif
-    return compute_figures(m_, density());
+    return compute_figures(m_, density(), set);
+  }
+
+  /// Between two sweeps: the scale figures the next one reads, anew
+  /// (context()); the others stay those of the iteration's start until
+  /// iterate() measures them after the flips.
+  void update_scale_figures() {
+    const Mesh_figures f = figures(Figure_set::scale);
+    fig_.twice_area_max = f.twice_area_max;
+    fig_.mean_edge = f.mean_edge;
+    fig_.mean_diameter = f.mean_diameter;
   }
 
   /// One outer iteration (seed section 2): densities, sweeps, flips, figures.
@@ -587,7 +598,7 @@ class Smoother {
     const Stopwatch watch(report_.seconds_smoothing);
     double max_disp = 0;
     for (int k = 0; k < st_.sweeps_per_iteration; ++k) {
-      if (k > 0) fig_ = figures();
+      if (k > 0) update_scale_figures();
       const Sweep_context ctx = context(phase);
       const Sweep_totals tot = phase.rule == Step_rule::lift ? lift_once(ctx) : sweep_once(ctx);
       itf.corners = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::corner));
@@ -666,6 +677,7 @@ class Smoother {
           [this](edge_descriptor e) { return region_->flippable(e); }, !input_number_.empty(), m_.tri, corners_,
           threads_);
       corners_stale_ = false;
+      rings_from_table_ = false;
     }
     auto movable = [this](Index i) { return category_[i] == Vertex_category::smooth; };
     // the new edge's midpoint stays within surface_tolerance() of the input;
@@ -697,10 +709,16 @@ class Smoother {
       CGAL::Euler::flip_edge(h, tmesh_);
       if (log) log->push_back(h);
     };
-    const std::size_t flips = lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_);
+    touched_.assign(verts_.size(), 0);
+    const std::size_t flips =
+        lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_, &touched_);
     if (flips > 0) {
-      rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_);
-      colouring_stale_ = true;
+      // the rings of the vertices the flips touched anew, when the others
+      // are the table's already (else all, each starting where the table's does)
+      rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_,
+                         rings_from_table_ ? &touched_ : nullptr);
+      rings_from_table_ = true;
+      if (!colouring_stale_ && !colouring_holds(m_, colouring_, touched_)) colouring_stale_ = true;
     }
     return flips;
   }
@@ -795,6 +813,8 @@ class Smoother {
   Vertex_index_map vindex_;
   Corner_table corners_;       // the flips' view of m_.tri
   bool corners_stale_ = true;  // the mesh changed since corners_ was made
+  bool rings_from_table_ = false;      // m_'s rings are those rings_from_corners makes from corners_
+  std::vector<std::uint8_t> touched_;  // flip(): the vertices whose rings the flips changed
   Flip_options fopt_;
   int threads_ = 1;
   std::vector<vertex_descriptor> verts_;  // by index

@@ -65,6 +65,8 @@ struct Colouring {
   std::vector<Index> order;         // movers, block by block, the blocks colour by colour
   std::vector<std::size_t> block;   // block j is order[block[j] .. block[j + 1])
   std::vector<std::size_t> colour;  // colour k is blocks colour[k] .. colour[k + 1] - 1
+  std::vector<Index> block_of;      // by vertex: its block in storage order, or no_index (not a mover)
+  std::vector<Index> colour_of;     // by block in storage order: its colour
 };
 
 /// Movers per block: enough work per task, and blocks that are patches of a
@@ -126,7 +128,28 @@ inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& m
                      movers.begin() + std::ptrdiff_t(std::min(movers.size(), (b + 1) * bs)));
   }
   out.block.push_back(out.order.size());
+  out.block_of = std::move(block_of);
+  out.colour_of = std::move(colour);
   return out;
+}
+
+/// Whether `col` still keeps apart what the movers read, the rings in `m`
+/// having changed only at the vertices `touched` marks (after Lawson's
+/// flips): a flip that joins two blocks of one colour breaks it. Removed
+/// edges cannot.
+inline bool colouring_holds(const Mesh_arrays& m, const Colouring& col, const std::vector<std::uint8_t>& touched) {
+  for (std::size_t i = 0; i < touched.size(); ++i) {
+    if (!touched[i] || col.block_of[i] == no_index) continue;
+    const Index b = col.block_of[i];
+    auto apart = [&](Index j) {
+      if (j == no_index) return true;
+      const Index c = col.block_of[j];
+      return c == no_index || c == b || col.colour_of[c] != col.colour_of[b];
+    };
+    for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e)
+      if (!apart(m.ring[e]) || (!m.outer.empty() && !apart(m.outer[e]))) return false;
+  }
+  return true;
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -166,15 +189,16 @@ constexpr std::size_t figure_block_size = std::size_t(1) << 15;
 /// compute_figures on `threads` threads: blocks of figure_block_size triangles
 /// summed concurrently, merged in block order. The sums differ from the
 /// sequential ones in their last bits, but not with the number of threads.
-inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density, int threads) {
+inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density, int threads,
+                                     Figure_set set = Figure_set::iteration) {
   const std::size_t nb = (m.tri.size() + figure_block_size - 1) / figure_block_size;
-  std::vector<Figure_sum> part(nb, Figure_sum(false));
+  std::vector<Figure_sum> part(nb, Figure_sum(set));
   for_blocks(threads, nb, 1, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t b = lo; b != hi; ++b)
       sum_triangles(m.pos, m.tri, density, b * figure_block_size, std::min(m.tri.size(), (b + 1) * figure_block_size),
                     part[b]);
   });
-  Figure_sum sum(false);
+  Figure_sum sum(set);
   for (const Figure_sum& p : part) sum.merge(p);
   return sum.result();
 }
