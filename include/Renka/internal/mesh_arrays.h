@@ -117,8 +117,9 @@ void fill_rings(Mesh_arrays& m, std::size_t reserve, int threads, const Degree& 
 /// fill_rings() when only the vertices `touched` marks can have new rings:
 /// theirs are walked, the others' copied from the rings `m` has (runs of
 /// consecutive unmarked vertices in one copy each). The same rings as
-/// fill_rings() makes, for the cost of a copy of the arrays: after a Lawson
-/// pass on a smoothed mesh, a few vertices in a hundred are marked.
+/// fill_rings() makes, for the cost of a copy of the arrays: on the seed's
+/// 100K random sphere the passes mark 73% of the vertices in the first pass
+/// that flips, 9-12% in the sixteenth to the twentieth, under 1% in the last four.
 template <typename Degree, typename Walk>
 void refill_rings(Mesh_arrays& m, const std::vector<std::uint8_t>& touched, int threads, const Degree& degree,
                   const Walk& walk) {
