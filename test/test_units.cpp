@@ -551,6 +551,26 @@ TEST(Predicate, FilterAgreesWithTheExactSignOnAnyQuad) {
   }
 }
 
+TEST(Predicate, CertainlyAcuteAnglesAreAcute) {
+  // apexes near the circle over the side ab, where the angle at the apex is
+  // within rounding of a right angle, at scales from 1e-20 to 1e20: an angle
+  // certainly_acute() passes is acute in exact arithmetic, and some pass
+  Rng rng(23);
+  int passed = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double scale = std::pow(10.0, rng.uniform(-20, 20)), phi = rng.uniform(0.01, 3.13);
+    const double r = 1 + std::pow(10.0, rng.uniform(-16, -8)) * (rng.uniform() < 0.5 ? -1 : 1);
+    const Vec3 a = scale * Vec3(-1, 0, 0.5), b = scale * Vec3(1, 0, 0.5);
+    const Vec3 c = scale * Vec3(r * std::cos(phi), r * std::sin(phi), 0.5 + 1e-3 * rng.normal());
+    if (!certainly_acute(a - c, b - c)) continue;
+    ++passed;
+    const Vec3 u = a - c, v = b - c;
+    const Exact_predicate_nt uv = Exact_predicate_nt(u.x) * v.x + Exact_predicate_nt(u.y) * v.y + Exact_predicate_nt(u.z) * v.z;
+    ASSERT_EQ(CGAL::sign(uv), CGAL::POSITIVE) << "trial " << trial;
+  }
+  EXPECT_GT(passed, 1000);
+}
+
 TEST(Predicate, ExactTiesDoNotFlip) {
   // unit square: opposite angles sum to exactly pi
   const Vec3 a(0, 0, 0), b(1, 1, 0), c(1, 0, 0), d(0, 1, 0);
@@ -702,6 +722,50 @@ TEST(Lawson, RingsOfTheTouchedVerticesAnewAreAllRingsAnew) {
       for (Vec3& p : kept.pos) p += 0.002 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
     }
     EXPECT_GT(passes_touching_some, 0u);  // the copying path ran
+  }
+}
+
+TEST(Lawson, EveryFlipIsWantedWhenItIsMade) {
+  // the loop flips an edge marked by the first pass without testing it again
+  // while no flip has rewritten its quad or the triangles beyond: read from
+  // the mesh itself at each flip, every quad flipped is one flip_wanted()
+  // wants, with the dihedral guard and the sharp-side rule, which reads
+  // beyond the quad; on a torus jittered again between passes
+  Mesh m = Renka_test::jittered_torus(120, 60, 0.95, 3);
+  std::vector<Vec3> pos;
+  for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+  auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+  Flip_options opt;
+  opt.sharp = Sharp_side::of_degrees(20.0, 5.0);
+  for (int threads : {1, 2}) {
+    Mesh mesh = m;
+    std::vector<Vec3> p = pos;
+    Corner_table ct;
+    std::vector<std::array<Index, 3>> tri;
+    build_corner_table(mesh, vi, p.size(), [](auto) { return true; }, [](auto) { return true; }, true, tri, ct);
+    Rng rng(9);
+    std::size_t total = 0, unwanted = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+      auto on_flip = [&](Index a, Index b, Index) {
+        const auto h = CGAL::halfedge(vd(a), vd(b), mesh).first, o = mesh.opposite(h);
+        auto apex_across = [&](Mesh::Halfedge_index g) -> const Vec3* {
+          const auto x = mesh.opposite(g);
+          return mesh.is_border(x) ? nullptr : &p[vi(mesh.target(mesh.next(x)))];
+        };
+        const Vec3* beyond[4] = {apex_across(mesh.next(h)), apex_across(mesh.next(mesh.next(h))),
+                                 apex_across(mesh.next(o)), apex_across(mesh.next(mesh.next(o)))};
+        const Vec3 &c = p[vi(mesh.target(mesh.next(h)))], &d = p[vi(mesh.target(mesh.next(o)))];
+        unwanted += !flip_wanted(p[a], p[b], c, d, beyond, opt);
+        CGAL::Euler::flip_edge(h, mesh);
+      };
+      total += lawson_flips(
+          ct, p, opt, [](Index) { return true; }, [](Index, Index) { return true; },
+          [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), mesh).second; }, on_flip, threads);
+      for (Vec3& x : p) x += 0.003 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    }
+    EXPECT_GT(total, 1000u) << threads << " threads";
+    EXPECT_EQ(unwanted, 0u) << threads << " threads";
   }
 }
 

@@ -294,17 +294,45 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     }
     return flip_wanted(pos[A], pos[B], pos[ct.vertex(c)], pos[ct.vertex(d)], beyond, opt);
   };
+  // by corner: whether its angle is certainly acute; an edge whose two
+  // opposite angles are is locally Delaunay, and flip_wanted() would say no
+  // (most edges of a decent mesh: the corners' test reads three points a
+  // triangle, the edges' four an edge)
+  std::vector<std::uint8_t> acute(nc_all, 0);
+  const std::vector<std::array<Index, 3>>& tri = *ct.tri;
+  for_blocks(threads, tri.size(), std::size_t(1) << 13, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t t = lo; t < hi; ++t) {
+      const Vec3 &p0 = pos[tri[t][0]], &p1 = pos[tri[t][1]], &p2 = pos[tri[t][2]];
+      acute[3 * t] = certainly_acute(p1 - p0, p2 - p0);
+      acute[3 * t + 1] = certainly_acute(p2 - p1, p0 - p1);
+      acute[3 * t + 2] = certainly_acute(p0 - p2, p1 - p2);
+    }
+  });
   std::vector<std::uint8_t> marked(nc_all, 0);
   for_blocks(threads, nc_all, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
-    for (Index c = Index(lo); c < Index(hi); ++c) marked[c] = CT::is_corner(ct.opp[c]) && ct.opp[c] > c && wanted(c);
+    for (Index c = Index(lo); c < Index(hi); ++c) {
+      const Index d = ct.opp[c];
+      marked[c] = CT::is_corner(d) && d > c && !(acute[c] && acute[d]) && wanted(c);
+    }
   });
   std::vector<Index> stack;
   std::vector<std::uint8_t> queued(nc_all, 0);
   const std::size_t cap = 50 * ct.opp.size();  // 100 per edge
   std::size_t flips = 0;
   const bool sides = !ct.side.empty();  // the table keeps the halfedges' numbers
-  auto test_and_flip = [&](Index c) {
-    if (!wanted(c)) return;
+  // by triangle: whether a flip rewrote it. A marked edge whose two
+  // triangles and the triangles across their four sides no flip rewrote has
+  // the quad and the apexes beyond it it was marked for, and is wanted still.
+  std::vector<std::uint8_t> rewritten(tri.size(), 0);
+  auto as_marked = [&](Index c) {
+    const Index d = ct.opp[c];
+    if (rewritten[c / 3] || rewritten[d / 3]) return false;
+    for (Index k : {CT::next(c), CT::prev(c), CT::next(d), CT::prev(d)})
+      if (CT::is_corner(ct.opp[k]) && rewritten[ct.opp[k] / 3]) return false;
+    return true;
+  };
+  auto test_and_flip = [&](Index c, bool from_scan) {
+    if (!(from_scan && as_marked(c)) && !wanted(c)) return;
     const Index d = ct.opp[c];
     const Index C = ct.vertex(c), A = ct.vertex(CT::next(c)), B = ct.vertex(CT::prev(c)), D = ct.vertex(d);
     const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
@@ -322,6 +350,7 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     const Index cd_side = sides ? ct.side[c] : no_index, dc_side = sides ? ct.side[d] : no_index;
     (*ct.tri)[t / 3] = {C, A, D};
     (*ct.tri)[u / 3] = {D, B, C};
+    rewritten[t / 3] = rewritten[u / 3] = 1;
     auto put_side = [&](Index k, const Side& s) {
       ct.opp[k] = s.opp;
       ct.fixed[k] = s.fixed;
@@ -362,12 +391,12 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
   };
   for (Index c = 0; c < nc_all && flips < cap; ++c) {
     if (!marked[c]) continue;
-    test_and_flip(c);
+    test_and_flip(c, true);
     while (!stack.empty() && flips < cap) {
       const Index k = stack.back();
       stack.pop_back();
       queued[k] = 0;
-      test_and_flip(k);
+      test_and_flip(k, false);
     }
   }
   return flips;

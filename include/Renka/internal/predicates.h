@@ -59,16 +59,22 @@ using Exact_predicate_nt = CGAL::Exact_rational;
 /// most a small multiple (< 40) of 2^-53 L (a norm is 1-Lipschitz, so even
 /// the norms of tiny cross products err by that much at most, absolutely); its sign is trusted only when the
 /// value exceeds 1e-13 L (about 900 units of 2^-53 L).
+/// Whether the angle between the sides u and v of a triangle, at their
+/// common corner, is certainly acute: the rounding error of u.v is below
+/// 4 * 2^-53 (|u|^2 + |v|^2), far below the margin, in a range where nothing
+/// underflows or overflows. An edge whose two opposite angles are certainly
+/// acute is locally Delaunay (cotangent_sum_sign POSITIVE).
+inline bool certainly_acute(const Vec3& u, const Vec3& v) {
+  const double su = norm2(u) + norm2(v);
+  return su > 1e-100 && su < 1e100 && dot(u, v) > 1e-14 * su;
+}
+
 inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, const Vec3& c,
                                               const Vec3& d) {
   {
     const Vec3 u = a - c, v = b - c, w = a - d, z = b - d;
-    // both opposite angles certainly acute: locally Delaunay, no square root needed.
-    // The rounding error of a dot product here is below 4 * 2^-53 (|u|^2 + |v|^2).
-    const double su = norm2(u) + norm2(v), sw = norm2(w) + norm2(z);
-    if (su > 1e-100 && su < 1e100 && sw > 1e-100 && sw < 1e100 && dot(u, v) > 1e-14 * su &&
-        dot(w, z) > 1e-14 * sw)
-      return CGAL::POSITIVE;
+    // both opposite angles certainly acute: locally Delaunay, no square root needed
+    if (certainly_acute(u, v) && certainly_acute(w, z)) return CGAL::POSITIVE;
     const double lu = norm(u), lv = norm(v), lw = norm(w), lz = norm(z);
     auto in_range = [](double l) { return l > 1e-50 && l < 1e50; };  // no underflow or overflow below
     if (in_range(lu) && in_range(lv) && in_range(lw) && in_range(lz)) {
