@@ -17,7 +17,9 @@
 #include <CGAL/Polygon_mesh_processing/tangential_relaxation.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -317,6 +319,40 @@ TEST(Measures, SineBelowABoundIsTheSineOrCertainlyAbove) {
   }
   EXPECT_GT(passed, std::size_t(10000));
   EXPECT_GT(computed, std::size_t(10000));
+}
+
+TEST(Measures, TriangleMeasureIsItsDefinitionToTheBit) {
+  // measure_triangle chooses its corners and cosines without branches: the
+  // same bits as the plain definitions, on random, isosceles, equilateral,
+  // flat and point-like triangles, on sides that overflow and on a NaN
+  auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  Rng rng(29);
+  for (int trial = 0; trial < 100000; ++trial) {
+    const double scale = std::pow(10.0, rng.uniform(-150, 160));
+    const Vec3 a = scale * Vec3(rng.normal(), rng.normal(), rng.normal());
+    Vec3 b = scale * Vec3(rng.normal(), rng.normal(), rng.normal()), c = scale * Vec3(rng.normal(), rng.normal(), rng.normal());
+    switch (trial % 6) {
+      case 1: c = scale * Vec3(0.5, std::sqrt(3.0) / 2, 0), b = scale * Vec3(1, 0, 0); break;  // near-equilateral
+      case 2: c = a + (b - a) + (b - a); break;  // flat
+      case 3: b = a; break;                       // a point-like side
+      case 4: c = Vec3(-a.x, a.y, a.z), b = Vec3(0, b.y, b.z); break;  // isosceles
+      case 5: c.x = std::numeric_limits<double>::quiet_NaN(); break;     // comparisons all false
+      default: break;
+    }
+    const Triangle_measure t = measure_triangle(a, b, c);
+    const Vec3 ab = b - a, bc = c - b, ca = a - c;
+    const double lab = norm2(ab), lbc = norm2(bc), lca = norm2(ca);
+    ASSERT_TRUE(same(t.ab, std::sqrt(lab)) && same(t.bc, std::sqrt(lbc)) && same(t.ca, std::sqrt(lca))) << trial;
+    ASSERT_TRUE(same(t.twice_area, norm(cross(ab, ca)))) << trial;
+    const int small = (lab <= lbc && lab <= lca) ? 2 : (lbc <= lca ? 0 : 1);
+    const int large = (lab >= lbc && lab >= lca) ? 2 : (lbc >= lca ? 0 : 1);
+    ASSERT_EQ(t.smallest_corner, small) << trial;
+    ASSERT_EQ(t.largest_corner, large) << trial;
+    if (t.ab > 0 && t.bc > 0 && t.ca > 0) {
+      ASSERT_TRUE(same(t.cos_smallest, corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, small))) << trial;
+      ASSERT_TRUE(same(t.cos_largest, corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, large))) << trial;
+    }
+  }
 }
 
 TEST(Measures, ScaleFiguresAreTheIterationFiguresBits) {

@@ -31,15 +31,16 @@ struct Triangle_measure {
 /// The corner (0: a, 1: b, 2: c) of the smallest angle, opposite the shortest
 /// side; from the squared sides.
 inline int smallest_corner(double lab, double lbc, double lca) {
-  // selects, not branches: on an irregular mesh the corner is a coin toss
-  const int k = lbc <= lca ? 0 : 1;
-  return ((lab <= lbc) & (lab <= lca)) ? 2 : k;
+  // arithmetic on the comparisons, not branches (which compilers make of
+  // ?: here): on an irregular mesh the corner is a coin toss
+  const int k = 1 - int(lbc <= lca), c = int(lab <= lbc) & int(lab <= lca);
+  return k + c * (2 - k);
 }
 
 /// The corner of the largest angle, opposite the longest side; from the squared sides.
 inline int largest_corner(double lab, double lbc, double lca) {
-  const int k = lbc >= lca ? 0 : 1;
-  return ((lab >= lbc) & (lab >= lca)) ? 2 : k;
+  const int k = 1 - int(lbc >= lca), c = int(lab >= lbc) & int(lab >= lca);
+  return k + c * (2 - k);
 }
 
 /// Cosine of the angle at corner k, from the edge vectors ab = b - a, bc, ca
@@ -65,8 +66,11 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
   t.largest_corner = largest_corner(lab, lbc, lca);
   t.longest = t.largest_corner == 2 ? t.ab : (t.largest_corner == 0 ? t.bc : t.ca);
   if (with_angles && t.ab > 0 && t.bc > 0 && t.ca > 0) {
-    t.cos_smallest = corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, t.smallest_corner);
-    t.cos_largest = corner_cosine(ab, bc, ca, t.ab, t.bc, t.ca, t.largest_corner);
+    // corner_cosine's terms, chosen by index rather than by branches
+    const double dots[3] = {dot(ab, ca), dot(ab, bc), dot(bc, ca)};
+    const double lens[3] = {t.ab * t.ca, t.ab * t.bc, t.bc * t.ca};
+    t.cos_smallest = -dots[t.smallest_corner] / lens[t.smallest_corner];
+    t.cos_largest = -dots[t.largest_corner] / lens[t.largest_corner];
   }
   return t;
 }
