@@ -321,8 +321,9 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
   std::size_t flips = 0;
   const bool sides = !ct.side.empty();  // the table keeps the halfedges' numbers
   // by triangle: whether a flip rewrote it. A marked edge whose two
-  // triangles and the triangles across their four sides no flip rewrote has
-  // the quad and the apexes beyond it it was marked for, and is wanted still.
+  // triangles, and the triangles across their four sides, no flip rewrote
+  // still has the quad and the apexes beyond it that the first pass tested:
+  // it is still wanted.
   std::vector<std::uint8_t> rewritten(tri.size(), 0);
   auto as_marked = [&](Index c) {
     const Index d = ct.opp[c];

@@ -52,13 +52,6 @@ using Exact_predicate_nt = CGAL::Mpzf;
 using Exact_predicate_nt = CGAL::Exact_rational;
 #endif
 
-/// Filtered evaluation (CGAL's filtered-predicate pattern): a semi-static
-/// double filter, then intervals, then the exact number type.
-/// The double filter: with L = |u||v||w||z|, every rounding error of
-/// (u.v)|w x z| + (w.z)|u x v| (differences, products, square roots) is at
-/// most a small multiple (< 40) of 2^-53 L (a norm is 1-Lipschitz, so even
-/// the norms of tiny cross products err by that much at most, absolutely); its sign is trusted only when the
-/// value exceeds 1e-13 L (about 900 units of 2^-53 L).
 /// Whether the angle between the sides u and v of a triangle, at their
 /// common corner, is certainly acute: the rounding error of u.v is below
 /// 4 * 2^-53 (|u|^2 + |v|^2), far below the margin, in a range where nothing
@@ -69,6 +62,13 @@ inline bool certainly_acute(const Vec3& u, const Vec3& v) {
   return su > 1e-100 && su < 1e100 && dot(u, v) > 1e-14 * su;
 }
 
+/// Filtered evaluation (CGAL's filtered-predicate pattern): a semi-static
+/// double filter, then intervals, then the exact number type.
+/// The double filter: with L = |u||v||w||z|, every rounding error of
+/// (u.v)|w x z| + (w.z)|u x v| (differences, products, square roots) is at
+/// most a small multiple (< 40) of 2^-53 L (a norm is 1-Lipschitz, so even
+/// the norms of tiny cross products err by that much at most, absolutely); its sign is trusted only when the
+/// value exceeds 1e-13 L (about 900 units of 2^-53 L).
 inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, const Vec3& c,
                                               const Vec3& d) {
   {
