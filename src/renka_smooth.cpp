@@ -308,7 +308,7 @@ int main(int argc, char** argv) {
   }();
   const double h = [&] {
     const Renka::internal::Stopwatch watch(tool.hausdorff);
-    return with_h ? Renka::hausdorff_percent(*original, mesh) : 0.0;
+    return with_h ? Renka::hausdorff_percent(*original, mesh, o.s.number_of_threads) : 0.0;
   }();
   original.reset();
 

@@ -573,6 +573,24 @@ TEST(Quality, FiguresOfDegenerateMeshesAreFiniteAndQuick) {
   EXPECT_LE(h, 0.5);
 }
 
+TEST(Quality, HausdorffOnTwoThreadsIsTheSameFigure) {
+  // the two directed distances measured at once give the figure to the bit,
+  // where they differ: one vertex of a smoothed torus pulled out, so that
+  // the spike's tip is far from the input and the input near the spike
+  const Mesh in = Renka_test::jittered_torus(60, 30, 0.8, 4);
+  Mesh out = in;
+  Renka::smooth_mesh(out);
+  const V tip = *out.vertices().begin();
+  out.point(tip) = out.point(tip) + K::Vector_3(0.3, 0.2, 0.4);
+  const Mesh* const pair[2][2] = {{&in, &out}, {&out, &in}};
+  for (const auto& [a, b] : pair) {
+    const double one = Renka::hausdorff_percent(*a, *b, 1);
+    EXPECT_GT(one, 1.0);
+    EXPECT_EQ(Renka::hausdorff_percent(*a, *b, 2), one);
+    EXPECT_EQ(Renka::hausdorff_percent(*a, *b, 0), one);
+  }
+}
+
 TEST(Constraints, ConstrainedEdgesHoldTheirPolylines) {
   // CGAL's relax_constraints meaning: a constrained edge never flips; a vertex on
   // two of them slides along their polyline (a crease), on one or three or more

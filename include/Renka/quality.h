@@ -3,6 +3,7 @@
 #define RENKA_QUALITY_H
 
 #include <Renka/internal/measures.h>
+#include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/parameters.h>
 
@@ -22,6 +23,9 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_invoke.h>
+#endif
 
 namespace Renka {
 
@@ -207,9 +211,11 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// every edge is sampled), and the largest distance of a sample to the other
 /// surface is exact (CGAL's AABB tree), so the figure is the Hausdorff distance
 /// to within about the spacing. Deterministic, in the unit frame (any scale),
-/// and finite on any finite input (zero or degenerate areas included).
+/// and finite on any finite input (zero or degenerate areas included). With
+/// `threads` other than 1 (0: all cores) and TBB, the two directed distances
+/// are measured at once, on two threads: the same figure.
 template <typename TriangleMesh1, typename TriangleMesh2>
-double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed) {
+double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed, int threads = 1) {
   if (num_faces(original) == 0 || num_faces(smoothed) == 0) return 0.0;
   std::vector<internal::Vec3> pa, pb;
   std::vector<std::array<internal::Index, 3>> ta, tb;
@@ -223,9 +229,19 @@ double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smo
   const std::size_t faces = std::max(ta.size(), tb.size());
   const int cap = std::max(1, int(std::sqrt(2e6 / double(faces))));
   const double spacing = 1e-3 * diag;
-  const double h = std::max(internal::directed_distance(pa, ta, pb, tb, spacing, cap),
-                            internal::directed_distance(pb, tb, pa, ta, spacing, cap));
-  return 100.0 * h / diag;
+  double ab = 0, ba = 0;
+  auto a_to_b = [&] { ab = internal::directed_distance(pa, ta, pb, tb, spacing, cap); };
+  auto b_to_a = [&] { ba = internal::directed_distance(pb, tb, pa, ta, spacing, cap); };
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads != 1) {
+    internal::on_threads(2, [&] { tbb::parallel_invoke(a_to_b, b_to_a); });
+    return 100.0 * std::max(ab, ba) / diag;
+  }
+#endif
+  (void)threads;
+  a_to_b();
+  b_to_a();
+  return 100.0 * std::max(ab, ba) / diag;
 }
 
 namespace internal {

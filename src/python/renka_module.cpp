@@ -269,7 +269,7 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
     auto density = mesh.add_property_map<Mesh::Vertex_index, double>("v:renka-density", 1.0).first;
     const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density);
     std::optional<double> h;
-    if (hausdorff) h = Renka::hausdorff_percent(original, mesh);
+    if (hausdorff) h = Renka::hausdorff_percent(original, mesh, threads);
     const renka_cli::Run_description d{nullptr, nullptr, method, seed_settings, threads};
     report = renka_cli::report_json(d, rep, before, after, h);
   }

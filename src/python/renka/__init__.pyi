@@ -65,7 +65,7 @@ def smooth(
     three or more stays. ``vertex_density`` (one positive float per vertex) gives fixed
     densities for the density methods (``curvature``, ``feature-size``), which then grade the
     mesh by them instead of their own: a triangle's weight is the mean of its vertices'. ``threads``: 1 sweeps in storage order, N > 1 or 0 (all
-    cores) runs multicolour sweeps.
+    cores) runs multicolour sweeps, and measures h's two directions at once.
     """
 
 def quality(vertices: npt.ArrayLike, faces: npt.ArrayLike) -> dict[str, Any]:
