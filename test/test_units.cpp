@@ -31,6 +31,13 @@ using Renka_test::Rng;
 
 namespace {
 
+// The points of a test mesh, in its vertex order, as the flat arrays hold them.
+std::vector<Vec3> positions_of(const Mesh& m) {
+  std::vector<Vec3> pos;
+  for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  return pos;
+}
+
 // The production kernel's measure of the star of p0 with cyclic ring `ring`.
 struct Measured_star {
   std::vector<Vec3> pos;  // the ring, then p0
@@ -360,7 +367,7 @@ TEST(Measures, ScaleFiguresAreTheIterationFiguresBits) {
   // bits the full set gives them, on one thread and on two
   Mesh m = Renka_test::jittered_torus(300, 120, 0.9, 3);
   Mesh_arrays a;
-  for (auto v : m.vertices()) a.pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  a.pos = positions_of(m);
   for (auto f : m.faces()) {
     const auto h = m.halfedge(f);
     a.tri.push_back({Index(m.target(h).idx()), Index(m.target(m.next(h)).idx()), Index(m.source(h).idx())});
@@ -626,8 +633,7 @@ TEST(Lawson, ASecondPassFindsNothingLeftWithTheSharpSideRule) {
   // finds flips the first one left
   for (std::uint64_t seed : {1u, 2u}) {
     Mesh m = Renka_test::jittered_torus(160, 80, 0.95, seed);
-    std::vector<Vec3> pos;
-    for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+    std::vector<Vec3> pos = positions_of(m);
     auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
     auto vd = [](Index i) { return Mesh::Vertex_index(i); };
     Corner_table ct;
@@ -650,8 +656,7 @@ TEST(Lawson, ASecondPassFindsNothingLeftWithTheSharpSideRule) {
 TEST(Lawson, CornerTableAndRingsTheSameOnTwoThreads) {
   // 40 000 triangles and 20 000 vertices: several blocks of 2^14 each way
   Mesh m = Renka_test::jittered_torus(200, 100, 0.9, 7);
-  std::vector<Vec3> pos;
-  for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  std::vector<Vec3> pos = positions_of(m);
   auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
   auto flippable = [&](Mesh::Edge_index e) { return e.idx() % 7 != 0; };
   for (bool by_vertex : {false, true}) {
@@ -699,8 +704,7 @@ TEST(Lawson, RingsOfTheTouchedVerticesAnewAreAllRingsAnew) {
   // copied elsewhere are the rings walked everywhere; then the colouring of
   // the sweeps is found broken exactly when two blocks of one colour meet
   Mesh m = Renka_test::jittered_torus(200, 100, 0.9, 11);
-  std::vector<Vec3> pos;
-  for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  std::vector<Vec3> pos = positions_of(m);
   auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
   auto vd = [](Index i) { return Mesh::Vertex_index(i); };
   auto movable = [](std::size_t i) { return i % 5 != 0; };
@@ -768,8 +772,7 @@ TEST(Lawson, EveryFlipIsWantedWhenItIsMade) {
   // wants, with the dihedral guard and the sharp-side rule, which reads
   // beyond the quad; on a torus jittered again between passes
   Mesh m = Renka_test::jittered_torus(120, 60, 0.95, 3);
-  std::vector<Vec3> pos;
-  for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+  std::vector<Vec3> pos = positions_of(m);
   auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
   auto vd = [](Index i) { return Mesh::Vertex_index(i); };
   Flip_options opt;
@@ -812,8 +815,7 @@ TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     for (bool by_vertex : {false, true}) {
       Mesh m = Renka_test::jittered_torus(24, 12, 0.9, seed);
-      std::vector<Vec3> pos;
-      for (auto v : m.vertices()) pos.push_back(Vec3(m.point(v).x(), m.point(v).y(), m.point(v).z()));
+      std::vector<Vec3> pos = positions_of(m);
       auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
       Corner_table ct;
       std::vector<std::array<Index, 3>> tri;

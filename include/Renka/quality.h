@@ -232,15 +232,18 @@ double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smo
   double ab = 0, ba = 0;
   auto a_to_b = [&] { ab = internal::directed_distance(pa, ta, pb, tb, spacing, cap); };
   auto b_to_a = [&] { ba = internal::directed_distance(pb, tb, pa, ta, spacing, cap); };
+  bool measured = false;
 #ifdef CGAL_LINKED_WITH_TBB
   if (threads != 1) {
     internal::on_threads(2, [&] { tbb::parallel_invoke(a_to_b, b_to_a); });
-    return 100.0 * std::max(ab, ba) / diag;
+    measured = true;
   }
 #endif
   (void)threads;
-  a_to_b();
-  b_to_a();
+  if (!measured) {
+    a_to_b();
+    b_to_a();
+  }
   return 100.0 * std::max(ab, ba) / diag;
 }
 
