@@ -729,10 +729,20 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
   const std::unique_ptr<Corner[]> corner(new Corner[nc]);
   {
     std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
-    for (std::uint32_t c = 0; c < nc; ++c) {
-      const auto& p = polys[c / 3];
-      const std::uint32_t k = c % 3;
-      corner[fill[p[k]]++] = {std::uint32_t(p[(k + 1) % 3]), std::uint32_t(p[(k + 2) % 3]), c};
+    const std::size_t nf = polys.size();
+    for (std::size_t f = 0; f < nf; ++f) {
+      // in a file of random order every write below misses the caches: the
+      // counters and the slots of faces ahead are asked of memory early (a
+      // slot's address may be off by the corners filled meanwhile: only advice)
+#if defined(__GNUC__)
+      if (f + 16 < nf)
+        for (std::size_t v : polys[f + 16]) __builtin_prefetch(&fill[v]);
+      if (f + 8 < nf)
+        for (std::size_t v : polys[f + 8]) __builtin_prefetch(&corner[fill[v]], 1);
+#endif
+      const auto& p = polys[f];
+      for (std::uint32_t k = 0; k < 3; ++k)
+        corner[fill[p[k]]++] = {std::uint32_t(p[(k + 1) % 3]), std::uint32_t(p[(k + 2) % 3]), std::uint32_t(3 * f + k)};
     }
   }
   // a vertex of at most this many corners searches them one by one
@@ -752,6 +762,8 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
   auto corner_before = [](std::uint32_t c) { return c % 3 == 0 ? c + 2 : c - 1; };
   std::vector<std::uint32_t> twin(nc);  // each corner's entry written once
   std::vector<std::pair<std::uint32_t, std::uint32_t>> tos;  // (to, id), sorted, at a vertex of many corners
+  std::vector<const Corner*> before;  // at the vertex, by corner
+  constexpr std::size_t ahead = 16;  // corners: a twin's entry asked of memory this early
   for (std::size_t v = 0; v < np; ++v) {
     Corner* const first = corner.get() + begin[v];
     Corner* const last = corner.get() + begin[v + 1];
@@ -786,13 +798,19 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
       for (const Corner* c = first; c != last; ++c) tos.emplace_back(c->to, std::uint32_t(c - first));
       std::sort(tos.begin(), tos.end());
     }
-    // start at the link vertex without predecessor (open fan), else anywhere
+    // each corner's predecessor in the fan: the corner whose link edge ends
+    // where its own starts, or null; the first without one (an open fan's
+    // start) starts the walk, else any
+    before.resize(n);
     std::uint32_t start = first->from;
-    for (const Corner* c = first; c != last; ++c)
-      if (!find_to(c->from)) {
-        start = c->from;
-        break;
+    bool open = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      before[i] = find_to(first[i].from);
+      if (!before[i] && !open) {
+        start = first[i].from;
+        open = true;
       }
+    }
     std::size_t walked = 0;
     std::uint32_t cur = start;
     while (walked <= n) {
@@ -805,9 +823,11 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
     if (walked != n)
       throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
                       "more than one fan)");
-    for (const Corner* c = first; c != last; ++c) {
-      const Corner* d = find_to(c->from);
-      twin[c->id] = d ? corner_before(d->id) : no_twin;
+    for (std::size_t i = 0; i < n; ++i) {
+#if defined(__GNUC__)
+      if (begin[v] + i + ahead < nc) __builtin_prefetch(&twin[first[i + ahead].id], 1);
+#endif
+      twin[first[i].id] = before[i] ? corner_before(before[i]->id) : no_twin;
     }
   }
   return twin;
