@@ -9,6 +9,7 @@
 #include <Renka/internal/relocation.h>
 #include <Renka/internal/vertex_categorization.h>
 #include <Renka/parameters.h>
+#include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 #include <Renka/internal/settings.h>
 
@@ -612,6 +613,60 @@ TEST(Predicate, CertainlyAcuteAnglesAreAcute) {
     ASSERT_EQ(CGAL::sign(uv), CGAL::POSITIVE) << "trial " << trial;
   }
   EXPECT_GT(passed, 1000);
+}
+
+TEST(Quality, HierarchyFindsTheNearestTriangle) {
+  // small random triangles with degenerate ones among them (a repeated
+  // corner, three corners on a line, one point), a fan of 2000 around one
+  // apex and a few triangles across the whole box: the hierarchy's answer is
+  // the smallest CGAL::squared_distance over all triangles (or the bound), to the bit
+  using K = CGAL::Simple_cartesian<double>;
+  Rng rng(29);
+  std::vector<Vec3> pos;
+  std::vector<std::array<Index, 3>> tri;
+  auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Index n = Index(pos.size());
+    pos.insert(pos.end(), {a, b, c});
+    tri.push_back({n, n + 1, n + 2});
+  };
+  auto point = [&](double lo, double hi) { return Vec3(rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)); };
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 a = point(0, 1), b = a + 0.02 * point(-1, 1), c = a + 0.02 * point(-1, 1);
+    switch (k % 10) {
+      case 0: add(a, a, c); break;
+      case 1: add(a, b, a + 2.0 * (b - a)); break;
+      case 2: add(a, a, a); break;
+      default: add(a, b, c);
+    }
+  }
+  const Vec3 apex(0.5, 0.5, 0.5);
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 6.283185307179586 * k / 2000, u = 6.283185307179586 * (k + 1) / 2000;
+    add(apex, apex + 0.3 * Vec3(std::cos(t), std::sin(t), 0.1), apex + 0.3 * Vec3(std::cos(u), std::sin(u), 0.1));
+  }
+  for (int k = 0; k < 5; ++k) add(point(-1, 0), point(1, 2), point(-1, 2));
+  std::vector<K::Triangle_3> triangles;
+  auto as_point = [](const Vec3& p) { return K::Point_3(p.x, p.y, p.z); };
+  for (const auto& t : tri) triangles.emplace_back(as_point(pos[t[0]]), as_point(pos[t[1]]), as_point(pos[t[2]]));
+  const Triangle_hierarchy<K::Triangle_3> hierarchy(pos, tri, triangles);
+  for (int trial = 0; trial < 3000; ++trial) {
+    Vec3 q = trial % 3 == 0 ? point(-3, 4) : point(0, 1);
+    if (trial % 7 == 0) q = pos[tri[std::size_t(rng.uniform(0, double(tri.size() - 1)))][0]];  // on a triangle
+    if (trial % 11 == 0) q = apex + 1e-6 * point(-1, 1);
+    const K::Point_3 kq = as_point(q);
+    double exact = std::numeric_limits<double>::infinity();
+    for (const auto& t : triangles) exact = std::min(exact, CGAL::squared_distance(kq, t));
+    const double bound = trial % 2 ? std::numeric_limits<double>::infinity() : exact * rng.uniform(0.5, 2.0);
+    std::size_t nearest = tri.size();
+    const double got = hierarchy.squared_distance_below(kq, bound, nearest);
+    ASSERT_EQ(got, std::min(bound, exact)) << "trial " << trial;
+    if (exact < bound) {
+      ASSERT_LT(nearest, tri.size()) << "trial " << trial;
+      EXPECT_EQ(CGAL::squared_distance(kq, triangles[nearest]), got) << "trial " << trial;
+    } else {
+      EXPECT_EQ(nearest, tri.size()) << "trial " << trial;  // unchanged
+    }
+  }
 }
 
 TEST(Predicate, ExactTiesDoNotFlip) {

@@ -3,6 +3,7 @@
 #define RENKA_QUALITY_H
 
 #include <Renka/internal/measures.h>
+#include <Renka/internal/mesh_arrays.h>
 #include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/parameters.h>
@@ -12,7 +13,6 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/AABB_segment_primitive.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
@@ -112,11 +112,112 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
 
 namespace internal {
 
+/// The triangles of a mesh in a bounding-volume hierarchy for the rare exact
+/// queries of directed_distance: sorted along a Morton curve of their
+/// centroids, grouped `fan` at a time into leaves, and the leaves' boxes
+/// `fan` at a time into the level above, up to one box. One sort to build
+/// (CGAL's AABB tree splits every level: on a million-vertex sphere it took
+/// 1.1 s to build for a few hundred queries), and each triangle in one leaf.
+template <typename Triangle>
+class Triangle_hierarchy {
+ public:
+  Triangle_hierarchy(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
+                     const std::vector<Triangle>& triangles)
+      : triangles_(triangles) {
+    std::vector<Vec3> centroid(tri.size());
+    for (std::size_t f = 0; f < tri.size(); ++f)
+      centroid[f] = (1.0 / 3.0) * (pos[tri[f][0]] + pos[tri[f][1]] + pos[tri[f][2]]);
+    order_ = morton_order(centroid);
+    std::vector<Box> level((tri.size() + fan - 1) / fan);
+    for (std::size_t j = 0; j < level.size(); ++j)
+      for (std::size_t k = j * fan; k < std::min(tri.size(), (j + 1) * fan); ++k)
+        for (Index v : tri[order_[k]]) level[j].add(pos[v]);
+    levels_.push_back(std::move(level));
+    while (levels_.back().size() > 1) {
+      const std::vector<Box>& below = levels_.back();
+      std::vector<Box> above((below.size() + fan - 1) / fan);
+      for (std::size_t j = 0; j < above.size(); ++j)
+        for (std::size_t k = j * fan; k < std::min(below.size(), (j + 1) * fan); ++k) above[j].add(below[k]);
+      levels_.push_back(std::move(above));
+    }
+  }
+
+  /// The smallest squared distance (CGAL::squared_distance) from q to a
+  /// triangle when it is below `bound`, with that triangle in `nearest`; else
+  /// `bound`, and `nearest` unchanged. Exact: a box is passed over only when
+  /// it lies farther than `bound` by more than its rounding.
+  template <typename Point>
+  double squared_distance_below(const Point& q, double bound, std::size_t& nearest) const {
+    if (triangles_.empty()) return bound;
+    const Vec3 p(q.x(), q.y(), q.z());
+    double best = bound;
+    // the nodes still to visit, with their boxes' distances, the nearest on top
+    std::vector<Visit>& stack = stack_;
+    stack.assign(1, {levels_.back()[0].squared_distance(p), levels_.size() - 1, 0});
+    while (!stack.empty()) {
+      const Visit at = stack.back();
+      stack.pop_back();
+      if (!visible(at.d2, best)) continue;
+      const std::size_t l = at.level, j = at.node;
+      if (l > 0) {
+        const std::size_t first = stack.size();
+        for (std::size_t k = j * fan; k < std::min(levels_[l - 1].size(), (j + 1) * fan); ++k) {
+          const double d2 = levels_[l - 1][k].squared_distance(p);
+          if (visible(d2, best)) stack.push_back({d2, l - 1, k});
+        }
+        std::sort(stack.begin() + std::ptrdiff_t(first), stack.end(),
+                  [](const Visit& a, const Visit& b) { return a.d2 > b.d2; });
+        continue;
+      }
+      for (std::size_t k = j * fan; k < std::min(order_.size(), (j + 1) * fan); ++k) {
+        const double d = CGAL::squared_distance(q, triangles_[order_[k]]);
+        if (d < best) {
+          best = d;
+          nearest = order_[k];
+        }
+      }
+    }
+    return best;
+  }
+
+ private:
+  static constexpr std::size_t fan = 8;
+  struct Visit {
+    double d2;  // the squared distance to the node's box
+    std::size_t level, node;
+  };
+  /// A box at squared distance d2 may hold a triangle nearer than `best`
+  /// (the factor keeps the box's rounding out of the verdict).
+  static bool visible(double d2, double best) { return (1 - 1e-9) * d2 <= best; }
+  struct Box {
+    Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+            std::numeric_limits<double>::infinity()};
+    Vec3 hi = -1.0 * lo;
+    void add(const Vec3& p) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    void add(const Box& b) {
+      add(b.lo);
+      add(b.hi);
+    }
+    double squared_distance(const Vec3& p) const {
+      auto gap = [](double t, double a, double b) { return std::max({a - t, 0.0, t - b}); };
+      const double x = gap(p.x, lo.x, hi.x), y = gap(p.y, lo.y, hi.y), z = gap(p.z, lo.z, hi.z);
+      return x * x + y * y + z * z;
+    }
+  };
+  const std::vector<Triangle>& triangles_;
+  std::vector<Index> order_;            // the triangles along the curve
+  std::vector<std::vector<Box>> levels_;  // the leaves' boxes first, one box last
+  mutable std::vector<Visit> stack_;
+};
+
 /// The largest distance from points sampled on the triangles of `a` to the
 /// surface of `b` (both in one unit frame). Deterministic: each triangle is
 /// sampled on a barycentric grid of spacing about `spacing` (at most `cap`
 /// subdivisions), vertices and edges included, each vertex once. A sample is measured exactly
-/// (an AABB tree of b) only when it could raise the maximum: its distance to
+/// (Triangle_hierarchy of b) only when it could raise the maximum: its distance to
 /// a triangle of b at the same vertex (when the meshes have the same vertices,
 /// as a smoothed mesh and its input) or to the last nearest triangle is an
 /// upper bound, and when that bound is below the maximum so far the sample
@@ -130,11 +231,7 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   Triangles triangles;
   triangles.reserve(tb.size());
   for (const auto& t : tb) triangles.emplace_back(point(pb[t[0]]), point(pb[t[1]]), point(pb[t[2]]));
-  using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
-  // no accelerate_distance_queries(): its k-d tree of the triangles' first corners
-  // recurses without end where thousands share one corner (a cone's apex); each
-  // query starts from the last nearest triangle instead
-  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(triangles.cbegin(), triangles.cend());
+  const Triangle_hierarchy<K::Triangle_3> hierarchy(pb, tb, triangles);
   // triangles of b around each vertex, when a and b share their vertices
   const bool shared = pa.size() == pb.size();
   std::vector<std::size_t> first(shared ? pb.size() + 1 : 1, 0), around;
@@ -148,32 +245,25 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
       for (Index v : tb[f]) around[fill[v]++] = f;
   }
   // a sample within a thousandth of the spacing of b counts as on it: where the
-  // meshes coincide no sample needs the tree (which is slow at a vertex of high valence)
+  // meshes coincide no sample needs the hierarchy (which is slow at a vertex of high valence)
   double worst2 = 1e-6 * spacing * spacing;
   std::size_t last = 0;  // the triangle of b nearest to the last sample measured exactly
   // raises worst2 to the distance of sample q, unless a bound shows it cannot:
   // q's distances to the triangles of b at vertex c (shared meshes) and to the last nearest one
   auto measure = [&](const K::Point_3& q, Index c) {
     double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
-    std::size_t hint = last;  // the nearest triangle known: the tree's query starts from it
+    std::size_t nearest = last;  // the triangle of that bound
     if (shared)  // at most 32 of them
       for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {
         const double d = CGAL::squared_distance(q, triangles[around[k]]);
         if (d < bound) {
           bound = d;
-          hint = around[k];
+          nearest = around[k];
         }
       }
     if (bound <= worst2) return;
-    // a hint far from q (the last sample's triangle, when the faces come in
-    // random order) made each query visit much of the tree: on a 1M-vertex
-    // random sphere the report's h did not end in 20 minutes
-    const auto near = triangles.cbegin() + std::ptrdiff_t(hint);
-    const auto hit = tree.closest_point_and_primitive(q, {near->vertex(0), near});
-    last = std::size_t(hit.second - triangles.cbegin());
-    // the distance to the triangle found, by CGAL::squared_distance, which takes a
-    // degenerate triangle by its sides (the tree's projection does not)
-    worst2 = std::max(worst2, std::min(bound, CGAL::squared_distance(q, *hit.second)));
+    worst2 = std::max(worst2, hierarchy.squared_distance_below(q, bound, nearest));
+    last = nearest;
   };
   // each vertex once (a grid's corners; on a mesh of a million triangles, the
   // only samples), then each triangle's other grid points
@@ -209,7 +299,7 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// Each mesh is sampled on a grid of about 1/1000 of the diagonal, or coarser
 /// so that at most about two million points are sampled (every vertex and
 /// every edge is sampled), and the largest distance of a sample to the other
-/// surface is exact (CGAL's AABB tree), so the figure is the Hausdorff distance
+/// surface is exact (a hierarchy of boxes of its triangles), so the figure is the Hausdorff distance
 /// to within about the spacing. Deterministic, in the unit frame (any scale),
 /// and finite on any finite input (zero or degenerate areas included). With
 /// `threads` other than 1 (0: all cores) and TBB, the two directed distances
