@@ -54,6 +54,11 @@ struct Write_error : std::runtime_error {
 /// comment. Bad_input names the line of a pair that is not an edge of `mesh`.
 template <typename Mesh, typename EdgeMap>
 void read_feature_edges(const std::string& path, const Mesh& mesh, EdgeMap& constrained) {
+  // a directory or a device is no list of edges (/dev/zero: one endless line)
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode))
+    throw Bad_input("the features file " + path + " is " + (S_ISDIR(st.st_mode) ? "a directory" : "a device or socket") +
+                    ", not a list of edges");
   std::ifstream in(path);
   if (!in) throw Bad_input("cannot read the features file " + path);
   std::string line;
@@ -368,6 +373,31 @@ inline bool write_off(std::ostream& os, const Mesh& mesh) {
   return flush(true) && bool(os.flush());
 }
 
+/// Binary STL keeps each corner in single precision, and a reader merges
+/// equal corners: throws Write_error unless every vertex of a face stays
+/// finite and apart from the others there (a mesh at 1e300, or of size 0.1
+/// at 1e7, would come back as another mesh or none).
+inline void check_single_precision(const Mesh& mesh) {
+  std::vector<std::pair<std::array<float, 3>, std::uint32_t>> corners;
+  corners.reserve(mesh.number_of_vertices());
+  for (const auto v : mesh.vertices()) {
+    if (mesh.is_isolated(v)) continue;
+    const Point& p = mesh.point(v);
+    const std::array<float, 3> f{float(p.x()), float(p.y()), float(p.z())};
+    if (!std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2]))
+      throw Write_error("binary STL keeps single-precision coordinates, and vertex " + std::to_string(std::uint32_t(v)) +
+                        " lies beyond 3.4e38; write .off, .ply or .obj");
+    corners.push_back({f, std::uint32_t(v)});
+  }
+  std::sort(corners.begin(), corners.end());
+  for (std::size_t k = 1; k < corners.size(); ++k)
+    if (corners[k].first == corners[k - 1].first)
+      throw Write_error("binary STL keeps single-precision coordinates, and vertices " +
+                        std::to_string(std::min(corners[k - 1].second, corners[k].second)) + " and " +
+                        std::to_string(std::max(corners[k - 1].second, corners[k].second)) +
+                        " become one point there; write .off, .ply or .obj");
+}
+
 /// Writes `mesh` to `file` in the format of its extension (ASCII with 17
 /// digits; PLY and STL binary, as CGAL writes them by default). With
 /// `with_properties` (PLY only) the mesh's simple vertex properties are
@@ -385,6 +415,7 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
       CGAL::IO::set_mode(os, CGAL::IO::BINARY);
       ok = CGAL::IO::write_PLY(os, mesh, np);
     } else if (ext == "stl") {
+      check_single_precision(mesh);
       CGAL::IO::set_mode(os, CGAL::IO::BINARY);
       ok = CGAL::IO::write_STL(os, mesh, np);
     } else if (ext == "off") {
@@ -394,6 +425,8 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
     } else if (ext == "ts") {
       ok = CGAL::IO::write_GOCAD(os, mesh, np);
     }
+  } catch (const Write_error&) {
+    throw;
   } catch (const std::exception&) {
     ok = false;
   }

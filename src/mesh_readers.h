@@ -14,6 +14,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -134,19 +135,26 @@ inline std::string shown(std::string_view t) {
   return s;
 }
 
+/// Drops the '+' a number may start with (from_chars takes none), not the
+/// first of "+-1" or "++1": those stay, and are not numbers.
+inline void strip_plus(std::string_view& t) {
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
+}
+
 /// The number and the integer of token `t`; `source.where()` (a line) is
 /// asked only for a message, so that a file's millions of tokens build no
 /// strings.
 template <typename Source>
 double number(std::string_view t, const Source& source) {
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  strip_plus(t);
   double v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  // out of range: from_chars leaves v alone; a value beyond the doubles is refused below as non-finite
+  // out of range: from_chars leaves v alone, and only strtod tells an
+  // overflow (refused below as non-finite) from an underflow (0 or a
+  // subnormal), whatever the digits and the exponent's sign (1 and 500 zeros e-10)
   if (r.ec == std::errc::result_out_of_range && r.ptr == t.data() + t.size()) {
-    const bool tiny = t.find_first_of("eE") != std::string_view::npos &&
-                      t.find('-', t.find_first_of("eE")) != std::string_view::npos;
-    return tiny ? 0.0 : HUGE_VAL;
+    const std::string copy(t);
+    return std::strtod(copy.c_str(), nullptr);
   }
   if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
     throw Bad_input("'" + shown(t) + "' is not a number" + source.where());
@@ -155,7 +163,7 @@ double number(std::string_view t, const Source& source) {
 
 template <typename Source>
 long long integer(std::string_view t, const char* what, const Source& source) {
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  strip_plus(t);
   long long v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
@@ -332,7 +340,23 @@ class Ply_body {
   double value(const Ply_type& t) {
     if (ascii()) {
       const std::string_view tok = token();
-      if (t.integer) return double(integer(tok, "PLY integer", *this));
+      if (t.integer) {
+        const long long v = integer(tok, "PLY integer", *this);
+        // within the declared type, as a binary file would have it
+        const int bits = 8 * t.bytes;
+        const long long lo = t.is_signed ? -(1LL << (bits - 1)) : 0;
+        const long long hi = t.is_signed ? (1LL << (bits - 1)) - 1 : (1LL << bits) - 1;
+        if (v < lo || v > hi)
+          throw Bad_input("the PLY value " + shown(tok) + " does not fit its type (" + (t.is_signed ? "" : "un") +
+                          "signed, " + std::to_string(bits) + " bits)" + where());
+        return double(v);
+      }
+      if (t.bytes == 4) {  // a float property: what a binary file would hold
+        const double v = number(tok, *this);
+        if (std::isfinite(v) && !std::isfinite(float(v)))
+          throw Bad_input("the PLY value " + shown(tok) + " does not fit its type (float)" + where());
+        return v;
+      }
       return number(tok, *this);
     }
     if (left() < std::size_t(t.bytes)) throw Bad_input("the file ends inside the PLY data");
@@ -417,7 +441,15 @@ inline std::size_t least_bytes(const Ply_element& e, bool ascii) {
 /// over. Every element count must fit in the bytes after the header.
 inline Soup parse_ply(std::string_view text) {
   using namespace detail;
-  const std::size_t header_end = text.find("end_header");
+  // the line "end_header" (not the words in a comment before it)
+  std::size_t header_end = text.find("end_header");
+  auto is_the_line = [&](std::size_t at) {
+    if (at == 0 || (text[at - 1] != '\n' && text[at - 1] != '\r')) return false;
+    for (std::size_t k = at + 10; k < text.size() && text[k] != '\n'; ++k)
+      if (!is_space(text[k])) return false;
+    return true;
+  };
+  while (header_end != std::string_view::npos && !is_the_line(header_end)) header_end = text.find("end_header", header_end + 1);
   if (text.substr(0, 3) != "ply") throw Bad_input("the file does not start with 'ply'");
   if (header_end == std::string_view::npos) throw Bad_input("the PLY header has no end_header line");
   std::size_t body_begin = text.find('\n', header_end);
@@ -588,6 +620,7 @@ inline Soup parse_ascii_stl(std::string_view text) {
     }
   }
   if (corners >= 0) throw Bad_input("the file ends inside a facet");
+  if (solid) throw Bad_input("the file ends inside its solid, with no 'endsolid' (cut short?)");
   return s;
 }
 
@@ -644,9 +677,10 @@ inline Soup parse_ts(std::string_view text) {
     throw Bad_input("the file does not start with 'GOCAD TSurf'");
   Soup s;
   std::unordered_map<long long, std::size_t> id;
-  bool in_header = false;
+  bool in_header = false, ended = false;  // ended: the last line read is END
   while (in.next()) {
     const std::string_view key = in.tokens[0];
+    ended = key == "END" && !in_header;
     if (in_header) {
       in_header = key.find('}') == std::string_view::npos;
       continue;
@@ -677,6 +711,7 @@ inline Soup parse_ts(std::string_view text) {
       s.triangles.push_back(t);
     }
   }
+  if (!ended) throw Bad_input("the file does not end with END (cut short?)");
   return s;
 }
 

@@ -217,10 +217,13 @@ void check_paths(const Options& o) {
   const std::string output = renka_cli::target_of(o.output);
   if (!o.in_place && output == input)
     throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
+  const std::string features = o.features.empty() ? std::string() : ::realpath(o.features.c_str(), buf) ? std::string(buf) : o.features;
+  if (!features.empty() && output == features) throw Usage_error("OUTPUT is the --features file; refusing to overwrite it");
   if (o.report.empty() || o.report == "-") return;
   const std::string report = renka_cli::target_of(o.report);
   if (report == input) throw Usage_error("--report names the INPUT file; refusing to overwrite it");
   if (report == output) throw Usage_error("--report names the OUTPUT file");
+  if (!features.empty() && report == features) throw Usage_error("--report names the --features file; refusing to overwrite it");
 }
 
 /// Wall-clock seconds of the tool's steps around the library's run (each a Stopwatch's total).
@@ -332,9 +335,14 @@ int main(int argc, char** argv) {
       report->stream() << report_json(o, rep, before, after, h, tool).dump(2) << "\n";
       report->finish(true);
     }
+    // the report on standard output before OUTPUT is committed: a full disk
+    // or a closed pipe there fails the run (status 3) with nothing written
+    if (o.report == "-") {
+      std::cout << report_json(o, rep, before, after, h, tool).dump(2) << std::endl;
+      if (!std::cout) throw renka_cli::Write_error("cannot write the report to standard output");
+    }
     out.commit();
     if (report) report->commit();
-    if (o.report == "-") std::cout << report_json(o, rep, before, after, h, tool).dump(2) << std::endl;
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 3;

@@ -139,11 +139,47 @@ check "missing file exits 2" "[ $? -eq 2 ] && [ ! -e '$work/bad.off' ]"
 for f in "$data"/accepted/*; do
   rm -f "$work/acc.off"
   timeout 5 "$tool" "$f" "$work/acc.off" --quiet --report "$work/acc.json"
-  check "$(basename "$f") accepted within 5 s" "[ $? -eq 0 ] && ! grep -qi nan '$work/acc.off' && ! grep -qi nan '$work/acc.json'"
+  rc=$?  # before the name's $(basename), which sets $? itself
+  check "$(basename "$f") accepted within 5 s" "[ $rc -eq 0 ] && ! grep -qi nan '$work/acc.off' && ! grep -qi nan '$work/acc.json'"
   case "$f" in *.off)
     check "$(basename "$f") keeps its vertex count" "[ \"\$(awk 'NF && \$1 !~ /^#/ {n++; if (n == 2) {print \$1; exit}}' '$f')\" = \"\$(sed -n 2p '$work/acc.off' | cut -d' ' -f1)\" ]";;
   esac
 done
+
+# meshes at the ends of the doubles: finite output with every method (a
+# subnormal extent once gave NaN; the density methods' default bounds
+# underflowed to 0 above 1e154 and aborted)
+for m in hybrid curvature feature-size; do
+  for f in subnormal_icosahedron huge_tetra_1e200; do
+    rm -f "$work/x.off"
+    "$tool" "$data/extreme/$f.off" "$work/x.off" --method $m --quiet 2> "$work/err"
+    check "$f with $m exits 0, finite" "[ $? -eq 0 ] && [ -s '$work/x.off' ] && ! grep -qi 'nan\|inf' '$work/x.off'"
+  done
+done
+# binary STL keeps floats: coordinates beyond them, or vertices that become
+# one point there, fail the run (status 3) with nothing written
+"$tool" "$data/extreme/huge_tetra_1e200.off" "$work/x.stl" --iterations 0 2> "$work/err"
+check "STL beyond floats exits 3" "[ $? -eq 3 ] && [ ! -e '$work/x.stl' ] && grep -q 'single-precision' '$work/err'"
+"$tool" "$data/extreme/icosa_offset_1e7.off" "$work/x.stl" --iterations 0 2> "$work/err"
+check "STL collapsing vertices exits 3" "[ $? -eq 3 ] && [ ! -e '$work/x.stl' ] && grep -q 'become one point' '$work/err'"
+"$tool" "$data/extreme/icosa_offset_1e7.off" "$work/x.off" --iterations 0 --quiet
+check "the same mesh as OFF exits 0" "[ $? -eq 0 ] && [ -s '$work/x.off' ]"
+
+# the features file is read only when it is a file, and never overwritten
+"$tool" "$data/sphere162.off" "$work/f.off" --features /dev/zero 2> "$work/err"
+check "--features /dev/zero exits 2" "[ $? -eq 2 ] && [ ! -e '$work/f.off' ] && grep -q 'device' '$work/err'"
+"$tool" "$data/sphere162.off" "$work/f.off" --features "$work" 2> "$work/err"
+check "--features DIRECTORY exits 2" "[ $? -eq 2 ] && [ ! -e '$work/f.off' ] && grep -q 'directory' '$work/err'"
+printf '# no edges\n' > "$work/feat.txt"
+"$tool" "$data/sphere162.off" "$work/f.off" --features "$work/feat.txt" --report "$work/feat.txt" 2>/dev/null
+check "--report FEATURES exits 1" "[ $? -eq 1 ] && [ ! -e '$work/f.off' ] && grep -q 'no edges' '$work/feat.txt'"
+cp "$data/sphere162.off" "$work/feat.off"
+"$tool" "$data/sphere162.off" "$work/feat.off" --features "$work/feat.off" 2>/dev/null
+check "OUTPUT = FEATURES exits 1" "[ $? -eq 1 ] && cmp -s '$data/sphere162.off' '$work/feat.off'"
+
+# --report - onto a full standard output: status 3, OUTPUT not written
+"$tool" "$data/sphere162.off" "$work/full.off" --quiet --report - > /dev/full 2> "$work/err"
+check "--report - to a full disk exits 3" "[ $? -eq 3 ] && [ ! -e '$work/full.off' ] && grep -q 'standard output' '$work/err'"
 
 # --in-place rewrites the input atomically
 cp "$data/sphere162.off" "$work/inplace.off"

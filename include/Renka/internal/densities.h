@@ -70,13 +70,16 @@ inline std::vector<double> largest_normal_curvature(const std::vector<Vec3>& pos
 /// The documented default bounds of each density. Curvature: the seed's lower
 /// bound 1e-5 for a mesh of unit diagonal, relative to the diagonal so that it
 /// means the same at any scale.
+/// Where the bound underflows (a diagonal beyond about 1e154 for the
+/// feature size, or overflowing), it is the smallest positive normal double.
 inline std::pair<double, double> default_curvature_bounds(double diagonal) {
-  return {diagonal > 0 ? 1e-5 / diagonal : 1e-5, std::numeric_limits<double>::infinity()};
+  const double lo = diagonal > 0 ? 1e-5 / diagonal : 1e-5;
+  return {std::max(lo, std::numeric_limits<double>::min()), std::numeric_limits<double>::infinity()};
 }
 inline std::pair<double, double> default_feature_size_bounds(double diagonal) {
   // an LFS beyond the bounding-box diagonal (or infinite) counts as the diagonal
   const double lo = diagonal > 0 ? 1.0 / (diagonal * diagonal) : 1.0;
-  return {lo, std::numeric_limits<double>::infinity()};
+  return {std::max(lo, std::numeric_limits<double>::min()), std::numeric_limits<double>::infinity()};
 }
 
 inline void check_bounds(const std::pair<double, double>& b) {

@@ -64,7 +64,8 @@ inline double bbox_diagonal(const std::vector<Vec3>& pos) {
 }
 
 /// The frame a run computes in: user coordinates translated to the centre of
-/// their bounding box and scaled by a power of two to an extent in [1, 2), so
+/// their bounding box and scaled by a power of two to an extent in [1, 2)
+/// (below 1 only for an extent below 2^-1022), so
 /// that the same mesh at any scale gives the same result to rounding and no
 /// squared area overflows or underflows. Scaling by a power of two is exact.
 struct Unit_frame {
@@ -83,7 +84,9 @@ struct Unit_frame {
     // halves first: neither the centre nor the extent overflows
     f.centre = Vec3(lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2);
     const double half = std::fmax(hi.x / 2 - lo.x / 2, std::fmax(hi.y / 2 - lo.y / 2, hi.z / 2 - lo.z / 2));
-    if (half > 0 && std::isfinite(half)) f.scale = std::ldexp(1.0, -std::ilogb(half) - 1);
+    // a subnormal extent (below 2^-1022) would need a scale beyond the
+    // doubles: the largest power of two, which leaves the extent below 1
+    if (half > 0 && std::isfinite(half)) f.scale = std::ldexp(1.0, std::min(-std::ilogb(half) - 1, 1023));
     return f;
   }
   Vec3 to_unit(const Vec3& p) const { return (p - centre) * scale; }
