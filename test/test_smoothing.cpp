@@ -458,6 +458,47 @@ TEST(Quality, RandomSquareReachesTheBounds) {
   check_invariants(in, hybrid, [&](V v) { return in.is_border(v); }, "square hybrid");
 }
 
+TEST(Scale, DensityMethodsAtAnyPowerOfTwo) {
+  // the densities' weights are taken in the unit frame and scaled to a
+  // largest one near 1: scaled by any power of two the run is the same to the
+  // bit (in user units a density of a mesh at 2^-540 or 2^660 overflowed or
+  // underflowed, and nothing moved), and so is the result's sigma
+  const Mesh in = Renka_test::jittered_box(5, 0.5, 3);
+  for (const Renka::Method method : {Renka::Method::curvature_density, Renka::Method::feature_size_density}) {
+    const auto np = Renka::parameters::method(method).number_of_iterations(4).angle_iterations(2);
+    Mesh ref = in;
+    const auto rref = Renka::smooth_mesh(ref, np);
+    ASSERT_GT(rref.iterations, 0);
+    for (int e : {-1000, -540, -200, 300, 660, 1000}) {
+      auto times = [e](const Mesh& from) {
+        Mesh out = from;
+        for (V v : out.vertices()) {
+          const auto& p = out.point(v);
+          out.point(v) = K::Point_3(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
+        }
+        return out;
+      };
+      Mesh m = times(in);
+      const auto r = Renka::smooth_mesh(m, np);
+      EXPECT_EQ(r.iterations, rref.iterations) << int(method) << " 2^" << e;
+      const Mesh expected = times(ref);
+      for (V v : m.vertices()) ASSERT_EQ(m.point(v), expected.point(v)) << int(method) << " 2^" << e;
+      auto density = m.add_property_map<V, double>("v:d", 1.0).first;
+      if (method == Renka::Method::curvature_density) Renka::curvature_density(m, density);
+      else Renka::feature_size_density(m, density);
+      if (std::abs(e) < 500) {  // the public densities are in user units: representable here
+        auto dref = ref.add_property_map<V, double>("v:d", 1.0).first;
+        if (method == Renka::Method::curvature_density) Renka::curvature_density(ref, dref);
+        else Renka::feature_size_density(ref, dref);
+        EXPECT_EQ(Renka::mesh_quality(m, Renka::parameters::vertex_density_map(density)).sigma,
+                  Renka::mesh_quality(ref, Renka::parameters::vertex_density_map(dref)).sigma)
+            << int(method) << " 2^" << e;
+        ref.remove_property_map(dref);
+      }
+    }
+  }
+}
+
 TEST(Scale, SameResultAtAnyScale) {
   // the run computes in the unit frame. Scaled and shifted by powers of two, which
   // is exact, the run is the same to the bit; by powers of ten the input itself is

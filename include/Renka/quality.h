@@ -92,6 +92,7 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   std::vector<double> density;
   if constexpr (has_density)
     for (auto v : vertices(tmesh)) density.push_back(double(get(get_parameter(np, internal_np::vertex_density_map_tag), v)));
+  internal::normalise_densities(density);  // sigma is a ratio: the same, and no area times density under- or overflows
   // in the unit frame: no squared area overflows or underflows at any scale
   const internal::Unit_frame frame = internal::Unit_frame::of(pos);
   for (internal::Vec3& p : pos) p = frame.to_unit(p);

@@ -82,18 +82,34 @@ inline std::pair<double, double> default_feature_size_bounds(double diagonal) {
   return {std::max(lo, std::numeric_limits<double>::min()), std::numeric_limits<double>::infinity()};
 }
 
+/// Density bounds of user units (1 / length^power) in the units of `frame`,
+/// kept positive and ordered where the conversion under- or overflows.
+inline std::pair<double, double> bounds_in_frame(std::pair<double, double> b, const Unit_frame& frame, int power) {
+  for (int k = 0; k < power; ++k) {
+    b.first /= frame.scale;
+    b.second /= frame.scale;
+  }
+  b.first = std::clamp(b.first, std::numeric_limits<double>::min(), std::numeric_limits<double>::max());
+  b.second = std::max(b.second, b.first);
+  return b;
+}
+
 inline void check_bounds(const std::pair<double, double>& b) {
   if (!(b.first > 0) || !(b.second >= b.first) || std::isnan(b.second))
     throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
 }
 
 /// Curvature densities of positions in `frame` (Unit_frame), in user units
-/// (1 / length), clamped to `bounds` (user units too).
+/// (1 / length), clamped to `bounds` (user units too); with `user_units`
+/// false, in the frame's units and clamped to bounds in those (the smoother's
+/// weights: no user unit under- or overflows).
 inline std::vector<double> curvature_densities(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
-                                               std::pair<double, double> bounds, const Unit_frame& frame) {
+                                               std::pair<double, double> bounds, const Unit_frame& frame,
+                                               bool user_units = true) {
   check_bounds(bounds);
+  const double to_result = user_units ? frame.scale : 1.0;
   std::vector<double> d = largest_normal_curvature(pos, tri);
-  for (double& x : d) x = std::clamp(std::isfinite(x) ? x * frame.scale : bounds.second, bounds.first, bounds.second);
+  for (double& x : d) x = std::clamp(std::isfinite(x) ? x * to_result : bounds.second, bounds.first, bounds.second);
   return d;
 }
 
@@ -109,9 +125,11 @@ inline Feature_size_function& registered_feature_size() {
 }
 
 /// 1 / LFS^2 of positions in `frame`, in user units (1 / length^2), clamped to
-/// `bounds`, with the local feature size from `feature_size`.
+/// `bounds`, with the local feature size from `feature_size`; with
+/// `user_units` false in the frame's units, as curvature_densities.
 inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, std::pair<double, double> bounds,
-                                                  const Unit_frame& frame, Feature_size_function feature_size) {
+                                                  const Unit_frame& frame, Feature_size_function feature_size,
+                                                  bool user_units = true) {
   check_bounds(bounds);
   if (!feature_size)
     throw std::invalid_argument(
@@ -119,7 +137,7 @@ inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, 
         "(the poles come from CGAL's Delaunay_triangulation_3, which <Renka/smooth_mesh.h> leaves out)");
   std::vector<double> d = feature_size(pos);
   for (double& x : d) {
-    const double lfs = frame.user_length(x);
+    const double lfs = user_units ? frame.user_length(x) : x;
     const double rho = lfs > 0 ? 1.0 / lfs / lfs : std::numeric_limits<double>::infinity();
     x = std::clamp(std::isnan(rho) ? bounds.first : rho, bounds.first, bounds.second);
   }

@@ -287,6 +287,22 @@ inline Mesh_figures measure_triangles(const std::vector<Vec3>& pos, const std::v
   return sum.result();
 }
 
+/// Scales the densities by the power of two that brings the largest finite
+/// one into [1, 2). The area functional's weights matter only relative to
+/// each other, and at the ends of the doubles their products under- or
+/// overflowed (curvature densities near 1e160 on a mesh at 1e-160, feature
+/// size ones below 1e-150 on a mesh beyond 1e75): no vertex moved. Exact for
+/// all but densities 2^1022 times below the largest, and so the same run to
+/// the bit at any other scale.
+inline void normalise_densities(std::vector<double>& d) {
+  double top = 0;
+  for (double x : d)
+    if (std::isfinite(x)) top = std::max(top, x);
+  if (!(top > 0)) return;
+  const int e = std::ilogb(top);
+  for (double& x : d) x = std::ldexp(x, -e);
+}
+
 }  // namespace internal
 }  // namespace Renka
 

@@ -180,6 +180,7 @@ class Smoother {
           throw std::invalid_argument("Renka::smooth_mesh: vertex_density_map value at vertex " + std::to_string(input_number(i)) +
                                       " is not positive and finite");
       }
+      normalise_densities(density_);
     } else if (st_.density_method()) {
       compute_density_ = true;
       density_.assign(verts_.size(), 1.0);
@@ -554,14 +555,19 @@ class Smoother {
   void update_density() {
     {
       const Stopwatch watch(report_.seconds_density);
+      // in the unit frame, bounds and all, then scaled to a largest density
+      // near 1: in user units the densities of a mesh at 1e-160 or 1e200
+      // overflow or underflow (the same run to the bit at other scales:
+      // every conversion is by a power of two)
       const bool curvature = st_.method == Method::curvature_density;
-      const double diagonal = frame_.user_length(bbox_diagonal(m_.pos));
+      const double diagonal = bbox_diagonal(m_.pos);
       const std::pair<double, double> bounds =
-          st_.density_bounds ? *st_.density_bounds
+          st_.density_bounds ? bounds_in_frame(*st_.density_bounds, frame_, curvature ? 1 : 2)
           : curvature        ? default_curvature_bounds(diagonal)
                              : default_feature_size_bounds(diagonal);
-      density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds, frame_)
-                           : feature_size_densities(m_.pos, bounds, frame_, registered_feature_size());
+      density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds, frame_, false)
+                           : feature_size_densities(m_.pos, bounds, frame_, registered_feature_size(), false);
+      normalise_densities(density_);
     }
     fig_ = figures();  // sigma and the sweep's figures with the new weights
   }
