@@ -250,18 +250,24 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   double worst2 = 1e-6 * spacing * spacing;
   std::size_t last = 0;  // the triangle of b nearest to the last sample measured exactly
   // raises worst2 to the distance of sample q, unless a bound shows it cannot:
-  // q's distances to the triangles of b at vertex c (shared meshes) and to the last nearest one
-  auto measure = [&](const K::Point_3& q, Index c) {
+  // q's distances to the last nearest triangle and (shared meshes) to the
+  // triangles of b at the sample's corners, `corners[0]` first, the others
+  // only while the bound is above worst2 (one corner's fan alone left the
+  // bound above it for a third of the seed's 100K run's samples, and the
+  // hierarchy found a nearer triangle for all but 14 of them)
+  auto measure = [&](const K::Point_3& q, const Index* corners, int count) {
     double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
     std::size_t nearest = last;  // the triangle of that bound
-    if (shared)  // at most 32 of them
-      for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {
+    for (int j = 0; j < count && shared && bound > worst2; ++j) {
+      const Index c = corners[j];
+      for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {  // at most 32
         const double d = CGAL::squared_distance(q, triangles[around[k]]);
         if (d < bound) {
           bound = d;
           nearest = around[k];
         }
       }
+    }
     if (bound <= worst2) return;
     worst2 = std::max(worst2, hierarchy.squared_distance_below(q, bound, nearest));
     last = nearest;
@@ -272,22 +278,25 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   for (const auto& t : ta)
     for (Index v : t) used[v] = 1;
   for (std::size_t v = 0; v < pa.size(); ++v)
-    if (used[v]) measure(point(pa[v]), shared ? Index(v) : Index(0));
+    if (used[v]) {
+      const Index c = Index(v);
+      measure(point(pa[v]), &c, 1);
+    }
   for (const auto& t : ta) {
     const Vec3 &p0 = pa[t[0]], &p1 = pa[t[1]], &p2 = pa[t[2]];
     const double longest = std::sqrt(std::max({norm2(p1 - p0), norm2(p2 - p1), norm2(p0 - p2)}));
     const int n = std::max(1, std::min(cap, int(std::ceil(longest / spacing))));
     if (n == 1) continue;  // only the corners
-    // the fan of the corner of fewest triangles
-    Index c = t[0];
+    // the fan of the corner of fewest triangles first
+    std::array<Index, 3> c = t;
     if (shared)
-      for (Index x : t)
-        if (first[x + 1] - first[x] < first[c + 1] - first[c]) c = x;
+      for (int k = 1; k < 3; ++k)
+        if (first[c[k] + 1] - first[c[k]] < first[c[0] + 1] - first[c[0]]) std::swap(c[0], c[k]);
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
         if ((i == 0 && j == 0) || i == n || j == n) continue;  // a corner
         const double u = double(i) / n, v = double(j) / n;
-        measure(point(p0 + u * (p1 - p0) + v * (p2 - p0)), c);
+        measure(point(p0 + u * (p1 - p0) + v * (p2 - p0)), c.data(), 3);
       }
   }
   return worst2 > 1e-6 * spacing * spacing ? std::sqrt(worst2) : 0.0;
