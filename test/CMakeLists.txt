@@ -49,6 +49,17 @@ foreach(case geom_traits_epick smooth_mesh_without_triangulation)
            COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/${case}.cpp COMMAND_EXPAND_LISTS)
 endforeach()
 
+# A client built without NDEBUG (CGAL's assertions on): the feature-size
+# density on a CAD part throws nothing (a flat cell's circumcentre raised)
+add_test(NAME debug_build_feature_size
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/debug_build/run.sh
+                 ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/debug_build/feature_size_with_assertions.cpp
+                 ${CMAKE_CURRENT_BINARY_DIR}/feature_size_with_assertions ${RENKA_DATA_DIR}/fandisk.off
+                 "-I$<JOIN:$<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(debug_build_feature_size PROPERTIES TIMEOUT 600)
+
 # -Wall -Wextra -Wshadow clean, with and without TBB (test/warnings.sh)
 add_test(NAME no_warnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/warnings.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR})
 

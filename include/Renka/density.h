@@ -12,6 +12,7 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
@@ -79,6 +80,22 @@ inline void add_hull_facet(const Pole_triangulation::DT::Cell_handle& c, int i, 
   }
 }
 
+/// The circumcentre of a finite cell; false where CGAL, with its assertions
+/// on (a program built without NDEBUG), refuses the cell as flat (its
+/// determinant zero in doubles, as for four corners on a CAD part's plane):
+/// that cell is passed over. Built with NDEBUG, CGAL divides by the zero and
+/// the cell's centre is infinite, which the passes below take as they find it
+/// (the densities every table of this project was made with).
+template <typename Cell_handle>
+bool finite_circumcentre(const Cell_handle& c, Vec3& out) {
+  try {
+    out = to_vec3(c->circumcenter());
+  } catch (const CGAL::Failure_exception&) {
+    return false;
+  }
+  return true;
+}
+
 /// Pass 1: the farthest Voronoi vertex of each point, and the hull's outer normals.
 inline void positive_poles(const Pole_triangulation::DT& dt, const std::vector<Vec3>& pos, Pole_search& ps) {
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
@@ -86,7 +103,8 @@ inline void positive_poles(const Pole_triangulation::DT& dt, const std::vector<V
       add_hull_facet(c, c->index(dt.infinite_vertex()), ps);
       continue;
     }
-    const Vec3 cc = to_vec3(c->circumcenter());
+    Vec3 cc;
+    if (!finite_circumcentre(c, cc)) continue;
     for (int k = 0; k < 4; ++k) {
       const std::size_t v = c->vertex(k)->info();
       const double d2 = norm2(cc - pos[v]);
@@ -104,7 +122,8 @@ inline void negative_poles(const Pole_triangulation::DT& dt, const std::vector<V
   std::vector<Vec3> u(pos.size());
   for (std::size_t v = 0; v < pos.size(); ++v) u[v] = ps.on_hull[v] ? ps.outer[v] : ps.far[v] - pos[v];
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    const Vec3 cc = to_vec3(c->circumcenter());
+    Vec3 cc;
+    if (!finite_circumcentre(c, cc)) continue;
     for (int k = 0; k < 4; ++k) {
       const std::size_t v = c->vertex(k)->info();
       const Vec3 d = cc - pos[v];
