@@ -412,12 +412,36 @@ TEST(Lift, RaisesTheSmallestAngleAndKeepsTheShape) {
   EXPECT_LE(Renka::hausdorff_percent(in, out), 0.5);
 }
 
+TEST(Properties, FarIsolatedVertexLeavesTheShapeGuards) {
+  // the guards' tolerances are fractions of the diagonal of the vertices on a
+  // face: an isolated vertex 100 box widths off (kept, unmoved) took anchor's
+  // h from 0.29% to 2.0% when it counted; h is measured on the triangles too
+  const Mesh in = load_cgal_mesh("anchor.off");
+  ASSERT_GT(in.number_of_faces(), 0u);
+  Mesh out = in;
+  const auto bb = CGAL::Polygon_mesh_processing::bbox(in);
+  const V far = out.add_vertex(K::Point_3(bb.xmax() + 100 * (bb.xmax() - bb.xmin()), bb.ymax(), bb.zmax()));
+  const K::Point_3 far_point = out.point(far);
+  Renka::smooth_mesh(out);
+  EXPECT_EQ(out.point(far), far_point);
+  Mesh without = out;
+  without.remove_vertex(far);
+  without.collect_garbage();
+  EXPECT_LE(Renka::hausdorff_percent(in, without), 0.5);
+  // the same to rounding (the unit frame holds the isolated vertex too)
+  EXPECT_NEAR(Renka::hausdorff_percent(in, out), Renka::hausdorff_percent(in, without), 1e-9);
+}
+
 TEST(Properties, PreserveVolumeKeepsTheVolume) {
   std::vector<Named_mesh> closed;
   closed.push_back({"random sphere 422", Renka_test::random_sphere(422, 5)});
   closed.push_back({"jittered torus", Renka_test::jittered_torus(30, 14, 0.8, 6)});
   closed.push_back({"jittered box", Renka_test::jittered_box(8, 0.7, 7)});
   closed.push_back({"elephant.off", load_cgal_mesh("elephant.off")});
+  // CAD parts: creases, whose moves in the worst-triangle stage once left the
+  // tangent plane (anchor's volume changed by 7.7e-5 with hybrid)
+  closed.push_back({"anchor.off", load_cgal_mesh("anchor.off")});
+  closed.push_back({"fandisk.off", load_cgal_mesh("fandisk.off")});
   for (const auto& nm : closed) {
     for (Method meth : all_core_methods) {
       Mesh out = nm.mesh;

@@ -311,7 +311,9 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// every edge is sampled), and the largest distance of a sample to the other
 /// surface is exact (a hierarchy of boxes of its triangles), so the figure is the Hausdorff distance
 /// to within about the spacing. Deterministic, in the unit frame (any scale),
-/// and finite on any finite input (zero or degenerate areas included). With
+/// and finite on any finite input (zero or degenerate areas included); NaN
+/// when a vertex of either mesh is not finite, 0 when either has no face. The
+/// diagonal is that of the smoothed mesh's triangles (not of isolated vertices). With
 /// `threads` other than 1 (0: all cores) and TBB, the two directed distances
 /// are measured at once, on two threads: the same figure.
 template <typename TriangleMesh1, typename TriangleMesh2>
@@ -321,10 +323,13 @@ double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smo
   std::vector<std::array<internal::Index, 3>> ta, tb;
   internal::mesh_arrays_of(original, pa, ta);
   internal::mesh_arrays_of(smoothed, pb, tb);
+  for (const auto* pos : {&pa, &pb})
+    for (const internal::Vec3& p : *pos)
+      if (!internal::is_finite(p)) return std::numeric_limits<double>::quiet_NaN();
   const internal::Unit_frame frame = internal::Unit_frame::of(pb);
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
-  const double diag = internal::bbox_diagonal(pb);
+  const double diag = internal::bbox_diagonal(pb, tb);
   if (!(diag > 0)) return 0.0;
   const std::size_t faces = std::max(ta.size(), tb.size());
   const int cap = std::max(1, int(std::sqrt(2e6 / double(faces))));
@@ -415,7 +420,7 @@ double feature_distance_percent(const TriangleMesh1& original, const TriangleMes
   if (a.empty() && b.empty()) return 0.0;
   if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
   for (auto& p : pb) p = frame.to_unit(p);
-  const double diag = internal::bbox_diagonal(pb);
+  const double diag = internal::bbox_diagonal(pb, tb);
   if (!(diag > 0)) return 0.0;
   return 100.0 * std::max(internal::directed_segment_distance(a, b), internal::directed_segment_distance(b, a)) / diag;
 }

@@ -73,8 +73,10 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   Vec3 dirs[8];
   int ndirs = 0;
   if (sc.category == Vertex_category::crease) {
-    dirs[ndirs++] = sc.crease_direction;
-    dirs[ndirs++] = -sc.crease_direction;
+    Vec3 dir;  // with preserve_volume, in the tangent plane (the volume kept)
+    if (!crease_line(s, sc, ctx, dir)) return out;
+    dirs[ndirs++] = dir;
+    dirs[ndirs++] = -dir;
   } else {
     Vec3 e1, e2;
     if (!tangent_basis(s.p0, s.ring, s.normal, e1, e2)) return out;

@@ -320,17 +320,25 @@ struct Unit_weight {
   double operator()(int, const Vec3&) const { return 1.0; }
 };
 
+/// The line a crease vertex moves along: its crease direction, with
+/// preserve_volume projected into the tangent plane (seed 2.1: only a move
+/// across that plane changes the volume); false when that leaves none.
+inline bool crease_line(const Star& s, const Star_category& sc, const Sweep_context& ctx, Vec3& dir) {
+  dir = sc.crease_direction;
+  if (!ctx.preserve_volume) return true;
+  dir = dir - dot(dir, s.normal) * s.normal;
+  const double l = norm(dir);
+  if (!(l > 1e-8)) return false;
+  dir *= 1.0 / l;
+  return true;
+}
+
 /// The unconstrained step of the phase's rule, in the tangent plane or along
 /// the crease; false when there is none (the vertex stays).
 RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc, const Sweep_context& ctx, Vec3& d) {
   const bool crease = sc.category == Vertex_category::crease;
-  Vec3 dir = sc.crease_direction;
-  if (crease && ctx.preserve_volume) {  // seed 2.1: keep the volume along a crease too
-    dir = dir - dot(dir, s.normal) * s.normal;
-    const double l = norm(dir);
-    if (!(l > 1e-8)) return false;
-    dir *= 1.0 / l;
-  }
+  Vec3 dir;
+  if (crease && !crease_line(s, sc, ctx, dir)) return false;
   const Triangle_weight weight{ctx, s, i};
   Vec3 e1, e2;
   switch (ctx.rule) {

@@ -475,9 +475,23 @@ class Smoother {
   static constexpr double scan_surface_tolerance = 2e-3;
   double surface_tolerance() const { return cad_part_ ? cad_surface_tolerance : scan_surface_tolerance; }
 
+  /// The diagonal of the bounding box of the vertices on a face of the mesh,
+  /// which scales the shape guards: an isolated vertex (kept, never moved)
+  /// 100 box widths off took anchor's h from 0.29% to 2.0%.
+  double surface_diagonal() const {
+    std::vector<std::array<Index, 3>> tri;
+    tri.reserve(num_faces(tmesh_));
+    for (const face_descriptor f : faces(tmesh_)) {
+      const auto h = halfedge(f, tmesh_);
+      tri.push_back({Index(index(source(h, tmesh_))), Index(index(target(h, tmesh_))),
+                     Index(index(target(next(h, tmesh_), tmesh_)))});
+    }
+    return bbox_diagonal(m_.pos, tri);
+  }
+
   /// The input surface for the projections, and each mover's place on it.
   void keep_input_surface() {
-    input_diagonal_ = bbox_diagonal(m_.pos);
+    input_diagonal_ = surface_diagonal();
     model_.emplace(m_.pos, m_.tri, region_->feature_segments(), !input_number_.empty());
     home_.assign(verts_.size(), no_index);
     for (Index i : region_->movers())

@@ -63,6 +63,22 @@ inline double bbox_diagonal(const std::vector<Vec3>& pos) {
   return norm(hi - lo);
 }
 
+/// The diagonal of the bounding box of the corners of the triangles `tri`
+/// (indices into `pos`): isolated vertices, which a run keeps and never moves,
+/// set no scale of its figures.
+template <typename Triangles>
+double bbox_diagonal(const std::vector<Vec3>& pos, const Triangles& tri) {
+  if (tri.empty()) return 0;
+  Vec3 lo = pos[tri.front()[0]], hi = lo;
+  for (const auto& t : tri)
+    for (const auto v : t) {
+      const Vec3& p = pos[v];
+      lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
+      hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
+    }
+  return norm(hi - lo);
+}
+
 /// The frame a run computes in: user coordinates translated to the centre of
 /// their bounding box and scaled by a power of two to an extent in [1, 2)
 /// (below 1 only for an extent below 2^-1022), so
