@@ -54,6 +54,11 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///      of a `Surface_mesh` (left by `isotropic_remeshing`) are skipped, as CGAL's
 ///      functions skip them; a vertex whose faces form several umbrellas stays in place
 /// @throws std::invalid_argument for an out-of-range option or bad density bounds
+///      (before anything changes). An exception that escapes the run itself (one the
+///      iteration visitor throws, `std::bad_alloc`) leaves the positions as they were
+///      but the edge flips of the iterations done in the mesh: the connectivity is a
+///      valid triangulation of the input's vertices, not the input's. Stop a run by
+///      returning `false` from the visitor instead, which ends it with a result.
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{method}
