@@ -129,14 +129,14 @@ class Triangle_hierarchy {
     for (std::size_t f = 0; f < tri.size(); ++f)
       centroid[f] = (1.0 / 3.0) * (pos[tri[f][0]] + pos[tri[f][1]] + pos[tri[f][2]]);
     order_ = morton_order(centroid);
-    std::vector<Box> level((tri.size() + fan - 1) / fan);
+    std::vector<Box3> level((tri.size() + fan - 1) / fan);
     for (std::size_t j = 0; j < level.size(); ++j)
       for (std::size_t k = j * fan; k < std::min(tri.size(), (j + 1) * fan); ++k)
         for (Index v : tri[order_[k]]) level[j].add(pos[v]);
     levels_.push_back(std::move(level));
     while (levels_.back().size() > 1) {
-      const std::vector<Box>& below = levels_.back();
-      std::vector<Box> above((below.size() + fan - 1) / fan);
+      const std::vector<Box3>& below = levels_.back();
+      std::vector<Box3> above((below.size() + fan - 1) / fan);
       for (std::size_t j = 0; j < above.size(); ++j)
         for (std::size_t k = j * fan; k < std::min(below.size(), (j + 1) * fan); ++k) above[j].add(below[k]);
       levels_.push_back(std::move(above));
@@ -190,27 +190,9 @@ class Triangle_hierarchy {
   /// A box at squared distance d2 may hold a triangle nearer than `best`
   /// (the factor keeps the box's rounding out of the verdict).
   static bool visible(double d2, double best) { return (1 - 1e-9) * d2 <= best; }
-  struct Box {
-    Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-            std::numeric_limits<double>::infinity()};
-    Vec3 hi = -1.0 * lo;
-    void add(const Vec3& p) {
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    void add(const Box& b) {
-      add(b.lo);
-      add(b.hi);
-    }
-    double squared_distance(const Vec3& p) const {
-      auto gap = [](double t, double a, double b) { return std::max({a - t, 0.0, t - b}); };
-      const double x = gap(p.x, lo.x, hi.x), y = gap(p.y, lo.y, hi.y), z = gap(p.z, lo.z, hi.z);
-      return x * x + y * y + z * z;
-    }
-  };
   const std::vector<Triangle>& triangles_;
   std::vector<Index> order_;            // the triangles along the curve
-  std::vector<std::vector<Box>> levels_;  // the leaves' boxes first, one box last
+  std::vector<std::vector<Box3>> levels_;  // the leaves' boxes first, one box last
   mutable std::vector<Visit> stack_;
 };
 

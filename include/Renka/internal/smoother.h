@@ -479,14 +479,10 @@ class Smoother {
   /// which scales the shape guards: an isolated vertex (kept, never moved)
   /// 100 box widths off took anchor's h from 0.29% to 2.0%.
   double surface_diagonal() const {
-    std::vector<std::array<Index, 3>> tri;
-    tri.reserve(num_faces(tmesh_));
-    for (const face_descriptor f : faces(tmesh_)) {
-      const auto h = halfedge(f, tmesh_);
-      tri.push_back({Index(index(source(h, tmesh_))), Index(index(target(h, tmesh_))),
-                     Index(index(target(next(h, tmesh_), tmesh_)))});
-    }
-    return bbox_diagonal(m_.pos, tri);
+    Box3 box;
+    for (std::size_t i = 0; i < verts_.size(); ++i)
+      if (halfedge(verts_[i], tmesh_) != GT::null_halfedge()) box.add(m_.pos[i]);  // on a face
+    return box.diagonal();
   }
 
   /// The input surface for the projections, and each mover's place on it.

@@ -52,15 +52,33 @@ inline bool is_finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 
-/// The diagonal of the bounding box of `pos`.
-inline double bbox_diagonal(const std::vector<Vec3>& pos) {
-  if (pos.empty()) return 0;
-  Vec3 lo = pos[0], hi = pos[0];
-  for (const Vec3& p : pos) {
+/// An axis-aligned box, empty until a point is added.
+struct Box3 {
+  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  bool empty() const { return !(lo.x <= hi.x); }
+  void add(const Vec3& p) {
     lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
     hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
   }
-  return norm(hi - lo);
+  void add(const Box3& b) {
+    if (b.empty()) return;
+    add(b.lo);
+    add(b.hi);
+  }
+  double diagonal() const { return empty() ? 0 : norm(hi - lo); }
+  /// The squared distance from p to the box (0 inside).
+  double squared_distance(const Vec3& p) const {
+    auto gap = [](double t, double a, double b) { return std::max({a - t, 0.0, t - b}); };
+    const double x = gap(p.x, lo.x, hi.x), y = gap(p.y, lo.y, hi.y), z = gap(p.z, lo.z, hi.z);
+    return x * x + y * y + z * z;
+  }
+};
+
+/// The diagonal of the bounding box of `pos`.
+inline double bbox_diagonal(const std::vector<Vec3>& pos) {
+  Box3 box;
+  for (const Vec3& p : pos) box.add(p);
+  return box.diagonal();
 }
 
 /// The diagonal of the bounding box of the corners of the triangles `tri`
@@ -68,15 +86,10 @@ inline double bbox_diagonal(const std::vector<Vec3>& pos) {
 /// set no scale of its figures.
 template <typename Triangles>
 double bbox_diagonal(const std::vector<Vec3>& pos, const Triangles& tri) {
-  if (tri.empty()) return 0;
-  Vec3 lo = pos[tri.front()[0]], hi = lo;
+  Box3 box;
   for (const auto& t : tri)
-    for (const auto v : t) {
-      const Vec3& p = pos[v];
-      lo = Vec3(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
-      hi = Vec3(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
-    }
-  return norm(hi - lo);
+    for (const auto v : t) box.add(pos[v]);
+  return box.diagonal();
 }
 
 /// The frame a run computes in: user coordinates translated to the centre of
