@@ -375,8 +375,10 @@ inline bool write_off(std::ostream& os, const Mesh& mesh) {
 
 /// Binary STL keeps each corner in single precision, and a reader merges
 /// equal corners: throws Write_error unless every vertex of a face stays
-/// finite and apart from the others there (a mesh at 1e300, or of size 0.1
-/// at 1e7, would come back as another mesh or none).
+/// finite there and apart from the vertices it is apart from in double
+/// precision (a mesh at 1e300, or of size 0.1 at 1e7, would come back as
+/// another mesh or none; vertices that share a point, as along a seam, may
+/// share it in the file too, as before).
 inline void check_single_precision(const Mesh& mesh) {
   std::vector<std::pair<std::array<float, 3>, std::uint32_t>> corners;
   corners.reserve(mesh.number_of_vertices());
@@ -391,7 +393,8 @@ inline void check_single_precision(const Mesh& mesh) {
   }
   std::sort(corners.begin(), corners.end());
   for (std::size_t k = 1; k < corners.size(); ++k)
-    if (corners[k].first == corners[k - 1].first)
+    if (corners[k].first == corners[k - 1].first &&
+        mesh.point(Mesh::Vertex_index(corners[k].second)) != mesh.point(Mesh::Vertex_index(corners[k - 1].second)))
       throw Write_error("binary STL keeps single-precision coordinates, and vertices " +
                         std::to_string(std::min(corners[k - 1].second, corners[k].second)) + " and " +
                         std::to_string(std::max(corners[k - 1].second, corners[k].second)) +

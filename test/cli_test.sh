@@ -162,6 +162,9 @@ done
 check "STL beyond floats exits 3" "[ $? -eq 3 ] && [ ! -e '$work/x.stl' ] && grep -q 'single-precision' '$work/err'"
 "$tool" "$data/extreme/icosa_offset_1e7.off" "$work/x.stl" --iterations 0 2> "$work/err"
 check "STL collapsing vertices exits 3" "[ $? -eq 3 ] && [ ! -e '$work/x.stl' ] && grep -q 'become one point' '$work/err'"
+"$tool" "$data/accepted/coincident_corners.off" "$work/x.stl" --iterations 0 --quiet
+check "STL of vertices that share a point in doubles is written" "[ $? -eq 0 ] && [ -s '$work/x.stl' ]"
+rm -f "$work/x.stl"
 "$tool" "$data/extreme/icosa_offset_1e7.off" "$work/x.off" --iterations 0 --quiet
 check "the same mesh as OFF exits 0" "[ $? -eq 0 ] && [ -s '$work/x.off' ]"
 
