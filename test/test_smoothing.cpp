@@ -493,6 +493,9 @@ TEST(Scale, DensityMethodsAtAnyPowerOfTwo) {
     Mesh ref = in;
     const auto rref = Renka::smooth_mesh(ref, np);
     ASSERT_GT(rref.iterations, 0);
+    bool moved = false;  // the comparison below is not between two unmoved meshes
+    for (V v : ref.vertices()) moved = moved || ref.point(v) != in.point(v);
+    ASSERT_TRUE(moved) << int(method);
     for (int e : {-1000, -540, -200, 300, 660, 1000}) {
       auto times = [e](const Mesh& from) {
         Mesh out = from;
@@ -507,10 +510,10 @@ TEST(Scale, DensityMethodsAtAnyPowerOfTwo) {
       EXPECT_EQ(r.iterations, rref.iterations) << int(method) << " 2^" << e;
       const Mesh expected = times(ref);
       for (V v : m.vertices()) ASSERT_EQ(m.point(v), expected.point(v)) << int(method) << " 2^" << e;
-      auto density = m.add_property_map<V, double>("v:d", 1.0).first;
-      if (method == Renka::Method::curvature_density) Renka::curvature_density(m, density);
-      else Renka::feature_size_density(m, density);
       if (std::abs(e) < 500) {  // the public densities are in user units: representable here
+        auto density = m.add_property_map<V, double>("v:d", 1.0).first;
+        if (method == Renka::Method::curvature_density) Renka::curvature_density(m, density);
+        else Renka::feature_size_density(m, density);
         auto dref = ref.add_property_map<V, double>("v:d", 1.0).first;
         if (method == Renka::Method::curvature_density) Renka::curvature_density(ref, dref);
         else Renka::feature_size_density(ref, dref);
