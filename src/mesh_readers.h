@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -208,7 +209,11 @@ inline Soup parse_off(std::string_view text) {
     throw Bad_input("the header is '" + shown(head) + "', not OFF (binary and other variants are not read)");
   if (in.tokens.size() > 1 && in.tokens[1] == "BINARY") throw Bad_input("binary OFF is not read");
   std::vector<std::string_view> counts(in.tokens.begin() + 1, in.tokens.end());
-  if (counts.size() < 2) {
+  // "OFF 999" then the counts: which line holds them is a guess
+  if (counts.size() == 1)
+    throw Bad_input("the OFF header line holds one value after '" + shown(head) +
+                    "', not the vertex and face counts" + in.where());
+  if (counts.empty()) {
     if (!in.next()) throw Bad_input("the OFF header has no counts");
     counts = in.tokens;
   }
@@ -469,6 +474,10 @@ inline Soup parse_ply(std::string_view text) {
       if (format == -2) throw Bad_input("'" + shown(t[1]) + "' is not a PLY format" + head.where());
     } else if (t[0] == "element") {
       if (t.size() != 3) throw Bad_input("a PLY element line needs a name and a count" + head.where());
+      // a second vertex or face element: which one is the mesh would be a guess
+      if ((t[1] == "vertex" || t[1] == "face") &&
+          std::any_of(elements.begin(), elements.end(), [&](const Ply_element& e) { return e.name == t[1]; }))
+        throw Bad_input("the PLY header declares a second '" + std::string(t[1]) + "' element" + head.where());
       elements.push_back({std::string(t[1]), count(t[2], "element count", body_bytes, 0, head), {}});
     } else if (t[0] == "property") {
       if (elements.empty()) throw Bad_input("a PLY property comes before any element" + head.where());
@@ -505,7 +514,7 @@ inline Soup parse_ply(std::string_view text) {
   Soup s;
   bool have_vertices = false, have_faces = false;
   for (const auto& e : elements) {
-    const bool vertex = e.name == "vertex" && !have_vertices, face = e.name == "face" && !have_faces;
+    const bool vertex = e.name == "vertex", face = e.name == "face";
     int xyz[3] = {-1, -1, -1}, indices = -1;
     for (std::size_t k = 0; k < e.properties.size(); ++k) {
       const auto& p = e.properties[k];
@@ -586,6 +595,15 @@ class Point_merger {
   std::unordered_map<Key, std::size_t, Hash> map_;
 };
 
+/// Whether `word` is the lower-case `keyword` in any case: some exporters
+/// write ASCII STL's keywords in capitals (SOLID, FACET NORMAL).
+inline bool is_keyword(std::string_view word, std::string_view keyword) {
+  if (word.size() != keyword.size()) return false;
+  for (std::size_t k = 0; k < word.size(); ++k)
+    if (char(std::tolower(static_cast<unsigned char>(word[k]))) != keyword[k]) return false;
+  return true;
+}
+
 inline Soup parse_ascii_stl(std::string_view text) {
   Lines in(text, 0);
   Soup s;
@@ -596,26 +614,26 @@ inline Soup parse_ascii_stl(std::string_view text) {
   while (in.next()) {
     const std::string_view key = in.tokens[0];
     const std::size_t f = s.triangles.size();
-    if (key == "solid") {
+    if (is_keyword(key, "solid")) {
       if (solid) throw Bad_input("'solid' inside a solid" + in.where());
       solid = true;
-    } else if (key == "endsolid") {
+    } else if (is_keyword(key, "endsolid")) {
       if (!solid || corners >= 0) throw Bad_input("'endsolid' outside a solid or inside a facet" + in.where());
       solid = false;
-    } else if (key == "facet") {
+    } else if (is_keyword(key, "facet")) {
       if (!solid || corners >= 0) throw Bad_input("'facet' outside a solid or inside a facet" + in.where());
       corners = 0;
-    } else if (key == "vertex") {
+    } else if (is_keyword(key, "vertex")) {
       if (corners < 0) throw Bad_input("'vertex' outside a facet" + in.where());
       if (in.tokens.size() != 4) throw Bad_input("an STL vertex needs 3 coordinates" + in.where());
       if (corners == 3) not_a_triangle(f, 4);
       t[std::size_t(corners++)] = merge.index({number(in.tokens[1], in), number(in.tokens[2], in),
                                                number(in.tokens[3], in)}, s);
-    } else if (key == "endfacet") {
+    } else if (is_keyword(key, "endfacet")) {
       if (corners != 3) not_a_triangle(f, corners < 0 ? 0 : corners);
       s.triangles.push_back(t);
       corners = -1;
-    } else if (key != "outer" && key != "endloop") {
+    } else if (!is_keyword(key, "outer") && !is_keyword(key, "endloop")) {
       throw Bad_input("'" + shown(key) + "' is not an STL keyword" + in.where());
     }
   }
@@ -633,7 +651,7 @@ inline Soup parse_stl(std::string_view text) {
   using namespace detail;
   std::size_t first = 0;
   while (first < text.size() && (is_space(text[first]) || text[first] == '\n')) ++first;
-  const bool ascii_start = text.substr(first, 5) == "solid" && (first + 5 == text.size() || is_space(text[first + 5]) || text[first + 5] == '\n');
+  const bool ascii_start = detail::is_keyword(text.substr(first, 5), "solid") && (first + 5 == text.size() || is_space(text[first + 5]) || text[first + 5] == '\n');
   std::uint32_t n = 0;
   if (text.size() >= 84)
     for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(text[80 + std::size_t(k)]);
@@ -855,9 +873,20 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
       ++walked;
       if (cur == start) break;
     }
-    if (walked != n)
+    if (walked != n) {
+      // two faces whose edges into v come from one vertex u run along u -> v
+      // in the same direction: a fault of orientation (a Moebius strip), not
+      // of the fan, which vertex u would report as such
+      for (const Corner* c = first; c != last; ++c)
+        for (const Corner* d = c + 1; d != last; ++d)
+          if (c->to == d->to)
+            throw Bad_input("faces " + std::to_string(c->id / 3) + " and " + std::to_string(d->id / 3) +
+                            " both run along edge " + std::to_string(c->to) + "-" + std::to_string(v) +
+                            " in the same direction (inconsistent orientation, a duplicate face, or a "
+                            "non-manifold edge)");
       throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
                       "more than one fan)");
+    }
     for (std::size_t i = 0; i < n; ++i) {
 #if defined(__GNUC__)
       if (begin[v] + i + ahead < nc) __builtin_prefetch(&twin[first[i + ahead].id], 1);
