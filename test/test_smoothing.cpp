@@ -300,6 +300,22 @@ TEST(Shape, CadPartsAndScansStayOnTheirSurface) {
   }
 }
 
+TEST(Shape, TipsAndBentFeatureLinesStayOnTheInput) {
+  // coarse polyhedra whose shape guard measured its distances from a foot on
+  // the wrong side of a bend (Surface_model::distance_around): tripod's tips
+  // were cut by the worst-triangle stage (h 4.05%), mpi_triang's crease vertex
+  // on a line bent by 49 degrees slid off (3.49%), quint_tris 2.90%
+  for (const char* name : {"tripod.off", "mpi_triang.off", "quint_tris.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    EXPECT_LE(Renka::hausdorff_percent(in, out), 1.0) << name;
+    // not worse, to rounding: quint_tris's worst triangle keeps its corners,
+    // its angle recomputed after a flip differs in the last bits
+    EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9) << name;
+  }
+}
+
 TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {
   // every sharp edge (60 degrees) of the input is a feature edge: it holds two
   // crease or corner vertices after the run, and it is still an edge
@@ -530,7 +546,9 @@ TEST(Scale, SameResultAtAnyScale) {
   // the run computes in the unit frame. Scaled and shifted by powers of two, which
   // is exact, the run is the same to the bit; by powers of ten the input itself is
   // rounded, and the run's discrete decisions (flips, stalls) may take that
-  // rounding elsewhere, so the figures agree to within a hundredth of a degree
+  // rounding elsewhere, so the figures agree to within two hundredths of a
+  // degree (0.016 at 1e-3 since the shape guard walks to the nearest input
+  // triangle: its comparisons of nearly equal distances follow the rounding)
   const Mesh in = Renka_test::jittered_box(5, 0.5, 3);
   Mesh ref = in;
   Renka::smooth_mesh(ref);
@@ -565,7 +583,7 @@ TEST(Scale, SameResultAtAnyScale) {
     Mesh m = scaled(in, scale);
     Renka::smooth_mesh(m);
     const auto q = Renka::mesh_quality(m);
-    EXPECT_NEAR(q.alpha_min, qref.alpha_min, 0.01) << scale;
+    EXPECT_NEAR(q.alpha_min, qref.alpha_min, 0.02) << scale;
     EXPECT_NEAR(q.q_min, qref.q_min, 1e-3) << scale;
     double worst = 0;
     for (V v : m.vertices()) {

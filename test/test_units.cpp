@@ -404,6 +404,25 @@ TEST(SurfaceModel, ProjectionWalksToTheNearbyTriangle) {
   EXPECT_EQ(seg, 1u);
 }
 
+TEST(SurfaceModel, DistanceAroundLooksPastAFootInsideTheTriangle) {
+  // a box's edge: the top z = 0 (x, y in [0, 10]) and the side x = 0 (z in
+  // [-10, 0]). A point 0.1 off the side has its foot on the top's plane inside
+  // the top, 5 away: the projection from the top stops there, the distance
+  // around it must find the side (on tripod.off the shape guard measured 0.12
+  // where the input was 0.0023 away, and let a tip be cut)
+  const std::vector<Vec3> pos = {{0, 0, 0}, {0, 10, 0}, {10, 0, 0}, {10, 10, 0}, {0, 0, -10}, {0, 10, -10}};
+  const std::vector<std::array<Index, 3>> tri = {{0, 2, 3}, {0, 3, 1}, {0, 1, 5}, {0, 5, 4}};
+  const Surface_model model(pos, tri, {{0, 1}});
+  const Vec3 p(0.1, 3, -5);
+  Index face = 1;  // (0, 10, 0), (0, 0, 0), (10, 10, 0): the foot (0.1, 3, 0) lies inside it
+  EXPECT_NEAR(norm(model.project_to_surface(p, face) - p), 5.0, 1e-12);  // stops at the foot
+  for (Index top : {Index(0), Index(1)}) {
+    EXPECT_NEAR(model.distance_around(p, top), 0.1, 1e-12);
+    EXPECT_GE(model.distance_bound(p, top), model.distance_around(p, top));
+  }
+  EXPECT_EQ(model.face_at_segment(0), model.face_at(0));
+}
+
 TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
   // the walk passes over triangles whose ball lies farther than the nearest
   // point so far; it must end on the same triangle and the same point, to the

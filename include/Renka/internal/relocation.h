@@ -165,6 +165,9 @@ struct Star_entry {
   Vec3 unit_normal;         // A_k(v0) / |A_k(v0)|, zero for a flat triangle
   double twice_area = 0;    // |A_k(v0)|
   double sum_sq_sides = 0;  // sum of the squared sides
+  // stays_on_input: the distance of the triangle's centroid at v0 from the
+  // input, measured at the first trial that needs it (negative: not yet)
+  mutable double input_distance = -1;
 };
 
 /// A measured star: centre, ring, the normal of eq. (1) and its triangles.
@@ -206,6 +209,7 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
     scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
     scratch[k].twice_area = len;
     scratch[k].sum_sq_sides = la + lb + lab;
+    scratch[k].input_distance = -1;
     la = lb;
   }
   s.diameter_sum = diameter_sum;
@@ -387,9 +391,9 @@ inline Vec3 project(const Sweep_context& ctx, Index i, const Vec3& v, Index& hom
 }
 
 /// A triangle of the input near the vertex: its home, or for a crease (whose
-/// home is a feature segment) one at the vertex in the input.
+/// home is a feature segment) one at an end of that segment.
 inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
-  return on_feature_line(ctx, i) ? ctx.model->face_at(i) : home;
+  return on_feature_line(ctx, i) ? ctx.model->face_at_segment(home) : home;
 }
 
 /// Every edge of the star (spoke, or outer edge with the triangle beyond it)
@@ -445,19 +449,30 @@ inline double star_min_sine(const Star& s, const Vec3& v, double floor, int& fir
 
 /// With the model: the star around v stays as close to the input as it was
 /// around p0, or within its tolerance: no triangle's centroid moves off
-/// the input surface (a vertex sliding off a tip would cut it).
+/// the input surface (a vertex sliding off a tip would cut it). `face` is a
+/// triangle of the input near v. The distances are the walk's from there
+/// whatever the foot on `face` (Surface_model::distance_around): a foot
+/// inside it can lie far from the nearest point where the input bends in
+/// between, and every move off tripod.off's tips looked no farther than before
+/// (0.118 against 0.120, where the input was 0.0023 and 0.0184 away).
 inline bool stays_on_input(const Star& s, Index i, Index face, const Vec3& v, const Sweep_context& ctx) {
   if (face == no_index) return true;
   const double tol = ctx.surface_tolerance[i];
   for (int k = 0; k < s.ring.n; ++k) {
     const Vec3 a = s.ring(k) + s.ring(s.ring.next(k));
     const Vec3 c_new = (1.0 / 3.0) * (a + v);
-    if (ctx.model->distance_bound(c_new, face) <= tol) continue;  // the usual case: cheap
-    Index f_new = face, f_old = face;
-    const double d_new = norm(ctx.model->project_to_surface(c_new, f_new) - c_new);
+    // any triangle bounds the distance from above: the usual case, cheap
+    if (ctx.model->distance_bound(c_new, face) <= tol) continue;
+    const double d_new = ctx.model->distance_around(c_new, face);
     if (d_new <= tol) continue;
-    const Vec3 c_old = (1.0 / 3.0) * (a + s.p0);
-    if (d_new > norm(ctx.model->project_to_surface(c_old, f_old) - c_old)) return false;
+    // the centroid at p0 is the same for every trial of the star: measured
+    // once, from the triangle near p0
+    double& d_old = s.tri[k].input_distance;
+    if (d_old < 0) {
+      const Index old_face = surface_face(ctx, i, ctx.home[i]);
+      d_old = old_face == no_index ? 0.0 : ctx.model->distance_around((1.0 / 3.0) * (a + s.p0), old_face);
+    }
+    if (d_new > d_old) return false;
   }
   return true;
 }

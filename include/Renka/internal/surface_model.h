@@ -112,6 +112,19 @@ class Surface_model {
     const Far_triangle far{ball_.data(), slack_};
     return walk(p, q, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); }, far);
   }
+  /// The distance from p to the input near triangle `face`: the walk's from
+  /// there, whatever p's foot on it (project_to_surface stops at a foot
+  /// inside `face`, right for a point that moved a little from there, not
+  /// for one that may lie over another part of the input).
+  double distance_around(const Vec3& p, Index face) const {
+    bool interior;
+    const Far_triangle far{ball_.data(), slack_};
+    const Vec3 q = walk(p, closest_on(face, p, interior), face, tri_, tri_begin_, tri_of_,
+                        [&](Index t) { return closest_on(t, p, interior); }, far);
+    return norm(q - p);
+  }
+  /// A triangle of the input at an end of feature segment `segment`.
+  Index face_at_segment(Index segment) const { return face_at(seg_[segment][0]); }
   /// An upper bound on the distance from p to the input: its distance to `face`.
   double distance_bound(const Vec3& p, Index face) const {
     bool interior;
