@@ -316,6 +316,26 @@ TEST(Shape, TipsAndBentFeatureLinesStayOnTheInput) {
   }
 }
 
+TEST(Shape, CadPartsDoNotFold) {
+  // Lawson's flips and the moves after them may not bend a sharp edge on past
+  // a right angle and some (Sharp_side::fold_degrees): triceratops's largest
+  // bend went 136.9 -> 174.3 degrees with a triangle turned against the input
+  const Mesh in = load_cgal_mesh("triceratops.off");
+  Mesh out = in;
+  Renka::smooth_mesh(out);
+  auto largest_bend = [](const Mesh& m) {
+    double worst = 0;
+    for (auto e : m.edges()) {
+      if (m.is_border(e)) continue;
+      const auto h = m.halfedge(e);
+      const auto n1 = PMP::compute_face_normal(m.face(h), m), n2 = PMP::compute_face_normal(m.face(m.opposite(h)), m);
+      worst = std::max(worst, std::acos(std::clamp(n1 * n2, -1.0, 1.0)) * 180 / 3.14159265358979323846);
+    }
+    return worst;
+  };
+  EXPECT_LE(largest_bend(out), largest_bend(in) + 2.0);
+}
+
 TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {
   // every sharp edge (60 degrees) of the input is a feature edge: it holds two
   // crease or corner vertices after the run, and it is still an edge

@@ -520,6 +520,13 @@ TEST(Features, SharpSideKeepsEachEdgeOnItsSide) {
   EXPECT_FALSE(side.keeps(c(45), c(59.5)));  // into the margin
   EXPECT_TRUE(side.keeps(c(59.5), c(59.3)));
   EXPECT_FALSE(side.keeps(c(59.5), c(59.8)));
+  EXPECT_TRUE(side.keeps(c(70), c(99.5)));   // a crease may sharpen to a right angle and some
+  EXPECT_FALSE(side.keeps(c(70), c(101)));   // not fold past it
+  EXPECT_TRUE(side.keeps(c(137), c(120)));   // a fold of the input may open
+  EXPECT_TRUE(side.keeps(c(137), c(137)));
+  EXPECT_FALSE(side.keeps(c(137), c(160)));  // and not close further
+  EXPECT_TRUE(side.keeps(c(137), c(137.9)));  // but by a degree at a time (a crease's wobble)
+  EXPECT_FALSE(side.keeps(c(100.5), c(102)));
   EXPECT_FALSE(Sharp_side::of_degrees(180, 1).active());
   EXPECT_FALSE(Sharp_side().active());
 }

@@ -79,9 +79,20 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
 /// bend (cosines between the normals of its two faces). A sharp edge stays
 /// sharp and a soft one soft; within `margin` of the angle an edge may move
 /// away from it only, so that rounding cannot carry a 60.1-degree edge to 60.
+/// Nor does a sharp edge fold: it may bend past fold_degrees (or the angle
+/// plus the margin, if more) only as far as it already did. Staying sharp
+/// alone let it bend on without bound, and Lawson's flips and the moves after
+/// them folded CAD parts' sides onto each other (triceratops: a 128.6-degree
+/// side of a flipped quad went to 159 and the moves took it to 174, a triangle
+/// turned; blade: a 63-degree edge beside a flip's new pair moved to 149).
 struct Sharp_side {
   double cos_sharp = -1;                 // -1: no rule
   double cos_above = -1, cos_below = 1;  // cosines of the angle plus and minus the margin
+  double cos_fold = -1;                  // of the largest bend a sharp edge may grow to
+  /// A right angle and some: a CAD part's right angles wobble across 90 as
+  /// their vertices slide (patch-01's 90.8-degree edges held at 90: smallest
+  /// angle 41.0 -> 26.3 degrees).
+  static constexpr double fold_degrees = 100.0;
   static Sharp_side of_degrees(double degrees, double margin) {
     const double r = 3.14159265358979323846 / 180.0;
     Sharp_side s;
@@ -89,14 +100,23 @@ struct Sharp_side {
     s.cos_sharp = std::cos(degrees * r);
     s.cos_above = std::cos(std::min(180.0, degrees + margin) * r);
     s.cos_below = std::cos(std::max(0.0, degrees - margin) * r);
+    s.cos_fold = std::cos(std::min(180.0, std::max(fold_degrees, degrees + margin)) * r);
     return s;
   }
   bool active() const { return cos_sharp > -1; }
   /// A triangle of `twice_area` and `sum_sq_sides` (the sum of its squared
   /// sides) has a normal to measure a bend by: not flat to rounding.
   static bool has_normal(double twice_area, double sum_sq_sides) { return twice_area > 1e-12 * sum_sq_sides; }
+  /// How much further than it was an edge bent past fold_degrees may bend
+  /// in one change: rounding, and the wobble of a crease whose vertices slide
+  /// (u.off's 120-degree edges held to the bit: nothing moved, smallest angle 2.99 -> 0.07).
+  static constexpr double fold_slack_degrees = 1.0;
   bool keeps(double was, double will) const {
-    return was < cos_sharp ? will <= std::max(was, cos_above) : will >= std::min(was, cos_below);
+    if (!(was < cos_sharp)) return will >= std::min(was, cos_below);
+    if (!(will <= std::max(was, cos_above))) return false;
+    if (will >= std::min(was, cos_fold)) return true;
+    return std::acos(std::clamp(will, -1.0, 1.0)) <=
+           std::acos(std::clamp(was, -1.0, 1.0)) + fold_slack_degrees * 3.14159265358979323846 / 180.0;
   }
 };
 
