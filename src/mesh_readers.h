@@ -876,14 +876,22 @@ inline std::vector<std::uint32_t> check_soup(const Soup& soup) {
     if (walked != n) {
       // two faces whose edges into v come from one vertex u run along u -> v
       // in the same direction: a fault of orientation (a Moebius strip), not
-      // of the fan, which vertex u would report as such
-      for (const Corner* c = first; c != last; ++c)
-        for (const Corner* d = c + 1; d != last; ++d)
-          if (c->to == d->to)
-            throw Bad_input("faces " + std::to_string(c->id / 3) + " and " + std::to_string(d->id / 3) +
-                            " both run along edge " + std::to_string(c->to) + "-" + std::to_string(v) +
-                            " in the same direction (inconsistent orientation, a duplicate face, or a "
-                            "non-manifold edge)");
+      // of the fan, which vertex u would report as such (found in the sorted
+      // `tos` at a vertex of many corners: a hostile file's fan of 10^5 stays linear)
+      auto same_direction = [&](const Corner* c, const Corner* d) {
+        throw Bad_input("faces " + std::to_string(c->id / 3) + " and " + std::to_string(d->id / 3) +
+                        " both run along edge " + std::to_string(c->to) + "-" + std::to_string(v) +
+                        " in the same direction (inconsistent orientation, a duplicate face, or a "
+                        "non-manifold edge)");
+      };
+      if (n <= small) {
+        for (const Corner* c = first; c != last; ++c)
+          for (const Corner* d = c + 1; d != last; ++d)
+            if (c->to == d->to) same_direction(c, d);
+      } else {
+        for (std::size_t i = 0; i + 1 < tos.size(); ++i)
+          if (tos[i].first == tos[i + 1].first) same_direction(first + tos[i].second, first + tos[i + 1].second);
+      }
       throw Bad_input("vertex " + std::to_string(v) + " is non-manifold (its faces form " +
                       "more than one fan)");
     }

@@ -79,8 +79,9 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
 /// bend (cosines between the normals of its two faces). A sharp edge stays
 /// sharp and a soft one soft; within `margin` of the angle an edge may move
 /// away from it only, so that rounding cannot carry a 60.1-degree edge to 60.
-/// Nor does a sharp edge fold: it may bend past fold_degrees (or the angle
-/// plus the margin, if more) only as far as it already did. Staying sharp
+/// Nor does a sharp edge fold: past fold_degrees (or the angle plus the
+/// margin, if more) it may bend no further than it already did, but for a
+/// degree of slack per change (fold_slack_degrees). Staying sharp
 /// alone let it bend on without bound, and Lawson's flips and the moves after
 /// them folded CAD parts' sides onto each other (triceratops: a 128.6-degree
 /// side of a flipped quad went to 159 and the moves took it to 174, a triangle
