@@ -414,7 +414,7 @@ TEST(SurfaceModel, DistanceAroundLooksPastAFootInsideTheTriangle) {
   const std::vector<std::array<Index, 3>> tri = {{0, 2, 3}, {0, 3, 1}, {0, 1, 5}, {0, 5, 4}};
   const Surface_model model(pos, tri, {{0, 1}});
   const Vec3 p(0.1, 3, -5);
-  Index face = 1;  // (0, 10, 0), (0, 0, 0), (10, 10, 0): the foot (0.1, 3, 0) lies inside it
+  Index face = 1;  // (0, 0, 0), (10, 10, 0), (0, 10, 0): the foot (0.1, 3, 0) lies inside it
   EXPECT_NEAR(norm(model.project_to_surface(p, face) - p), 5.0, 1e-12);  // stops at the foot
   for (Index top : {Index(0), Index(1)}) {
     EXPECT_NEAR(model.distance_around(p, top), 0.1, 1e-12);
