@@ -136,7 +136,26 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   constexpr bool numbered = has_numbered_halfedges<TriangleMesh>::value;
   if (numbered) ct.side.assign(3 * nt, no_index);
   else ct.side.clear();
-  auto corner = get(CGAL::dynamic_halfedge_property_t<Index>(), tmesh);
+  // the corner of each halfedge in a face kept, no_index on the others (so
+  // that it tells the faces kept too): by number in a flat array when the mesh
+  // numbers its halfedges, which the triangles' loop below asks of memory
+  // ahead, else in a property
+  std::vector<Index> corner_by_number;
+  auto corner_map = [&] {
+    if constexpr (numbered) return 0;
+    else return get(CGAL::dynamic_halfedge_property_t<Index>(), tmesh);
+  }();
+  if constexpr (numbered) corner_by_number.assign(tmesh.num_halfedges(), no_index);
+  else
+    for (auto h : halfedges(tmesh)) put(corner_map, h, no_index);
+  auto set_corner = [&](halfedge_descriptor h, Index c) {
+    if constexpr (numbered) corner_by_number[Index(h)] = c;
+    else put(corner_map, h, c);
+  };
+  auto corner = [&](halfedge_descriptor h) {
+    if constexpr (numbered) return corner_by_number[Index(h)];
+    else return Index(get(corner_map, h));
+  };
   // the halfedge opposite corner k of the face of h: prev(h), h, next(h)
   auto side = [&](halfedge_descriptor h, int k) { return k == 0 ? prev(h, tmesh) : k == 1 ? h : next(h, tmesh); };
   // each triangle writes its own entries: its corners, and their halfedges' in `corner`
@@ -146,24 +165,36 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
       tri[t] = {Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
                 Index(vindex(source(h, tmesh)))};
       for (int k = 0; k < 3; ++k) {
-        put(corner, side(h, k), Index(3 * t + k));
+        set_corner(side(h, k), Index(3 * t + k));
         if constexpr (numbered) ct.side[3 * t + std::size_t(k)] = Index(side(h, k));
       }
     }
   };
+  // the triangles in space order and the mesh in storage order, each read
+  // below is at random: the sides come from `ct.side` when numbered, not
+  // from the mesh, and the opposite halfedge's corner, asked of memory a few
+  // triangles ahead, tells a face kept without reading the mesh's faces
   auto opposites_of = [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t t = lo; t < hi; ++t)
-      for (int k = 0; k < 3; ++k) {
-        const halfedge_descriptor g = side(faces_in[t].second, k), o = opposite(g, tmesh);
-        const Index c = Index(3 * t + k);
-        if (is_border(o, tmesh)) continue;
-        if (selected(face(o, tmesh))) {
-          ct.opp[c] = get(corner, o);
-          ct.fixed[c] = !flippable(edge(g, tmesh));
-        } else {
-          ct.opp[c] = Corner_table::outside | Index(vindex(target(next(o, tmesh), tmesh)));
-        }
+    for (std::size_t c = 3 * lo; c < 3 * hi; ++c) {
+      halfedge_descriptor g;
+      if constexpr (numbered) {
+#if defined(__GNUC__)
+        if (c + 24 < 3 * hi)
+          __builtin_prefetch(&corner_by_number[Index(opposite(halfedge_descriptor(ct.side[c + 24]), tmesh))]);
+#endif
+        g = halfedge_descriptor(ct.side[c]);
+      } else {
+        g = side(faces_in[c / 3].second, int(c % 3));
       }
+      const halfedge_descriptor o = opposite(g, tmesh);
+      const Index co = corner(o);
+      if (co != no_index) {
+        ct.opp[c] = co;
+        ct.fixed[c] = !flippable(edge(g, tmesh));
+      } else if (!is_border(o, tmesh)) {
+        ct.opp[c] = Corner_table::outside | Index(vindex(target(next(o, tmesh), tmesh)));
+      }
+    }
   };
   const int writers = has_array_properties<TriangleMesh>::value ? threads : 1;
   for_blocks(writers, nt, std::size_t(1) << 14, corners_of);
