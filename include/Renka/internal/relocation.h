@@ -461,9 +461,8 @@ inline bool stays_on_input(const Star& s, Index i, Index face, const Vec3& v, co
   for (int k = 0; k < s.ring.n; ++k) {
     const Vec3 a = s.ring(k) + s.ring(s.ring.next(k));
     const Vec3 c_new = (1.0 / 3.0) * (a + v);
-    // any triangle bounds the distance from above: the usual case, cheap
-    if (ctx.model->distance_bound(c_new, face) <= tol) continue;
-    const double d_new = ctx.model->distance_around(c_new, face);
+    // within the tolerance of `face` itself (the usual case, cheap), or of the input around it
+    const double d_new = ctx.model->distance_around(c_new, face, tol);
     if (d_new <= tol) continue;
     // the centroid at p0 is the same for every trial of the star: measured
     // once, from the triangle near p0

@@ -115,13 +115,17 @@ class Surface_model {
   /// The distance from p to the input near triangle `face`: the walk's from
   /// there, whatever p's foot on it (project_to_surface stops at a foot
   /// inside `face`, right for a point that moved a little from there, not
-  /// for one that may lie over another part of the input).
-  double distance_around(const Vec3& p, Index face) const {
+  /// for one that may lie over another part of the input). When p lies
+  /// within `enough` of `face` itself, that distance (the walk could only
+  /// find less: the caller asks whether p is that near).
+  double distance_around(const Vec3& p, Index face, double enough = -1) const {
     bool interior;
+    const Vec3 at_face = closest_on(face, p, interior);
+    const double d = norm(at_face - p);
+    if (d <= enough) return d;
     const Far_triangle far{ball_.data(), slack_};
-    const Vec3 q = walk(p, closest_on(face, p, interior), face, tri_, tri_begin_, tri_of_,
-                        [&](Index t) { return closest_on(t, p, interior); }, far);
-    return norm(q - p);
+    return norm(walk(p, at_face, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); },
+                     far) - p);
   }
   /// A triangle of the input at an end of feature segment `segment`.
   Index face_at_segment(Index segment) const { return face_at(seg_[segment][0]); }
