@@ -548,6 +548,15 @@ class Smoother {
     fig_.mean_diameter = f.mean_diameter;
   }
 
+  /// Whether a sweep reads the scale figures: the structure tensor's weights
+  /// (seed 2.1), or the global step cap. With feature edges and the local
+  /// cap (the defaults) it reads neither, and the pass over every triangle
+  /// between two sweeps is saved (on the 1M sphere, about a twelfth of an
+  /// iteration of uniform area).
+  bool sweep_reads_scale_figures() const { return categorizes_by_tensor() || !st_.local_step_cap; }
+  /// Whether the sweeps categorize by the structure tensor (not by feature edges).
+  bool categorizes_by_tensor() const { return st_.feature_detection != Feature_detection::sharp_edges; }
+
   /// One outer iteration (seed section 2): densities, sweeps, flips, figures.
   void iterate(const Phase& phase, const Iteration_visitor& visitor) {
     Iteration_figures itf;
@@ -590,7 +599,7 @@ class Smoother {
     ctx.cat.epsilon = st_.feature_epsilon;
     ctx.cat.eta = st_.feature_eta;
     ctx.cat.detection = st_.feature_detection;
-    ctx.tensor = st_.feature_detection != Feature_detection::sharp_edges;
+    ctx.tensor = categorizes_by_tensor();
     ctx.crease_ends = region_->crease_ends().data();
     ctx.model = model_ ? &*model_ : nullptr;
     ctx.home = home_.data();
@@ -614,7 +623,7 @@ class Smoother {
     const Stopwatch watch(report_.seconds_smoothing);
     double max_disp = 0;
     for (int k = 0; k < st_.sweeps_per_iteration; ++k) {
-      if (k > 0) update_scale_figures();
+      if (k > 0 && sweep_reads_scale_figures()) update_scale_figures();
       const Sweep_context ctx = context(phase);
       const Sweep_totals tot = phase.rule == Step_rule::lift ? lift_once(ctx) : sweep_once(ctx);
       itf.corners = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::corner));
