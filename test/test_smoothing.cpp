@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -446,6 +447,32 @@ TEST(Lift, RaisesTheSmallestAngleAndKeepsTheShape) {
   Renka::smooth_mesh(out);
   EXPECT_GE(Renka::mesh_quality(out).alpha_min, 33.0);
   EXPECT_LE(Renka::hausdorff_percent(in, out), 0.5);
+}
+
+TEST(Lift, TakenMovesLieOnTheInput) {
+  // away from the input's bends the stage measures its trials on the tangent
+  // plane and projects only those it may take: every vertex still ends on
+  // the input (a sphere fine enough that no vertex is near a bend)
+  const Mesh in = Renka_test::random_sphere(2000, 3);
+  Mesh with = in, without = in;
+  Renka::smooth_mesh(with);
+  Renka::smooth_mesh(without, Renka::parameters::lift_iterations(0));
+  const double a_with = Renka::mesh_quality(with).alpha_min, a_without = Renka::mesh_quality(without).alpha_min;
+  EXPECT_GE(a_with, a_without + 1.0);  // the stage moved vertices
+  std::vector<K::Triangle_3> input;
+  for (auto f : in.faces()) {
+    auto h = in.halfedge(f);
+    input.emplace_back(in.point(in.source(h)), in.point(in.target(h)), in.point(in.target(in.next(h))));
+  }
+  double farthest = 0;
+  for (V v : with.vertices()) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& t : input) d = std::min(d, CGAL::squared_distance(with.point(v), t));
+    farthest = std::max(farthest, std::sqrt(d));
+  }
+  EXPECT_LE(farthest, 1e-12);  // the sphere's radius is 1
+  std::printf("[ figures  ] sphere 2000: alpha %.1f without the stage, %.1f with it; farthest off the input %.1e\n",
+              a_without, a_with, farthest);
 }
 
 TEST(Properties, FarIsolatedVertexLeavesTheShapeGuards) {

@@ -94,32 +94,50 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   // a folded star may still unfold: it starts from 0
   int first[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // by direction: the triangle that stopped its last trial
   double best_q = star_allowed(s, i, s.p0, best_home, ctx) ? star_min_sine(s, s.p0, -1.0, first[0]) : 0.0;
+  // where the input bends enough to matter (Sweep_context::curved), every
+  // trial is projected onto the input before it is measured; elsewhere the
+  // projection changes a trial's angles little, and a trial is projected,
+  // and measured again, only when it beats the best so far on the plane:
+  // most rounds then project one trial or none (projecting every trial was
+  // half of the stage's time on the random 100K sphere)
+  const bool project_first = ctx.model && ctx.curved[i];
+  auto onto_input = [&](Vec3 v, Index& home) {
+    if (!ctx.model) return v;
+    return on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
+  };
   for (int round = 0; round < max_rounds && step > smallest_step; ++round) {
-    Vec3 trial_best = best;
-    Index trial_home = best_home;
-    double trial_q = best_q;
+    Vec3 at[8];
+    Index home_at[8];
+    double q_at[8];
+    int order[8], nbetter = 0;
     for (int d = 0; d < ndirs; ++d) {
-      Index home = best_home;
-      Vec3 v = best + step * dirs[d];
-      if (ctx.model)
-        v = on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
-      // the smallest angle first: most trials do not beat the round's best,
-      // and the checks of star_allowed cost several times more
-      const double q = star_min_sine(s, v, trial_q, first[d]);
-      if (q > trial_q && star_allowed(s, i, v, home, ctx)) {
-        trial_q = q;
-        trial_best = v;
-        trial_home = home;
+      home_at[d] = best_home;
+      at[d] = best + step * dirs[d];
+      if (project_first) at[d] = onto_input(at[d], home_at[d]);
+      // the smallest angle first: most trials do not beat the best, and
+      // the checks of star_allowed cost several times more
+      q_at[d] = star_min_sine(s, at[d], best_q, first[d]);
+      if (q_at[d] > best_q) order[nbetter++] = d;
+    }
+    // the candidates best first (ties: the first direction), the first that
+    // holds taken: the best one allowed
+    for (int k = 1; k < nbetter; ++k)  // insertion: at most 8, already in direction order
+      for (int j = k; j > 0 && q_at[order[j]] > q_at[order[j - 1]]; --j) std::swap(order[j], order[j - 1]);
+    bool better = false;
+    for (int k = 0; k < nbetter && !better; ++k) {
+      const int d = order[k];
+      if (!project_first && ctx.model) {
+        at[d] = onto_input(at[d], home_at[d]);
+        q_at[d] = star_min_sine(s, at[d], best_q, first[d]);
+      }
+      if (q_at[d] > best_q * (1 + 1e-12) && star_allowed(s, i, at[d], home_at[d], ctx)) {
+        best_q = q_at[d];
+        best = at[d];
+        best_home = home_at[d];
+        moved = better = true;
       }
     }
-    if (trial_q > best_q * (1 + 1e-12)) {
-      best_q = trial_q;
-      best = trial_best;
-      best_home = trial_home;
-      moved = true;
-    } else {
-      step *= 0.5;
-    }
+    if (!better) step *= 0.5;
   }
   if (!moved) return out;
   out.position = best;
