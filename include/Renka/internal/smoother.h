@@ -551,8 +551,7 @@ class Smoother {
   /// Whether a sweep reads the scale figures: the structure tensor's weights
   /// (seed 2.1), or the global step cap. With feature edges and the local
   /// cap (the defaults) it reads neither, and the pass over every triangle
-  /// between two sweeps is saved (on the 1M sphere, about a twelfth of an
-  /// iteration of uniform area).
+  /// between two sweeps is saved.
   bool sweep_reads_scale_figures() const { return categorizes_by_tensor() || !st_.local_step_cap; }
   /// Whether the sweeps categorize by the structure tensor (not by feature edges).
   bool categorizes_by_tensor() const { return st_.feature_detection != Feature_detection::sharp_edges; }
