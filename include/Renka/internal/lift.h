@@ -101,8 +101,7 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   // most rounds then project one trial or none (projecting every trial was
   // half of the stage's time on the random 100K sphere)
   const bool project_first = ctx.model && ctx.curved[i];
-  auto onto_input = [&](Vec3 v, Index& home) {
-    if (!ctx.model) return v;
+  auto onto_input = [&](const Vec3& v, Index& home) {  // with ctx.model only
     return on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
   };
   for (int round = 0; round < max_rounds && step > smallest_step; ++round) {
