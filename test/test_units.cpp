@@ -695,6 +695,58 @@ TEST(Quality, HierarchyFindsTheNearestTriangle) {
   }
 }
 
+TEST(Quality, DirectedDistanceIsTheLargestOverItsSamples) {
+  // directed_distance passes over most samples by bounds (the last nearest
+  // triangle, the corners' fans, a walk over b) and asks its hierarchy for
+  // few: its figure is the largest, over the same grid of samples, of the
+  // smallest distance to any triangle of b, found here by brute force.
+  // Shared vertices moved by noise and a bump, and two unrelated spheres.
+  using K = CGAL::Simple_cartesian<double>;
+  Rng rng(41);
+  std::vector<Vec3> pa, pb, pc;
+  std::vector<std::array<Index, 3>> ta, tb, tc;
+  mesh_arrays_of(Renka_test::random_sphere(400, 5), pa, ta);
+  mesh_arrays_of(Renka_test::random_sphere(700, 6), pc, tc);
+  pb = pa;
+  tb = ta;
+  for (std::size_t i = 0; i < pb.size(); ++i) {
+    pb[i] += 0.01 * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (pb[i].z > 0.9) pb[i] *= 1.05;  // a bump at one pole
+  }
+  const double spacing = 0.02;
+  const int cap = 3;
+  auto brute = [&](const std::vector<Vec3>& p1, const std::vector<std::array<Index, 3>>& t1,
+                   const std::vector<Vec3>& p2, const std::vector<std::array<Index, 3>>& t2) {
+    auto kp = [](const Vec3& p) { return K::Point_3(p.x, p.y, p.z); };
+    std::vector<K::Triangle_3> tris;
+    for (const auto& t : t2) tris.emplace_back(kp(p2[t[0]]), kp(p2[t[1]]), kp(p2[t[2]]));
+    double worst = 0;
+    auto sample = [&](const Vec3& q) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& t : tris) d = std::min(d, CGAL::squared_distance(kp(q), t));
+      worst = std::max(worst, d);
+    };
+    for (const Vec3& p : p1) sample(p);
+    for (const auto& t : t1) {
+      const Vec3 &a = p1[t[0]], &b = p1[t[1]], &c = p1[t[2]];
+      const double longest = std::sqrt(std::max({norm2(b - a), norm2(c - b), norm2(a - c)}));
+      const int n = std::max(1, std::min(cap, int(std::ceil(longest / spacing))));
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; i + j <= n; ++j)
+          if (!((i == 0 && j == 0) || i == n || j == n)) sample(a + (double(i) / n) * (b - a) + (double(j) / n) * (c - a));
+    }
+    return std::sqrt(worst);
+  };
+  int cases = 0;
+  for (const auto& [p1, t1, p2, t2] :
+       {std::tie(pa, ta, pb, tb), std::tie(pb, tb, pa, ta), std::tie(pa, ta, pc, tc), std::tie(pc, tc, pa, ta)}) {
+    const double want = brute(p1, t1, p2, t2);
+    EXPECT_GT(want, 0.005);
+    EXPECT_NEAR(directed_distance(p1, t1, p2, t2, spacing, cap), want, 1e-12 * want) << "case " << cases;
+    ++cases;
+  }
+}
+
 TEST(Predicate, ExactTiesDoNotFlip) {
   // unit square: opposite angles sum to exactly pi
   const Vec3 a(0, 0, 0), b(1, 1, 0), c(1, 0, 0), d(0, 1, 0);

@@ -4,6 +4,7 @@
 
 #include <Renka/internal/measures.h>
 #include <Renka/internal/mesh_arrays.h>
+#include <Renka/internal/surface_model.h>
 #include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/parameters.h>
@@ -196,15 +197,18 @@ class Triangle_hierarchy {
   mutable std::vector<Visit> stack_;
 };
 
+/// Steps of directed_distance's walk from triangle to nearer triangle of b.
+constexpr int walk_steps = 4;
+
 /// The largest distance from points sampled on the triangles of `a` to the
 /// surface of `b` (both in one unit frame). Deterministic: each triangle is
 /// sampled on a barycentric grid of spacing about `spacing` (at most `cap`
 /// subdivisions), vertices and edges included, each vertex once. A sample is measured exactly
 /// (Triangle_hierarchy of b) only when it could raise the maximum: its distance to
 /// a triangle of b at the same vertex (when the meshes have the same vertices,
-/// as a smoothed mesh and its input) or to the last nearest triangle is an
-/// upper bound, and when that bound is below the maximum so far the sample
-/// is passed over.
+/// as a smoothed mesh and its input), to the last nearest triangle or to one
+/// a short walk over b's triangles finds is an upper bound, and when that
+/// bound is below the maximum so far the sample is passed over.
 inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<std::array<Index, 3>>& ta,
                                 const std::vector<Vec3>& pb, const std::vector<std::array<Index, 3>>& tb,
                                 double spacing, int cap) {
@@ -215,43 +219,47 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   triangles.reserve(tb.size());
   for (const auto& t : tb) triangles.emplace_back(point(pb[t[0]]), point(pb[t[1]]), point(pb[t[2]]));
   const Triangle_hierarchy<K::Triangle_3> hierarchy(pb, tb, triangles);
-  // triangles of b around each vertex, when a and b share their vertices
-  const bool shared = pa.size() == pb.size();
-  std::vector<std::size_t> first(shared ? pb.size() + 1 : 1, 0), around;
-  if (shared) {
-    for (const auto& t : tb)
-      for (Index v : t) ++first[v + 1];
-    for (std::size_t i = 0; i < pb.size(); ++i) first[i + 1] += first[i];
-    around.resize(first.back());
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t f = 0; f < tb.size(); ++f)
-      for (Index v : tb[f]) around[fill[v]++] = f;
-  }
+  std::vector<Index> first, around;  // the triangles of b around each of its vertices
+  incident_elements(tb, pb.size(), first, around);
+  // q's squared distance to triangle f of b (Ericson's regions: cheaper than CGAL's)
+  auto distance2 = [&](const Vec3& q, std::size_t f) {
+    bool interior;
+    return norm2(closest_point_on_triangle(q, pb[tb[f][0]], pb[tb[f][1]], pb[tb[f][2]], interior) - q);
+  };
+  const bool shared = pa.size() == pb.size();  // a and b share their vertices (a smoothing)
   // a sample within a thousandth of the spacing of b counts as on it: where the
   // meshes coincide no sample needs the hierarchy (which is slow at a vertex of high valence)
   double worst2 = 1e-6 * spacing * spacing;
-  std::size_t last = 0;  // the triangle of b nearest to the last sample measured exactly
-  // raises worst2 to the distance of sample q, unless a bound shows it cannot:
-  // q's distances to the last nearest triangle and (shared meshes) to the
-  // triangles of b at the sample's corners, `corners[0]` first, the others
-  // only while the bound is above worst2 (one corner's fan alone left the
-  // bound above it for a third of the seed's 100K run's samples, and the
-  // hierarchy found a nearer triangle for all but 14 of them)
-  auto measure = [&](const K::Point_3& q, const Index* corners, int count) {
-    double bound = tb.empty() ? 0 : CGAL::squared_distance(q, triangles[last]);
-    std::size_t nearest = last;  // the triangle of that bound
-    for (int j = 0; j < count && shared && bound > worst2; ++j) {
-      const Index c = corners[j];
-      for (std::size_t k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {  // at most 32
-        const double d = CGAL::squared_distance(q, triangles[around[k]]);
-        if (d < bound) {
-          bound = d;
-          nearest = around[k];
-        }
+  std::size_t last = 0;  // the nearest triangle of b found for the last sample
+  // lowers `bound` to q's distance to a triangle of b around vertex c, if nearer (at most 32 of them)
+  auto try_fan = [&](const Vec3& q, Index c, double& bound, std::size_t& nearest) {
+    for (Index k = first[c]; k < std::min(first[c + 1], first[c] + 32) && bound > worst2; ++k) {
+      const double d = distance2(q, around[k]);
+      if (d < bound) {
+        bound = d;
+        nearest = around[k];
       }
     }
-    if (bound <= worst2) return;
-    worst2 = std::max(worst2, hierarchy.squared_distance_below(q, bound, nearest));
+  };
+  // raises worst2 to the distance of sample q, unless a bound shows it cannot:
+  // q's distances to the last nearest triangle, (shared meshes) to the
+  // triangles of b at the sample's corners, `corners[0]` first, and then
+  // to those around the nearest so far, a step at a time while that comes
+  // nearer, all only while the bound is above worst2; the hierarchy last.
+  // On the seed's 100K run the corners' fans left the bound above worst2 for
+  // 5% of the samples, and for all but 29 of those 108782 the hierarchy's
+  // answer did not raise worst2; with the walk, the hierarchy is asked 29
+  // times in 2.5 million samples.
+  auto measure = [&](const Vec3& q, const Index* corners, int count) {
+    double bound = tb.empty() ? 0 : distance2(q, last);
+    std::size_t nearest = last;  // the triangle of that bound
+    for (int j = 0; j < count && shared && bound > worst2; ++j) try_fan(q, corners[j], bound, nearest);
+    for (int step = 0; step < walk_steps && bound > worst2; ++step) {
+      const std::size_t from = nearest;
+      for (Index c : tb[from]) try_fan(q, c, bound, nearest);
+      if (nearest == from) break;  // no triangle around it is nearer
+    }
+    if (bound > worst2) worst2 = std::max(worst2, hierarchy.squared_distance_below(point(q), bound, nearest));
     last = nearest;
   };
   // each vertex once (a grid's corners; on a mesh of a million triangles, the
@@ -262,7 +270,7 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
   for (std::size_t v = 0; v < pa.size(); ++v)
     if (used[v]) {
       const Index c = Index(v);
-      measure(point(pa[v]), &c, 1);
+      measure(pa[v], &c, 1);
     }
   for (const auto& t : ta) {
     const Vec3 &p0 = pa[t[0]], &p1 = pa[t[1]], &p2 = pa[t[2]];
@@ -278,7 +286,7 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
       for (int j = 0; i + j <= n; ++j) {
         if ((i == 0 && j == 0) || i == n || j == n) continue;  // a corner
         const double u = double(i) / n, v = double(j) / n;
-        measure(point(p0 + u * (p1 - p0) + v * (p2 - p0)), c.data(), 3);
+        measure(p0 + u * (p1 - p0) + v * (p2 - p0), c.data(), 3);
       }
   }
   return worst2 > 1e-6 * spacing * spacing ? std::sqrt(worst2) : 0.0;
