@@ -159,6 +159,38 @@ TEST(Relocation, PlaneStepIsTheConstrainedMinimiser) {
   }
 }
 
+TEST(Relocation, NormalBasisIsOrthonormalAndThePlaneStepIgnoresTheFrame) {
+  Rng rng(12);
+  std::vector<Vec3> normals = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(0, 0, -0.0), Vec3(1, 0, 0), Vec3(0, -1, 0)};
+  normals[2].x = 1;  // (1, 0, -0): the sign of zero picks the branch-free formula's side
+  for (int k = 0; k < 200; ++k) {
+    Vec3 n(rng.normal(), rng.normal(), k % 4 == 0 ? -1e-9 * rng.uniform(0, 1) : rng.normal());
+    normals.push_back((1.0 / norm(n)) * n);
+  }
+  for (const Vec3& n : normals) {
+    Vec3 e1, e2;
+    normal_basis(n, e1, e2);
+    EXPECT_NEAR(norm(e1), 1.0, 1e-15);
+    EXPECT_NEAR(norm(e2), 1.0, 1e-15);
+    EXPECT_NEAR(dot(e1, n), 0.0, 1e-15);
+    EXPECT_NEAR(dot(e2, n), 0.0, 1e-15);
+    EXPECT_NEAR(dot(e1, e2), 0.0, 1e-15);
+    EXPECT_NEAR(norm(cross(n, e1) - e2), 0.0, 1e-15);  // e2 = n x e1, as tangent_basis's
+  }
+  // the minimiser in the plane is the same point in either frame, to rounding
+  for (int trial = 0; trial < 100; ++trial) {
+    const Test_star s = random_star(rng, 4 + trial % 6, 0.6);
+    const auto R = s.accessor();
+    const Vec3 n = s.normal();
+    Vec3 a1, a2, b1, b2;
+    ASSERT_TRUE(tangent_basis(s.p0, R, n, a1, a2));
+    normal_basis(n, b1, b2);
+    auto w = [&](int k, const Vec3& ek) { return trial % 2 ? 1.0 : 1.0 / norm(ek) + 0.1 * k; };
+    const Vec3 da = area_step_plane(s.p0, R, a1, a2, w), db = area_step_plane(s.p0, R, b1, b2, w);
+    EXPECT_NEAR(norm(da - db), 0.0, 1e-12 * (1 + norm(da))) << "trial " << trial;
+  }
+}
+
 TEST(Relocation, SeedMatrixIsWrongOnCurvedStars) {
   // seed 2.2 uses h = a + c, i.e. A = [[a, -b], [-b, c]]; on a non-planar
   // star its solution is not the minimiser, while ours is (previous test)

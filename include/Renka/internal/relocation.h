@@ -58,6 +58,18 @@ inline bool tangent_basis(const Vec3& p0, const Ring& ring, const Vec3& nrm, Vec
   return true;
 }
 
+/// An orthonormal basis e1, e2 = n x e1 of the plane of unit normal n, from
+/// n alone, without a branch on its direction (T. Duff et al., "Building an
+/// Orthonormal Basis, Revisited", JCGT 6(1), 2017): for the minimisers,
+/// whose step does not depend on the frame, and cost less than
+/// tangent_basis's pass over the ring.
+inline void normal_basis(const Vec3& n, Vec3& e1, Vec3& e2) {
+  const double sign = std::copysign(1.0, n.z);
+  const double a = -1.0 / (sign + n.z), b = n.x * n.y * a;
+  e1 = Vec3(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  e2 = Vec3(b, sign + n.y * n.y * a, -n.y);
+}
+
 /// Minimiser of phi(v) = 1/2 sum w_k |A_k(v)|^2 (seed eq. 2) over the plane
 /// v = p0 + s1 e1 + s2 e2. `weight(k, e_k)` gives w_k. The seed builds the
 /// matrix from h = a + c, true only when every e_k lies in the plane; here h
@@ -344,7 +356,6 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
   Vec3 dir;
   if (crease && !crease_line(s, sc, ctx, dir)) return false;
   const Triangle_weight weight{ctx, s, i};
-  Vec3 e1, e2;
   switch (ctx.rule) {
     case Step_rule::laplacian:
       d = crease ? laplacian_step_line(s.p0, s.ring, dir) : laplacian_step_plane(s.p0, s.ring, s.normal);
@@ -354,13 +365,13 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
       break;
     case Step_rule::area: {
       auto step = [&](const auto& w) {
-        if (crease) d = area_step_line(s.p0, s.ring, dir, w);
-        else if (tangent_basis(s.p0, s.ring, s.normal, e1, e2)) d = area_step_plane(s.p0, s.ring, e1, e2, w);
-        else return false;
-        return true;
+        if (crease) return area_step_line(s.p0, s.ring, dir, w);
+        Vec3 e1, e2;
+        normal_basis(s.normal, e1, e2);
+        return area_step_plane(s.p0, s.ring, e1, e2, w);
       };
       // uniform weights as a constant: the products by 1 fold away (the same bits)
-      if (!(ctx.weighting == Weighting::uniform ? step(Unit_weight{}) : step(weight))) return false;
+      d = ctx.weighting == Weighting::uniform ? step(Unit_weight{}) : step(weight);
       break;
     }
     case Step_rule::lift:
