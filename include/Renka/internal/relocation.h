@@ -60,8 +60,8 @@ inline bool tangent_basis(const Vec3& p0, const Ring& ring, const Vec3& nrm, Vec
 
 /// An orthonormal basis e1, e2 = n x e1 of the plane of unit normal n, from
 /// n alone, without a branch on its direction (T. Duff et al., "Building an
-/// Orthonormal Basis, Revisited", JCGT 6(1), 2017): for the minimisers,
-/// whose step does not depend on the frame, and cost less than
+/// Orthonormal Basis, Revisited", JCGT 6(1), 2017). The area step uses it:
+/// its minimiser does not depend on the frame, and this costs less than
 /// tangent_basis's pass over the ring.
 inline void normal_basis(const Vec3& n, Vec3& e1, Vec3& e2) {
   const double sign = std::copysign(1.0, n.z);
