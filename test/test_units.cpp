@@ -24,6 +24,7 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 using namespace Renka::internal;
@@ -973,6 +974,43 @@ TEST(Lawson, EveryFlipIsWantedWhenItIsMade) {
   }
 }
 
+namespace {
+/// Whether the corner table's triangles are the mesh's faces (as sets of
+/// cycles of vertex indices).
+bool table_is_mesh(const std::vector<std::array<Index, 3>>& tri, const Mesh& m) {
+  std::set<std::array<Index, 3>> faces_of_mesh, faces_of_table;
+  auto canonical = [](std::array<Index, 3> t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    faces_of_mesh.insert(canonical({Index(m.target(h).idx()), Index(m.target(m.next(h)).idx()), Index(m.source(h).idx())}));
+  }
+  for (const auto& t : tri) faces_of_table.insert(canonical(t));
+  return faces_of_mesh == faces_of_table;
+}
+
+/// Lawson's flips on `ct`, made on `m` as lawson_flips calls for them (every
+/// vertex free, every new edge allowed; the mesh tells whether an edge
+/// exists), each recorded in `made` as (a, b, halfedge number) after checking
+/// that the table names the mesh's halfedge from a to b.
+std::size_t flips_on_mesh(Corner_table& ct, const std::vector<Vec3>& pos, const Flip_options& opt, Mesh& m, int threads,
+                          std::vector<std::uint8_t>* touched, std::vector<std::array<Index, 3>>& made) {
+  auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+  return lawson_flips(
+      ct, pos, opt, [](Index) { return true; }, [](Index, Index) { return true; },
+      [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
+      [&](Index a, Index b, Index number) {
+        const auto h = CGAL::halfedge(vd(a), vd(b), m).first;
+        EXPECT_EQ(Mesh::Halfedge_index(number), h);
+        made.push_back({a, b, number});
+        CGAL::Euler::flip_edge(h, m);
+      },
+      threads, touched);
+}
+}  // namespace
+
 TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
   // the flips run on the corner table and are made on the mesh as they go:
   // both end the same, every edge locally Delaunay or unflippable, and the
@@ -987,20 +1025,10 @@ TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
       build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, by_vertex, tri, ct);
       Flip_options opt;
       opt.guard = Renka::Flip_guard::seed;
-      auto vd = [](Index i) { return Mesh::Vertex_index(i); };
-      std::size_t tracked = 0;
-      const std::size_t flips = lawson_flips(
-          ct, pos, opt, [](Index) { return true; }, [](Index, Index) { return true; },
-          [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
-          [&](Index a, Index b, Index number) {
-            // the table follows the halfedges through the flips: the one it names runs from a to b
-            const auto h = CGAL::halfedge(vd(a), vd(b), m).first;
-            EXPECT_EQ(Mesh::Halfedge_index(number), h);
-            ++tracked;
-            CGAL::Euler::flip_edge(h, m);
-          });
+      std::vector<std::array<Index, 3>> made;
+      const std::size_t flips = flips_on_mesh(ct, pos, opt, m, 1, nullptr, made);
       EXPECT_GT(flips, 0u);
-      EXPECT_EQ(tracked, flips);
+      EXPECT_EQ(made.size(), flips);
       ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
       for (auto e : m.edges()) {
         const auto h = m.halfedge(e), o = m.opposite(h);
@@ -1009,17 +1037,7 @@ TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
         EXPECT_TRUE(!should_flip(pos[vi(m.source(h))], pos[vi(m.target(h))], pos[vi(c)], pos[vi(d)]) || unflippable);
       }
       // the table's triangles are the mesh's faces, its rings the mesh's
-      std::set<std::array<Index, 3>> faces_of_mesh, faces_of_table;
-      auto canonical = [](std::array<Index, 3> t) {
-        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-        return t;
-      };
-      for (auto f : m.faces()) {
-        const auto h = m.halfedge(f);
-        faces_of_mesh.insert(canonical({vi(m.target(h)), vi(m.target(m.next(h))), vi(m.source(h))}));
-      }
-      for (const auto& t : tri) faces_of_table.insert(canonical(t));
-      EXPECT_EQ(faces_of_mesh, faces_of_table);
+      EXPECT_TRUE(table_is_mesh(tri, m));
       Mesh_arrays from_mesh, from_table;
       from_mesh.pos = from_table.pos = pos;
       from_mesh.with_outer = from_table.with_outer = true;
@@ -1046,6 +1064,64 @@ TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
     }
   }
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Lawson, BlocksOnSeveralThreadsEndLocallyDelaunayTheSameWay) {
+  // 90 000 triangles: six blocks of the parallel pass. On 2, 3 and 4 threads
+  // the same flips in the same order, the same table and marks; the mesh
+  // follows the table (each flip named by its halfedge, made in an order the
+  // mesh can take), every edge ends locally Delaunay or unflippable, and the
+  // order is not the one thread's (the blocks ran)
+  const Mesh input = Renka_test::jittered_torus(300, 150, 0.9, 21);
+  const std::vector<Vec3> pos = positions_of(input);
+  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+  struct Result {
+    std::vector<std::array<Index, 3>> tri, order;
+    std::vector<Index> opp, corner_of;
+    std::vector<std::uint8_t> touched;
+    std::size_t left = 0;
+  };
+  for (const bool sharp : {false, true}) {
+    Flip_options opt;
+    if (sharp) opt.sharp = Sharp_side::of_degrees(20.0, 5.0);
+    else opt.guard = Renka::Flip_guard::seed;
+    auto run = [&](int threads) {
+      Mesh m = input;
+      Corner_table ct;
+      Result r;
+      build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, true, r.tri, ct);
+      r.touched.assign(pos.size(), 0);
+      const std::size_t flips = flips_on_mesh(ct, pos, opt, m, threads, &r.touched, r.order);
+      EXPECT_EQ(flips, r.order.size());
+      EXPECT_GT(flips, 5000u);
+      EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+      std::size_t left = 0;
+      for (auto e : m.edges()) {
+        const auto h = m.halfedge(e), o = m.opposite(h);
+        const auto c = m.target(m.next(h)), d = m.target(m.next(o));
+        if (!opt.sharp.active() && !CGAL::halfedge(c, d, m).second)
+          left += should_flip(pos[vi(m.source(h))], pos[vi(m.target(h))], pos[vi(c)], pos[vi(d)]);
+      }
+      // Lawson's loop does not come back to an edge it left because its
+      // other diagonal was an edge then, which a later flip removed: on this
+      // torus two such edges in 135 000, on one thread and on several
+      EXPECT_LE(left, 10u) << threads << " threads";
+      r.left = left;
+      EXPECT_TRUE(table_is_mesh(r.tri, m)) << threads << " threads";
+      r.opp = ct.opp;
+      r.corner_of = ct.corner_of;
+      return r;
+    };
+    const Result one = run(1), two = run(2);
+    EXPECT_NE(one.order, two.order);
+    for (int threads : {3, 4}) {
+      const Result more = run(threads);
+      auto all = [](const Result& r) { return std::tie(r.order, r.tri, r.opp, r.corner_of, r.touched, r.left); };
+      EXPECT_TRUE(all(more) == all(two)) << threads << " threads";
+    }
+  }
+}
+#endif
 
 // --- named parameters ---------------------------------------------------------
 

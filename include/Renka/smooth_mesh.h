@@ -214,8 +214,10 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDescription{1 sweeps in storage order (the seed's Gauss-Seidel); N > 1 (0: all
 ///       cores) sweeps multicolour: blocks of 1024 movers in storage order, greedily coloured so
 ///       that the blocks of one colour touch no vertex another of them moves, move concurrently
-///       with TBB, each block in storage order. The result depends on the order (1 or
-///       more than 1) but not on N. Needs CGAL_LINKED_WITH_TBB when not 1.}
+///       with TBB, each block in storage order; Lawson's flips run first in blocks of
+///       triangles at once, each on the edges inside it, then on the rest in sequence.
+///       The result depends on the order (1 or more than 1) but not on N. Needs
+///       CGAL_LINKED_WITH_TBB when not 1.}
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{`1`}
 ///   \cgalParamNEnd

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -289,22 +290,37 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   return true;
 }
 
+/// Triangles per block of lawson_flips' parallel pass: fixed, so that the
+/// flips do not depend on the number of threads.
+constexpr std::size_t flip_block_size = std::size_t(1) << 14;
+
 /// Runs Lawson's loop on `ct`. First every edge is marked when flip_wanted()
 /// and the seed's guard want it flipped (on `threads` threads: the marks are a
-/// function of the positions alone, so the flips do not depend on the number of
-/// threads); then the marked edges are tried in corner order, a flip queueing
-/// the four sides of its new pair, and that queue drained before the scan goes
-/// on. An edge not marked can only come to be wanted when its quad changes
-/// (or, with the sharp-side rule, a triangle across one of its sides), which
-/// queues it. `movable(i)` says whether a vertex
-/// is free (the seed's guard), `new_edge_allowed(c, d)` may refuse a new edge
-/// (one that leaves the input surface), `edge_exists(c, d)` whether the mesh
-/// has the edge already (then no flip); `on_flip(a, b, h)` is called before
-/// edge ab flips, h the number of its halfedge from a to b (Corner_table::side)
-/// or no_index. Returns the number of flips. With `touched` (by vertex, all
-/// 0 on entry), marks every vertex whose 1-ring, or the apex across one of
-/// its star's outer edges, a flip changed: the quad's four corners and the
-/// apexes across its four sides.
+/// function of the positions alone); then the marked edges are tried in
+/// corner order, a flip queueing the four sides of its new pair, and that
+/// queue drained before the scan goes on. An edge not marked can only come to
+/// be wanted when its quad changes (or, with the sharp-side rule, a triangle
+/// across one of its sides), which queues it. `movable(i)` says whether a
+/// vertex is free (the seed's guard), `new_edge_allowed(c, d)` may refuse a
+/// new edge (one that leaves the input surface), `edge_exists(c, d)` whether
+/// the mesh has the edge already (then no flip); `on_flip(a, b, h)` is called
+/// for each flip of edge ab, in an order in which the flips can be made, h the
+/// number of its halfedge from a to b (Corner_table::side) or no_index.
+/// Returns the number of flips. With `touched` (by vertex, all 0 on entry),
+/// marks every vertex whose 1-ring, or the apex across one of its star's
+/// outer edges, a flip changed: the quad's four corners and the apexes across
+/// its four sides.
+///
+/// On more than one thread the loop runs in two passes. First the blocks of
+/// flip_block_size triangles (patches of the mesh in a renumbered run) run it
+/// concurrently, each on the edges whose quad's four vertices have their whole
+/// star in the block: such a flip reads and writes only the block's
+/// triangles, so the blocks cannot meet, and each ends as it would alone.
+/// The other edges, and those a block queues outside it, wait for the second
+/// pass, the sequential loop over them. The flips differ from those of one
+/// thread (another order), but not with the number of threads; `on_flip` is
+/// called from the calling thread, after the first pass, block by block, and
+/// `edge_exists` only in the second pass.
 template <typename Movable, typename NewEdgeAllowed, typename EdgeExists, typename OnFlip>
 std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const Flip_options& opt, const Movable& movable,
                          const NewEdgeAllowed& new_edge_allowed, const EdgeExists& edge_exists, const OnFlip& on_flip,
@@ -346,10 +362,8 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
       marked[c] = CT::is_corner(d) && d > c && !(acute[c] && acute[d]) && wanted(c);
     }
   });
-  std::vector<Index> stack;
   std::vector<std::uint8_t> queued(nc_all, 0);
   const std::size_t cap = 50 * ct.opp.size();  // 100 per edge
-  std::size_t flips = 0;
   const bool sides = !ct.side.empty();  // the table keeps the halfedges' numbers
   // by triangle: whether a flip rewrote it. A marked edge whose two
   // triangles, and the triangles across their four sides, no flip rewrote
@@ -363,15 +377,63 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
       if (CT::is_corner(ct.opp[k]) && rewritten[ct.opp[k] / 3]) return false;
     return true;
   };
-  auto test_and_flip = [&](Index c, bool from_scan) {
+  // the parallel pass: by vertex, the block that holds its whole star (closed
+  // in the table), else no_index: the block of its corner_of, unless one of
+  // its corners lies in another block or has an edge with no corner across
+  const std::size_t nblocks = (tri.size() + flip_block_size - 1) / flip_block_size;
+  const bool blocked = threads > 1 && nblocks > 1;
+  std::vector<Index> owner;
+  if (blocked) {
+    auto block_of = [](Index c) { return c / 3 / Index(flip_block_size); };
+    std::vector<std::atomic<std::uint8_t>> apart(ct.corner_of.size());  // zeros; stores in any order give the same
+    for_blocks(threads, nc_all, std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
+      for (Index c = Index(lo); c < Index(hi); ++c) {
+        const Index v = ct.vertex(c);
+        if (block_of(ct.corner_of[v]) != block_of(c) || !CT::is_corner(ct.opp[CT::next(c)]) ||
+            !CT::is_corner(ct.opp[CT::prev(c)]))
+          apart[v].store(1, std::memory_order_relaxed);
+      }
+    });
+    owner.resize(ct.corner_of.size());
+    for_blocks(threads, owner.size(), std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t v = lo; v < hi; ++v)
+        owner[v] = ct.corner_of[v] == no_index || apart[v].load(std::memory_order_relaxed) ? no_index
+                                                                                          : block_of(ct.corner_of[v]);
+    });
+  }
+  // one loop's state: its queue and count and, in a block of the parallel
+  // pass, the flips to make on the mesh, the vertices to mark and the
+  // corners left to the sequential pass
+  struct Loop {
+    Index block = no_index;  // no_index: the sequential loop
+    std::vector<Index> stack, deferred, marks;
+    std::vector<std::array<Index, 3>> made;  // a, b, halfedge number
+    std::size_t flips = 0, cap = 0;
+  };
+  // whether a block's loop may try the edge opposite corner c (the vertices
+  // of its quad each have their whole star in the block)
+  auto inside = [&](Index c, Index b) {
+    if (c / 3 / Index(flip_block_size) != b) return false;
+    if (owner[ct.vertex(CT::next(c))] != b || owner[ct.vertex(CT::prev(c))] != b) return false;
+    const Index d = ct.opp[c];
+    return !CT::is_corner(d) || (owner[ct.vertex(c)] == b && owner[ct.vertex(d)] == b);
+  };
+  auto test_and_flip = [&](Index c, bool from_scan, Loop& w) {
+    if (w.block != no_index && !inside(c, w.block)) {
+      w.deferred.push_back(c);
+      return;
+    }
     if (!(from_scan && as_marked(c)) && !wanted(c)) return;
     const Index d = ct.opp[c];
     const Index C = ct.vertex(c), A = ct.vertex(CT::next(c)), B = ct.vertex(CT::prev(c)), D = ct.vertex(d);
     const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
-    if (C == D || edge_exists(C, D)) return;  // unflippable
+    if (C == D) return;  // unflippable
+    // a block's C has its star closed in the table, which tells; the mesh waits for the flips
+    if (w.block != no_index ? ct.joined(C, D) == 1 : edge_exists(C, D)) return;
     if (!new_edge_allowed(C, D)) return;
-    on_flip(A, B, sides ? ct.side[c] : no_index);
-    ++flips;
+    if (w.block == no_index) on_flip(A, B, sides ? ct.side[c] : no_index);
+    else w.made.push_back({A, B, sides ? ct.side[c] : no_index});
+    ++w.flips;
     // the new pair: (C, A, D) in c's triangle, (D, B, C) in d's; each side
     // keeps what lay across it, and its halfedge; the flipped halfedge from A
     // to B runs from C to D, its opposite from D to C
@@ -400,14 +462,18 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     ct.corner_of[D] = t + 2;
     ct.corner_of[B] = u + 1;
     if (touched) {
-      for (Index v : {A, B, C, D}) (*touched)[v] = 1;
+      auto mark = [&](Index v) {
+        if (w.block == no_index) (*touched)[v] = 1;
+        else w.marks.push_back(v);  // an apex may be another block's
+      };
+      for (Index v : {A, B, C, D}) mark(v);
       for (Index k : {t, t + 2, u, u + 2})
-        if (const Index x = ct.across(k); x != no_index) (*touched)[x] = 1;
+        if (const Index x = ct.across(k); x != no_index) mark(x);
     }
     auto queue = [&](Index k) {
       if (!queued[k]) {
         queued[k] = 1;
-        stack.push_back(k);
+        w.stack.push_back(k);
       }
     };
     for (Index k : {t, t + 2, u, u + 2}) queue(k);
@@ -421,17 +487,50 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
           queue(CT::prev(ct.opp[k]));
         }
   };
-  for (Index c = 0; c < nc_all && flips < cap; ++c) {
-    if (!marked[c]) continue;
-    test_and_flip(c, true);
-    while (!stack.empty() && flips < cap) {
-      const Index k = stack.back();
-      stack.pop_back();
+  // tries corner c, then the edges its flips queue
+  auto try_corner = [&](Index c, bool from_scan, Loop& w) {
+    test_and_flip(c, from_scan, w);
+    while (!w.stack.empty() && w.flips < w.cap) {
+      const Index k = w.stack.back();
+      w.stack.pop_back();
       queued[k] = 0;
-      test_and_flip(k, false);
+      test_and_flip(k, false, w);
     }
+  };
+  Loop last;  // the sequential loop
+  std::size_t flips = 0;
+  if (blocked) {
+    std::vector<Loop> loops(nblocks);
+    for_blocks(threads, nblocks, 1, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t b = lo; b != hi; ++b) {
+        Loop& w = loops[b];
+        w.block = Index(b);
+        const Index first = Index(3 * b * flip_block_size), end = Index(3 * std::min(tri.size(), (b + 1) * flip_block_size));
+        w.cap = 50 * std::size_t(end - first);
+        for (Index c = first; c < end && w.flips < w.cap; ++c)
+          if (marked[c]) try_corner(c, true, w);
+        for (Index k : w.stack) {  // left by the cap
+          queued[k] = 0;
+          w.deferred.push_back(k);
+        }
+      }
+    });
+    for (const Loop& w : loops) {
+      for (const auto& f : w.made) on_flip(f[0], f[1], f[2]);
+      if (touched)
+        for (Index v : w.marks) (*touched)[v] = 1;
+      flips += w.flips;
+    }
+    last.cap = cap - std::min(cap, flips);
+    for (const Loop& w : loops)
+      for (Index c : w.deferred)
+        if (last.flips < last.cap) try_corner(c, false, last);
+  } else {
+    last.cap = cap;
+    for (Index c = 0; c < nc_all && last.flips < last.cap; ++c)
+      if (marked[c]) try_corner(c, true, last);
   }
-  return flips;
+  return flips + last.flips;
 }
 
 }  // namespace internal

@@ -129,10 +129,13 @@ void refill_rings(Mesh_arrays& m, const std::vector<std::uint8_t>& touched, int 
   begin.resize(nv + 1);
   begin[0] = 0;
   m.max_ring = 0;
+  // the degrees, walked on the threads, then their sums
+  for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) begin[i + 1] = touched[i] ? Index(degree(i)) : old_begin[i + 1] - old_begin[i];
+  });
   for (std::size_t i = 0; i < nv; ++i) {
-    const Index n = touched[i] ? Index(degree(i)) : old_begin[i + 1] - old_begin[i];
-    m.max_ring = std::max<std::size_t>(m.max_ring, n);
-    begin[i + 1] = begin[i] + n;
+    m.max_ring = std::max<std::size_t>(m.max_ring, begin[i + 1]);
+    begin[i + 1] += begin[i];
   }
   m.spare_ring.resize(begin[nv]);
   m.spare_outer.resize(m.with_outer ? begin[nv] : 0);
