@@ -4,10 +4,12 @@
 
 #include <Renka/version.h>
 
+#include <array>
 #include <climits>
 #include <csignal>
 #include <memory>
-#include <optional>
+#include <utility>
+#include <vector>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -267,10 +269,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   // the Hausdorff figure can cost more than the smoothing (a vertex of high
-  // valence): only with --report, and only then a copy of the input is kept
+  // valence): only with --report, and only then a copy of the input is kept,
+  // its positions and triangles (48 bytes a vertex, a Surface_mesh's 130)
   const bool with_h = !o.report.empty();
-  std::optional<renka_cli::Mesh> original;
-  if (with_h) original = mesh;
+  std::vector<Renka::internal::Vec3> original_points;
+  std::vector<std::array<Renka::internal::Index, 3>> original_triangles;
+  if (with_h) Renka::internal::mesh_arrays_of(mesh, original_points, original_triangles);
   const Renka::Mesh_quality before = [&] {
     const Renka::internal::Stopwatch watch(tool.quality);
     return Renka::mesh_quality(mesh);
@@ -311,9 +315,10 @@ int main(int argc, char** argv) {
   }();
   const double h = [&] {
     const Renka::internal::Stopwatch watch(tool.hausdorff);
-    return with_h ? Renka::hausdorff_percent(*original, mesh, o.s.number_of_threads) : 0.0;
+    return with_h ? Renka::internal::hausdorff_percent_of(std::move(original_points), std::move(original_triangles),
+                                                          mesh, o.s.number_of_threads)
+                  : 0.0;
   }();
-  original.reset();
 
   auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
   for (auto v : mesh.vertices()) cat_out[v] = std::uint8_t(category[v]);

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/parallel_invoke.h>
@@ -307,30 +308,38 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// `threads` other than 1 (0: all cores) and TBB, the two directed distances
 /// are measured at once, on two threads: the same figure.
 template <typename TriangleMesh1, typename TriangleMesh2>
-double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed, int threads = 1) {
-  if (num_faces(original) == 0 || num_faces(smoothed) == 0) return 0.0;
-  std::vector<internal::Vec3> pa, pb;
-  std::vector<std::array<internal::Index, 3>> ta, tb;
-  internal::mesh_arrays_of(original, pa, ta);
-  internal::mesh_arrays_of(smoothed, pb, tb);
+double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed, int threads = 1);
+
+namespace internal {
+
+/// hausdorff_percent with the original as its positions and triangles
+/// (mesh_arrays_of, user units): a copy of a mesh to measure against at 48
+/// bytes per vertex, where a copy of a Surface_mesh takes some 130.
+template <typename TriangleMesh>
+double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 3>> ta, const TriangleMesh& smoothed,
+                            int threads = 1) {
+  if (ta.empty() || num_faces(smoothed) == 0) return 0.0;
+  std::vector<Vec3> pb;
+  std::vector<std::array<Index, 3>> tb;
+  mesh_arrays_of(smoothed, pb, tb);
   for (const auto* pos : {&pa, &pb})
-    for (const internal::Vec3& p : *pos)
-      if (!internal::is_finite(p)) return std::numeric_limits<double>::quiet_NaN();
-  const internal::Unit_frame frame = internal::Unit_frame::of(pb);
+    for (const Vec3& p : *pos)
+      if (!is_finite(p)) return std::numeric_limits<double>::quiet_NaN();
+  const Unit_frame frame = Unit_frame::of(pb);
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
-  const double diag = internal::bbox_diagonal(pb, tb);
+  const double diag = bbox_diagonal(pb, tb);
   if (!(diag > 0)) return 0.0;
   const std::size_t faces = std::max(ta.size(), tb.size());
   const int cap = std::max(1, int(std::sqrt(2e6 / double(faces))));
   const double spacing = 1e-3 * diag;
   double ab = 0, ba = 0;
-  auto a_to_b = [&] { ab = internal::directed_distance(pa, ta, pb, tb, spacing, cap); };
-  auto b_to_a = [&] { ba = internal::directed_distance(pb, tb, pa, ta, spacing, cap); };
+  auto a_to_b = [&] { ab = directed_distance(pa, ta, pb, tb, spacing, cap); };
+  auto b_to_a = [&] { ba = directed_distance(pb, tb, pa, ta, spacing, cap); };
   bool measured = false;
 #ifdef CGAL_LINKED_WITH_TBB
   if (threads != 1) {
-    internal::on_threads(2, [&] { tbb::parallel_invoke(a_to_b, b_to_a); });
+    on_threads(2, [&] { tbb::parallel_invoke(a_to_b, b_to_a); });
     measured = true;
   }
 #endif
@@ -340,6 +349,17 @@ double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smo
     b_to_a();
   }
   return 100.0 * std::max(ab, ba) / diag;
+}
+
+}  // namespace internal
+
+template <typename TriangleMesh1, typename TriangleMesh2>
+double hausdorff_percent(const TriangleMesh1& original, const TriangleMesh2& smoothed, int threads) {
+  if (num_faces(original) == 0 || num_faces(smoothed) == 0) return 0.0;
+  std::vector<internal::Vec3> pa;
+  std::vector<std::array<internal::Index, 3>> ta;
+  internal::mesh_arrays_of(original, pa, ta);
+  return internal::hausdorff_percent_of(std::move(pa), std::move(ta), smoothed, threads);
 }
 
 namespace internal {
