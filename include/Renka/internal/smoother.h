@@ -668,11 +668,19 @@ class Smoother {
     }
     const double limit = std::sin(std::min(std::asin(std::min(worst, 1.0)) + lift_band_degrees * 3.14159265358979323846 / 180.0,
                                            3.14159265358979323846 / 3));
+    // counted first, so that the list of the band (up to three entries a
+    // triangle) takes its size once, not twice that while it grows
+    auto for_each_in_band = [&](const auto& f) {
+      for (std::size_t t = 0; t < m_.tri.size(); ++t)
+        if (sine[t] < limit)
+          for (Index v : m_.tri[t])
+            if (region_->movable(v)) f(t, v);
+    };
+    std::size_t in_band = 0;
+    for_each_in_band([&](std::size_t, Index) { ++in_band; });
     std::vector<std::pair<double, Index>> order;
-    for (std::size_t t = 0; t < m_.tri.size(); ++t)
-      if (sine[t] < limit)
-        for (Index v : m_.tri[t])
-          if (region_->movable(v)) order.emplace_back(sine[t], v);
+    order.reserve(in_band);
+    for_each_in_band([&](std::size_t t, Index v) { order.emplace_back(sine[t], v); });
     std::sort(order.begin(), order.end());
     std::vector<Index> movers;
     std::vector<std::uint8_t> taken(verts_.size(), 0);
