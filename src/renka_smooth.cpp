@@ -73,7 +73,8 @@ std::string usage_text() {
          "  --threads N           1: sweeps in storage order (default " +
          num(d.number_of_threads) +
          "); N > 1 or 0 (all cores):\n"
-         "                        multicolour sweeps and flips by blocks on N threads\n"
+         "                        multicolour sweeps, the worst-triangle stage in levels and\n"
+         "                        flips by blocks on N threads\n"
          "  --density-bounds MIN MAX  clamp of the computed densities (curvature, feature-size)\n"
          "  --write-density       with a .ply OUTPUT: store each vertex's density and category\n"
          "                        (0 smooth, 1 crease, 2 corner, 3 fixed) as vertex properties\n"

@@ -1172,7 +1172,7 @@ TEST(Parallel, MulticolourSweepsKeepInvariantsAndDoNotDependOnThreads) {
     Mesh one = in, two = in, three = in;
     auto run = [](Mesh& m, int threads) {
       Renka::smooth_mesh(m, Renka::parameters::number_of_threads(threads).number_of_iterations(4).angle_iterations(2)
-                                .lift_iterations(0));  // the worst-triangle stage is sequential
+                                .lift_iterations(0));  // the sweeps alone (the stage: Sweep.LevelsMoveAsTheOrderDoes)
     };
     run(one, 1);
     run(two, 2);

@@ -678,7 +678,8 @@ TEST(Quality, HierarchyFindsTheNearestTriangle) {
   // small random triangles with degenerate ones among them (a repeated
   // corner, three corners on a line, one point), a fan of 2000 around one
   // apex and a few triangles across the whole box: the hierarchy's answer is
-  // the smallest CGAL::squared_distance over all triangles (or the bound), to the bit
+  // the smallest of its squared distances over all triangles (or the bound),
+  // to the bit, and that distance is CGAL::squared_distance's to rounding
   using K = CGAL::Simple_cartesian<double>;
   Rng rng(29);
   std::vector<Vec3> pos;
@@ -707,21 +708,25 @@ TEST(Quality, HierarchyFindsTheNearestTriangle) {
   std::vector<K::Triangle_3> triangles;
   auto as_point = [](const Vec3& p) { return K::Point_3(p.x, p.y, p.z); };
   for (const auto& t : tri) triangles.emplace_back(as_point(pos[t[0]]), as_point(pos[t[1]]), as_point(pos[t[2]]));
-  const Triangle_hierarchy<K::Triangle_3> hierarchy(pos, tri, triangles);
+  const Triangle_hierarchy hierarchy(pos, tri);
   for (int trial = 0; trial < 3000; ++trial) {
     Vec3 q = trial % 3 == 0 ? point(-3, 4) : point(0, 1);
     if (trial % 7 == 0) q = pos[tri[std::size_t(rng.uniform(0, double(tri.size() - 1)))][0]];  // on a triangle
     if (trial % 11 == 0) q = apex + 1e-6 * point(-1, 1);
     const K::Point_3 kq = as_point(q);
-    double exact = std::numeric_limits<double>::infinity();
-    for (const auto& t : triangles) exact = std::min(exact, CGAL::squared_distance(kq, t));
+    double exact = std::numeric_limits<double>::infinity(), cgal = exact;
+    for (std::size_t f = 0; f < tri.size(); ++f) {
+      exact = std::min(exact, hierarchy.squared_distance(q, f));
+      cgal = std::min(cgal, CGAL::squared_distance(kq, triangles[f]));
+    }
+    ASSERT_NEAR(std::sqrt(exact), std::sqrt(cgal), 1e-12) << "trial " << trial;
     const double bound = trial % 2 ? std::numeric_limits<double>::infinity() : exact * rng.uniform(0.5, 2.0);
     std::size_t nearest = tri.size();
-    const double got = hierarchy.squared_distance_below(kq, bound, nearest);
+    const double got = hierarchy.squared_distance_below(q, bound, nearest);
     ASSERT_EQ(got, std::min(bound, exact)) << "trial " << trial;
     if (exact < bound) {
       ASSERT_LT(nearest, tri.size()) << "trial " << trial;
-      EXPECT_EQ(CGAL::squared_distance(kq, triangles[nearest]), got) << "trial " << trial;
+      EXPECT_EQ(hierarchy.squared_distance(q, nearest), got) << "trial " << trial;
     } else {
       EXPECT_EQ(nearest, tri.size()) << "trial " << trial;  // unchanged
     }
@@ -1266,6 +1271,78 @@ TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
   d.angle_iterations = 5;
   EXPECT_EQ(schedule(d)[1].iterations, 5);
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Sweep, LevelsMoveAsTheOrderDoes) {
+  // the worst-triangle stage's sweep in levels on 2 and 3 threads makes the
+  // moves of the sequential sweep in its order, to the bit: a random sphere's
+  // vertices (three in four) in a random order, lifted, and moved by the
+  // uniform-area rule too, with the apexes across the outer edges read
+  const Mesh m = Renka_test::random_sphere(6000, 9);
+  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+  struct All {
+    bool selected(Mesh::Face_index) const { return true; }
+    bool movable(std::size_t) const { return true; }
+  };
+  const std::vector<Mesh::Vertex_index> verts(m.vertices().begin(), m.vertices().end());
+  Mesh_arrays in;
+  in.pos = positions_of(m);
+  in.with_outer = true;
+  build_connectivity(m, vi, verts, All(), in);
+  Rng rng(4);
+  std::vector<Index> order;
+  for (Index i = 0; i < Index(in.pos.size()); ++i)
+    if (rng.uniform() < 0.75) order.push_back(i);
+  for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[std::size_t(rng.uniform() * double(k))]);
+  const Levels levels = level_movers(in, order);
+  // every mover once; within a level, no mover reads another
+  EXPECT_EQ(levels.order.size(), order.size());
+  EXPECT_EQ(std::set<Index>(levels.order.begin(), levels.order.end()).size(), order.size());
+  const std::size_t nlevels = levels.begin.size() - 1;
+  EXPECT_GT(nlevels, 2u);
+  EXPECT_LT(nlevels, order.size() / 50);  // levels of many movers: concurrent work
+  std::vector<Index> level_of(in.pos.size(), no_index);
+  for (std::size_t l = 0; l < nlevels; ++l)
+    for (std::size_t k = levels.begin[l]; k < levels.begin[l + 1]; ++k) level_of[levels.order[k]] = Index(l);
+  for (Index i : order)
+    for (Index e = in.ring_begin[i]; e < in.ring_begin[i + 1]; ++e)
+      for (Index j : {in.ring[e], in.outer[e]})
+        if (j != no_index) {
+          ASSERT_NE(level_of[i], level_of[j]) << i << " and " << j;
+        }
+  for (const Step_rule rule : {Step_rule::lift, Step_rule::area}) {
+    Sweep_context ctx;
+    ctx.rule = rule;
+    ctx.tensor = false;
+    ctx.step_cap_global = 1e300;  // the star's own cap only
+    auto move = [&](Mesh_arrays& a, Index i, Star_entry* buf) {
+      return rule == Step_rule::lift ? lift_vertex(a, i, ctx, buf) : relocate_vertex(a, i, ctx, buf);
+    };
+    Mesh_arrays seq = in;
+    std::vector<Renka::Vertex_category> cat_seq(in.pos.size());
+    std::vector<Star_entry> scratch;
+    const Sweep_totals t_seq = sweep_range(
+        seq, order.data(), order.data() + order.size(), [&](Index i, Star_entry* b) { return move(seq, i, b); },
+        cat_seq, scratch);
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < in.pos.size(); ++i) moved += norm2(seq.pos[i] - in.pos[i]) > 0;
+    EXPECT_GT(moved, order.size() / 2);
+    for (int threads : {2, 3}) {
+      Mesh_arrays par = in;
+      std::vector<Renka::Vertex_category> cat_par(in.pos.size());
+      const Sweep_totals t_par =
+          sweep_levels(par, levels, [&](Index i, Star_entry* b) { return move(par, i, b); }, cat_par, threads);
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < in.pos.size(); ++i)
+        differ += !(par.pos[i].x == seq.pos[i].x && par.pos[i].y == seq.pos[i].y && par.pos[i].z == seq.pos[i].z);
+      EXPECT_EQ(differ, 0u) << threads << " threads";
+      EXPECT_EQ(cat_par, cat_seq);
+      EXPECT_EQ(t_par.rejected, t_seq.rejected);
+      EXPECT_EQ(t_par.max_displacement, t_seq.max_displacement);
+    }
+  }
+}
+#endif
 
 // --- the README's example -------------------------------------------------------
 

@@ -121,12 +121,13 @@ namespace internal {
 /// `fan` at a time into the level above, up to one box. One sort to build
 /// (CGAL's AABB tree splits every level: on a million-vertex sphere it took
 /// 1.1 s to build for a few hundred queries), and each triangle in one leaf.
-template <typename Triangle>
+/// It reads the triangles from the mesh's arrays (kept by reference): a copy
+/// as CGAL triangles took 72 bytes a triangle, twice over when both
+/// directions of a Hausdorff distance are measured at once.
 class Triangle_hierarchy {
  public:
-  Triangle_hierarchy(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
-                     const std::vector<Triangle>& triangles)
-      : triangles_(triangles) {
+  Triangle_hierarchy(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri)
+      : pos_(pos), tri_(tri) {
     std::vector<Vec3> centroid(tri.size());
     for (std::size_t f = 0; f < tri.size(); ++f)
       centroid[f] = (1.0 / 3.0) * (pos[tri[f][0]] + pos[tri[f][1]] + pos[tri[f][2]]);
@@ -145,14 +146,18 @@ class Triangle_hierarchy {
     }
   }
 
-  /// The smallest squared distance (CGAL::squared_distance) from q to a
-  /// triangle when it is below `bound`, with that triangle in `nearest`; else
-  /// `bound`, and `nearest` unchanged. Exact: a box is passed over only when
-  /// it lies farther than `bound` by more than its rounding.
-  template <typename Point>
-  double squared_distance_below(const Point& q, double bound, std::size_t& nearest) const {
-    if (triangles_.empty()) return bound;
-    const Vec3 p(q.x(), q.y(), q.z());
+  /// The squared distance from p to triangle f (closest_point_on_triangle).
+  double squared_distance(const Vec3& p, std::size_t f) const {
+    bool interior;
+    return norm2(closest_point_on_triangle(p, pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]], interior) - p);
+  }
+
+  /// The smallest squared distance (squared_distance) from p to a triangle
+  /// when it is below `bound`, with that triangle in `nearest`; else `bound`,
+  /// and `nearest` unchanged. Exact: a box is passed over only when it lies
+  /// farther than `bound` by more than its rounding.
+  double squared_distance_below(const Vec3& p, double bound, std::size_t& nearest) const {
+    if (tri_.empty()) return bound;
     double best = bound;
     // the nodes still to visit, with their boxes' distances, the nearest on top
     std::vector<Visit>& stack = stack_;
@@ -173,7 +178,7 @@ class Triangle_hierarchy {
         continue;
       }
       for (std::size_t k = j * fan; k < std::min(order_.size(), (j + 1) * fan); ++k) {
-        const double d = CGAL::squared_distance(q, triangles_[order_[k]]);
+        const double d = squared_distance(p, order_[k]);
         if (d < best) {
           best = d;
           nearest = order_[k];
@@ -192,7 +197,8 @@ class Triangle_hierarchy {
   /// A box at squared distance d2 may hold a triangle nearer than `best`
   /// (the factor keeps the box's rounding out of the verdict).
   static bool visible(double d2, double best) { return (1 - 1e-9) * d2 <= best; }
-  const std::vector<Triangle>& triangles_;
+  const std::vector<Vec3>& pos_;
+  const std::vector<std::array<Index, 3>>& tri_;
   std::vector<Index> order_;            // the triangles along the curve
   std::vector<std::vector<Box3>> levels_;  // the leaves' boxes first, one box last
   mutable std::vector<Visit> stack_;
@@ -213,20 +219,11 @@ constexpr int walk_steps = 4;
 inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<std::array<Index, 3>>& ta,
                                 const std::vector<Vec3>& pb, const std::vector<std::array<Index, 3>>& tb,
                                 double spacing, int cap) {
-  using K = CGAL::Simple_cartesian<double>;
-  using Triangles = std::vector<K::Triangle_3>;
-  auto point = [](const Vec3& p) { return K::Point_3(p.x, p.y, p.z); };
-  Triangles triangles;
-  triangles.reserve(tb.size());
-  for (const auto& t : tb) triangles.emplace_back(point(pb[t[0]]), point(pb[t[1]]), point(pb[t[2]]));
-  const Triangle_hierarchy<K::Triangle_3> hierarchy(pb, tb, triangles);
+  const Triangle_hierarchy hierarchy(pb, tb);
   std::vector<Index> first, around;  // the triangles of b around each of its vertices
   incident_elements(tb, pb.size(), first, around);
   // q's squared distance to triangle f of b (Ericson's regions: cheaper than CGAL's)
-  auto distance2 = [&](const Vec3& q, std::size_t f) {
-    bool interior;
-    return norm2(closest_point_on_triangle(q, pb[tb[f][0]], pb[tb[f][1]], pb[tb[f][2]], interior) - q);
-  };
+  auto distance2 = [&](const Vec3& q, std::size_t f) { return hierarchy.squared_distance(q, f); };
   const bool shared = pa.size() == pb.size();  // a and b share their vertices (a smoothing)
   // a sample within a thousandth of the spacing of b counts as on it: where the
   // meshes coincide no sample needs the hierarchy (which is slow at a vertex of high valence)
@@ -260,7 +257,7 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
       for (Index c : tb[from]) try_fan(q, c, bound, nearest);
       if (nearest == from) break;  // no triangle around it is nearer
     }
-    if (bound > worst2) worst2 = std::max(worst2, hierarchy.squared_distance_below(point(q), bound, nearest));
+    if (bound > worst2) worst2 = std::max(worst2, hierarchy.squared_distance_below(q, bound, nearest));
     last = nearest;
   };
   // each vertex once (a grid's corners; on a mesh of a million triangles, the

@@ -214,7 +214,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDescription{1 sweeps in storage order (the seed's Gauss-Seidel); N > 1 (0: all
 ///       cores) sweeps multicolour: blocks of 1024 movers in storage order, greedily coloured so
 ///       that the blocks of one colour touch no vertex another of them moves, move concurrently
-///       with TBB, each block in storage order; Lawson's flips run first in blocks of
+///       with TBB, each block in storage order; the worst-triangle stage moves its vertices
+///       in levels, none of which reads what another of its level moves (the moves of one
+///       thread, to the bit); Lawson's flips run first in blocks of
 ///       triangles at once, each on the edges inside it, then on the rest in sequence.
 ///       The result depends on the order (1 or more than 1) but not on N. Needs
 ///       CGAL_LINKED_WITH_TBB when not 1.}

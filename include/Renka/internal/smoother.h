@@ -657,7 +657,8 @@ class Smoother {
 
   /// One sweep of the worst-triangle stage: the movers of the triangles within
   /// lift_band_degrees of the worst, worst first, in the order of their worst
-  /// triangle (ties by index: deterministic).
+  /// triangle (ties by index: deterministic); on more than one thread the
+  /// same moves (sweep_levels).
   Sweep_totals lift_once(const Sweep_context& ctx) {
     std::vector<double> sine(m_.tri.size());
     double worst = 1;
@@ -694,6 +695,11 @@ class Smoother {
       if (ctx.model && r.displacement > 0) home_[i] = r.home;
       return r;
     };
+#ifdef CGAL_LINKED_WITH_TBB
+    // in levels of movers that read nothing another of the level writes: the
+    // order's moves to the bit, on the threads
+    if (threads_ > 1) return sweep_levels(m_, level_movers(m_, movers), lift, category_, threads_);
+#endif
     return sweep_range(m_, movers.data(), movers.data() + movers.size(), lift, category_, scratch_);
   }
 

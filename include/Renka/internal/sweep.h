@@ -182,6 +182,79 @@ Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Reloc
   return total;
 }
 
+/// The movers of a sweep in a given order (the worst-triangle stage's, worst
+/// first), in levels: a mover's level is one above the highest level of the
+/// movers before it in `order` that it conflicts with, that is, that it reads
+/// (its ring and, with the sharp-side rule, the apexes across its star's outer
+/// edges) or that read it. No two movers of a level conflict, and when a level
+/// runs, every mover before it in `order` that it conflicts with has moved and
+/// none after it has: the levels one after the other, each concurrently, give
+/// the sweep in `order`, to the bit, on any number of threads.
+struct Levels {
+  std::vector<Index> order;         // the movers level by level, each level in `order`'s order
+  std::vector<std::size_t> begin;   // level l is order[begin[l] .. begin[l + 1])
+};
+
+inline Levels level_movers(const Mesh_arrays& m, const std::vector<Index>& order) {
+  std::vector<Index> rank(m.pos.size(), no_index);
+  for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = Index(k);
+  // by rank: the level so far (raised by the movers before it that read it)
+  std::vector<Index> level(order.size(), 0);
+  Index levels = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Index i = order[k];
+    Index l = level[k];
+    auto each_read = [&](const auto& f) {
+      for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e) {
+        f(m.ring[e]);
+        if (!m.outer.empty() && m.outer[e] != no_index) f(m.outer[e]);
+      }
+    };
+    each_read([&](Index j) {
+      if (rank[j] < k) l = std::max(l, level[rank[j]] + 1);
+    });
+    level[k] = l;
+    each_read([&](Index j) {
+      if (rank[j] != no_index && rank[j] > k) level[rank[j]] = std::max(level[rank[j]], l + 1);
+    });
+    levels = std::max(levels, l + 1);
+  }
+  Levels out;
+  out.begin.assign(std::size_t(levels) + 1, 0);
+  for (Index l : level) ++out.begin[l + 1];
+  for (Index l = 0; l < levels; ++l) out.begin[l + 1] += out.begin[l];
+  out.order.resize(order.size());
+  std::vector<std::size_t> fill(out.begin.begin(), out.begin.end() - 1);
+  for (std::size_t k = 0; k < order.size(); ++k) out.order[fill[level[k]]++] = order[k];
+  return out;
+}
+
+/// A sweep in the order that `levels` was made from, level by level on
+/// `threads` threads: the same moves to the bit as sweep_range over that order.
+template <typename Relocate>
+Sweep_totals sweep_levels(Mesh_arrays& m, const Levels& levels, const Relocate& relocate,
+                          std::vector<Vertex_category>& category, int threads) {
+  Sweep_totals total;
+  on_threads(threads, [&] {
+    for (std::size_t l = 0; l + 1 < levels.begin.size(); ++l) {
+      const Index* base = levels.order.data();
+      const Sweep_totals t = tbb::parallel_reduce(
+          tbb::blocked_range<std::size_t>(levels.begin[l], levels.begin[l + 1], 4), Sweep_totals(),
+          [&](const tbb::blocked_range<std::size_t>& r, Sweep_totals acc) {
+            std::vector<Star_entry> scratch;  // per task, not per vertex
+            acc.add(sweep_range(m, base + r.begin(), base + r.end(), relocate, category, scratch));
+            return acc;
+          },
+          [](Sweep_totals a, const Sweep_totals& b) {
+            a.add(b);
+            return a;
+          });
+      total.add(t);
+    }
+  });
+  return total;
+}
+
 /// Triangles per block of parallel_figures: fixed, so that the blocks, and
 /// with them the bits of the sums, do not depend on the number of threads.
 constexpr std::size_t figure_block_size = std::size_t(1) << 15;
