@@ -1,6 +1,7 @@
 // Gauss-Seidel sweeps: in storage order (the seed's), or multicolour, where
 // the blocks of one colour share no vertex that one moves and another reads,
-// and move concurrently.
+// and move concurrently; or in a given order by levels, concurrently within
+// a level, with that order's moves to the bit (the worst-triangle stage).
 #ifndef RENKA_INTERNAL_SWEEP_H
 #define RENKA_INTERNAL_SWEEP_H
 
