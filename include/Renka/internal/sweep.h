@@ -154,6 +154,25 @@ inline bool colouring_holds(const Mesh_arrays& m, const Colouring& col, const st
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
+/// The totals of f(lo, hi, scratch) over the pieces of [first, last) (at
+/// least `grain` long) that TBB runs concurrently, a scratch buffer per
+/// piece (not per vertex). The totals are counts and a largest move: the
+/// same whatever the pieces.
+template <typename F>
+Sweep_totals parallel_totals(std::size_t first, std::size_t last, std::size_t grain, const F& f) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(first, last, grain), Sweep_totals(),
+      [&](const tbb::blocked_range<std::size_t>& r, Sweep_totals acc) {
+        std::vector<Star_entry> scratch;
+        acc.add(f(r.begin(), r.end(), scratch));
+        return acc;
+      },
+      [](Sweep_totals a, const Sweep_totals& b) {
+        a.add(b);
+        return a;
+      });
+}
+
 /// One multicolour sweep on `threads` threads: colours one after the other,
 /// the blocks of a colour concurrently, each block in storage order. The
 /// result does not depend on the number of threads, since a block reads only
@@ -163,22 +182,16 @@ Sweep_totals sweep_multicolour(Mesh_arrays& m, const Colouring& col, const Reloc
                                std::vector<Vertex_category>& category, int threads) {
   Sweep_totals total;
   on_threads(threads, [&] {
-    for (std::size_t c = 0; c + 1 < col.colour.size(); ++c) {
-      const Index* base = col.order.data();
-      const Sweep_totals t = tbb::parallel_reduce(
-          tbb::blocked_range<std::size_t>(col.colour[c], col.colour[c + 1], 1), Sweep_totals(),
-          [&](const tbb::blocked_range<std::size_t>& r, Sweep_totals acc) {
-            std::vector<Star_entry> scratch;  // per task, not per vertex
-            for (std::size_t b = r.begin(); b != r.end(); ++b)
-              acc.add(sweep_range(m, base + col.block[b], base + col.block[b + 1], relocate, category, scratch));
-            return acc;
-          },
-          [](Sweep_totals a, const Sweep_totals& b) {
-            a.add(b);
-            return a;
-          });
-      total.add(t);
-    }
+    const Index* base = col.order.data();
+    for (std::size_t c = 0; c + 1 < col.colour.size(); ++c)
+      total.add(parallel_totals(col.colour[c], col.colour[c + 1], 1,
+                                [&](std::size_t lo, std::size_t hi, std::vector<Star_entry>& scratch) {
+                                  Sweep_totals t;
+                                  for (std::size_t b = lo; b != hi; ++b)
+                                    t.add(sweep_range(m, base + col.block[b], base + col.block[b + 1], relocate,
+                                                      category, scratch));
+                                  return t;
+                                }));
   });
   return total;
 }
@@ -237,21 +250,12 @@ Sweep_totals sweep_levels(Mesh_arrays& m, const Levels& levels, const Relocate& 
                           std::vector<Vertex_category>& category, int threads) {
   Sweep_totals total;
   on_threads(threads, [&] {
-    for (std::size_t l = 0; l + 1 < levels.begin.size(); ++l) {
-      const Index* base = levels.order.data();
-      const Sweep_totals t = tbb::parallel_reduce(
-          tbb::blocked_range<std::size_t>(levels.begin[l], levels.begin[l + 1], 4), Sweep_totals(),
-          [&](const tbb::blocked_range<std::size_t>& r, Sweep_totals acc) {
-            std::vector<Star_entry> scratch;  // per task, not per vertex
-            acc.add(sweep_range(m, base + r.begin(), base + r.end(), relocate, category, scratch));
-            return acc;
-          },
-          [](Sweep_totals a, const Sweep_totals& b) {
-            a.add(b);
-            return a;
-          });
-      total.add(t);
-    }
+    const Index* base = levels.order.data();
+    for (std::size_t l = 0; l + 1 < levels.begin.size(); ++l)
+      total.add(parallel_totals(levels.begin[l], levels.begin[l + 1], 4,
+                                [&](std::size_t lo, std::size_t hi, std::vector<Star_entry>& scratch) {
+                                  return sweep_range(m, base + lo, base + hi, relocate, category, scratch);
+                                }));
   });
   return total;
 }
