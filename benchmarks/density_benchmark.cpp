@@ -2,14 +2,18 @@
 // beside the construction of the same Delaunay triangulation alone, in the
 // same process; and the curvature density for comparison.
 //
-//   density_benchmark [vertices=1000000]
+//   density_benchmark [vertices=1000000 | FILE.off]   (a file: its vertices, for a sphere written once
+//                                                     by scale_benchmark N write FILE.off)
 #include "support/generators.h"
 
 #include <Renka/density.h>
 
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <sys/resource.h>
 
 using Renka_test::Mesh;
@@ -24,10 +28,17 @@ static double peak_mib() {
 }
 
 int main(int argc, char** argv) {
-  const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000000;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each line as it comes, into a file too
+  const std::string arg = argc > 1 ? argv[1] : "1000000";
   auto t0 = std::chrono::steady_clock::now();
-  const Mesh sphere = Renka_test::random_sphere(n, 7);
-  std::printf("random sphere: %zu vertices (%.1f s to make), peak %.0f MiB\n", sphere.number_of_vertices(),
+  Mesh sphere;
+  if (arg.find_first_not_of("0123456789") == std::string::npos) {
+    sphere = Renka_test::random_sphere(std::strtoul(arg.c_str(), nullptr, 10), 7);
+  } else if (!CGAL::IO::read_polygon_mesh(arg, sphere)) {
+    std::fprintf(stderr, "density_benchmark: cannot read %s\n", arg.c_str());
+    return 1;
+  }
+  std::printf("%s: %zu vertices (%.1f s to make or read), peak %.0f MiB\n", arg.c_str(), sphere.number_of_vertices(),
               seconds_since(t0), peak_mib());
 
   std::vector<Renka::internal::Vec3> pos;
@@ -56,8 +67,6 @@ int main(int argc, char** argv) {
   t0 = std::chrono::steady_clock::now();
   Renka::curvature_density(m, density);
   std::printf("curvature_density: %.2f s\n", seconds_since(t0));
-#ifdef CGAL_LINKED_WITH_TBB
-  std::printf("(triangulation built in parallel with TBB)\n");
-#endif
+  std::printf("(the triangulation built on one thread: CGAL's parallel insertion is not the same on every run)\n");
   return 0;
 }

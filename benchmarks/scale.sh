@@ -19,7 +19,7 @@ out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 for n in ${SIZES:-100000 1000000}; do
   for order in random hilbert; do
-    for cfg in "area 3 1" "area 3 2" "defaults 3 1" "cgal-relax 1 1" "cgal-angle 1 1"; do
+    for cfg in "area 3 1" "area 3 2" "defaults 3 1" "defaults 3 2" "cgal-relax 1 1" "cgal-angle 1 1"; do
       $bin "$n" $cfg "$order" | tee -a "$out"
     done
     if command -v perf > /dev/null && perf stat -x, -e instructions true 2>&1 | grep -q '^[0-9]'; then
@@ -50,16 +50,17 @@ def get(n, what, threads, order):
     for r in rows:
         if r.get('vertices') == n and r.get('what') == what and r.get('threads') == threads and r.get('order') == order:
             return r
-table.append("| vertices | order | area s/it (1 thread) | area s/it (2) | speed-up | CGAL relax s/it | area / relax | defaults: total s (setup) | peak MB | bytes/vertex |")
-table.append("|---|---|---|---|---|---|---|---|---|---|")
+table.append("| vertices | order | area s/it (1 thread) | area s/it (2) | speed-up | CGAL relax s/it | area / relax | defaults: total s (setup), alpha | 2 threads: total s, alpha | peak MB | bytes/vertex |")
+table.append("|---|---|---|---|---|---|---|---|---|---|---|")
 for n in sorted({r['vertices'] for r in rows if 'what' in r}):
     for order in ("random", "hilbert"):
-        a1, a2, d, rx = get(n, 'area', 1, order), get(n, 'area', 2, order), get(n, 'defaults', 1, order), get(n, 'cgal-relax', 1, order)
-        if not (a1 and a2 and d and rx): continue
-        table.append("| %d | %s | %.3f | %.3f | %.2f | %.3f | %.2f | %.1f (%.1f) | %.0f | %.0f |" % (
+        a1, a2, d, d2, rx = (get(n, 'area', 1, order), get(n, 'area', 2, order), get(n, 'defaults', 1, order),
+                             get(n, 'defaults', 2, order), get(n, 'cgal-relax', 1, order))
+        if not (a1 and a2 and d and d2 and rx): continue
+        table.append("| %d | %s | %.3f | %.3f | %.2f | %.3f | %.2f | %.1f (%.1f), %.1f | %.1f, %.1f | %.0f | %.0f |" % (
             n, order, a1['per_iteration'], a2['per_iteration'], a1['per_iteration'] / a2['per_iteration'],
-            rx['per_iteration'], a1['per_iteration'] / rx['per_iteration'], d['seconds'], d['setup'],
-            d['peak_bytes'] / 2**20, d['bytes_per_vertex_beyond_mesh']))
+            rx['per_iteration'], a1['per_iteration'] / rx['per_iteration'], d['seconds'], d['setup'], d['alpha_min'],
+            d2['seconds'], d2['alpha_min'], d['peak_bytes'] / 2**20, d['bytes_per_vertex_beyond_mesh']))
 print("\n" + "\n".join(table))
 instructions = [r for r in rows if any(k.endswith('instructions_per_vertex_per_area_iteration') for k in r)]
 if len(sys.argv) > 2 and sys.argv[2]:
@@ -71,8 +72,10 @@ if len(sys.argv) > 2 and sys.argv[2]:
             "seconds per iteration, the set-up apart (the flips' corner table, built at the first flips, included);",
             "*CGAL relax*: one iteration of CGAL's `tangential_relaxation` on the same sphere; *defaults*: the whole",
             "call with the defaults but `number_of_iterations(3)` (its angle-based and worst-triangle phases follow),",
-            "on one thread, and its set-up; *peak MB* and *bytes/vertex*: its peak resident memory and that beyond",
-            "the mesh, per vertex.", ""] + table + [""]
+            "on one thread, its set-up and the result's smallest angle alpha (degrees); then the same call on two",
+            "threads. Its sweeps move in colour order there, not in storage order, so that it is another run, whose",
+            "worst-triangle stage may have more or less to do: compare the seconds with the angles. *peak MB* and",
+            "*bytes/vertex*: the one-thread call's peak resident memory and that beyond the mesh, per vertex.", ""] + table + [""]
     for r in instructions:
         for k, v in r.items():
             if k.endswith('instructions_per_vertex_per_area_iteration'):

@@ -2,7 +2,8 @@
 // process): a random sphere of N vertices, then one run of ours with the
 // given method, iterations and threads, or one of CGAL's smoothers. Prints one
 // JSON line: seconds by phase (set-up is the total less the others), peak
-// resident memory and its growth over the mesh alone, in bytes per vertex.
+// resident memory and its growth over the mesh alone, in bytes per vertex,
+// and the result's smallest angle.
 //
 //   scale_benchmark N WHAT [iterations=3] [threads=1] [order=random]
 //     WHAT: defaults | area (uniform area, no angle or worst-triangle stage) |
@@ -15,6 +16,7 @@
 // sets the ratios side by side.
 #include "support/generators.h"
 
+#include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
@@ -134,6 +136,9 @@ int main(int argc, char** argv) {
   }
   const double total = seconds_since(t0);
   const double peak = status_bytes("VmHWM");
+  // the result's smallest angle: runs that moved differently (one thread's
+  // sweeps against the multicolour ones) may face different work after
+  const double alpha = Renka::mesh_quality(m).alpha_min;
   const double setup = r.seconds_total - r.seconds_density - r.seconds_smoothing - r.seconds_flips;
   // ours: the sweeps, flips and densities of one outer iteration, set-up apart; CGAL's: the whole call
   const bool ours = what == "defaults" || what == "area";
@@ -142,9 +147,10 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"vertices\": %zu, \"what\": \"%s\", \"iterations\": %d, \"ran\": %d, \"threads\": %d, \"seconds\": %.4f, "
       "\"per_iteration\": %.4f, \"sweeps\": %.4f, \"flips\": %.4f, \"density\": %.4f, \"setup\": %.4f, "
-      "\"order\": \"%s\", \"generate\": %.2f, \"peak_bytes\": %.0f, \"bytes_per_vertex_beyond_mesh\": %.1f}\n",
+      "\"order\": \"%s\", \"generate\": %.2f, \"peak_bytes\": %.0f, \"bytes_per_vertex_beyond_mesh\": %.1f, "
+      "\"alpha_min\": %.2f}\n",
       m.number_of_vertices(), what.c_str(), iterations, ours ? r.iterations : iterations, threads, total,
       per_iteration, r.seconds_smoothing, r.seconds_flips,
-      r.seconds_density, setup, order.c_str(), generate, peak, (peak - rss_mesh) / double(n));
+      r.seconds_density, setup, order.c_str(), generate, peak, (peak - rss_mesh) / double(n), alpha);
   return 0;
 }
