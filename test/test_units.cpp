@@ -839,6 +839,17 @@ TEST(Lawson, CornerTableAndRingsTheSameOnTwoThreads) {
     EXPECT_EQ(one.opp, two.opp);
     EXPECT_EQ(one.fixed, two.fixed);
     EXPECT_EQ(one.corner_of, two.corner_of);
+    EXPECT_EQ(one.side, two.side);
+    // a table made again over one that held another (its arrays reused, each
+    // entry written anew on the threads)
+    Corner_table again;
+    std::vector<std::array<Index, 3>> tri_again;
+    auto other = [&](Mesh::Edge_index e) { return e.idx() % 3 == 0; };
+    build_corner_table(m, vi, pos.size(), [](auto) { return true; }, other, !by_vertex, tri_again, again, 2);
+    build_corner_table(m, vi, pos.size(), [](auto) { return true; }, flippable, by_vertex, tri_again, again, 2);
+    EXPECT_EQ(tri_one, tri_again);
+    EXPECT_TRUE(one.opp == again.opp && one.fixed == again.fixed && one.corner_of == again.corner_of &&
+                one.side == again.side);
     Mesh_arrays a, b;
     a.pos = b.pos = pos;
     a.with_outer = b.with_outer = true;
@@ -1113,8 +1124,8 @@ TEST(Lawson, BlocksOnSeveralThreadsEndLocallyDelaunayTheSameWay) {
       EXPECT_LE(left, 10u) << threads << " threads";
       r.left = left;
       EXPECT_TRUE(table_is_mesh(r.tri, m)) << threads << " threads";
-      r.opp = ct.opp;
-      r.corner_of = ct.corner_of;
+      r.opp.assign(ct.opp.begin(), ct.opp.end());
+      r.corner_of.assign(ct.corner_of.begin(), ct.corner_of.end());
       return r;
     };
     const Result one = run(1), two = run(2);

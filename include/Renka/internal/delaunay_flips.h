@@ -60,15 +60,15 @@ inline double fold_bound_from_degrees(double degrees) {
 struct Corner_table {
   static constexpr Index outside = Index(1) << 31;
   std::vector<std::array<Index, 3>>* tri = nullptr;
-  std::vector<Index> opp;
-  std::vector<std::uint8_t> fixed;
-  std::vector<Index> corner_of;  // by vertex: a corner at it, or no_index
+  Threaded_vector<Index> opp;
+  Threaded_vector<std::uint8_t> fixed;
+  Threaded_vector<Index> corner_of;  // by vertex: a corner at it, or no_index
   /// By corner inside the part: the number of the mesh's halfedge along the
   /// edge opposite it, in its triangle (from vertex(next(c)) to
   /// vertex(prev(c))), kept through the flips as CGAL::Euler::flip_edge
   /// moves the halfedges; empty when the mesh does not number them
   /// (has_numbered_halfedges), and then the flips look them up.
-  std::vector<Index> side;
+  Threaded_vector<Index> side;
   Index vertex(Index c) const { return (*tri)[c / 3][c % 3]; }
   static Index next(Index c) { return c % 3 == 2 ? c - 2 : c + 1; }
   static Index prev(Index c) { return c % 3 == 0 ? c + 2 : c - 1; }
@@ -131,22 +131,24 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   if (3 * nt >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 / 3 triangles or more");
   ct.tri = &tri;
   tri.resize(nt);
-  ct.opp.assign(3 * nt, no_index);
-  ct.fixed.assign(3 * nt, 1);
-  ct.corner_of.assign(nv, no_index);
+  // the table's own arrays, first written on the threads (their page faults:
+  // on the 1M sphere on two threads the table took 0.26 s before, 0.22 after)
+  assign_on_threads(ct.opp, 3 * nt, no_index, threads);
+  assign_on_threads(ct.fixed, 3 * nt, std::uint8_t(1), threads);
+  assign_on_threads(ct.corner_of, nv, no_index, threads);
   constexpr bool numbered = has_numbered_halfedges<TriangleMesh>::value;
-  if (numbered) ct.side.assign(3 * nt, no_index);
+  if (numbered) assign_on_threads(ct.side, 3 * nt, no_index, threads);
   else ct.side.clear();
   // the corner of each halfedge in a face kept, no_index on the others (so
   // that it tells the faces kept too): by number in a flat array when the mesh
   // numbers its halfedges, which the triangles' loop below asks of memory
   // ahead, else in a property
-  std::vector<Index> corner_by_number;
+  Threaded_vector<Index> corner_by_number;
   auto corner_map = [&] {
     if constexpr (numbered) return 0;
     else return get(CGAL::dynamic_halfedge_property_t<Index>(), tmesh);
   }();
-  if constexpr (numbered) corner_by_number.assign(tmesh.num_halfedges(), no_index);
+  if constexpr (numbered) assign_on_threads(corner_by_number, std::size_t(tmesh.num_halfedges()), no_index, threads);
   else
     for (auto h : halfedges(tmesh)) put(corner_map, h, no_index);
   auto set_corner = [&](halfedge_descriptor h, Index c) {

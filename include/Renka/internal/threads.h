@@ -3,8 +3,13 @@
 #ifndef RENKA_INTERNAL_THREADS_H
 #define RENKA_INTERNAL_THREADS_H
 
+#include <algorithm>
 #include <cstddef>
+#include <memory>
+#include <new>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 template <typename P>
@@ -76,6 +81,45 @@ void for_blocks(int threads, std::size_t n, std::size_t grain, const F& f) {
   (void)threads;
   (void)grain;
   f(std::size_t(0), n);
+}
+
+/// An allocator whose value-initialisation (resize(n)) leaves trivial
+/// elements unwritten, so that assign_on_threads() writes them first.
+template <typename T>
+struct Unwritten_allocator : std::allocator<T> {
+  Unwritten_allocator() = default;
+  template <typename U>
+  Unwritten_allocator(const Unwritten_allocator<U>&) noexcept {}
+  template <typename U>
+  struct rebind {
+    using other = Unwritten_allocator<U>;
+  };
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+/// A vector of a trivial type whose new elements assign_on_threads() writes first.
+template <typename T>
+using Threaded_vector = std::vector<T, Unwritten_allocator<T>>;
+
+/// v = n copies of `value`, written on `threads` threads: the first write to
+/// new memory costs far more than a later one (a page fault, the page cleared
+/// by the system: in the virtual machines here 80 MB took 0.18 s the first
+/// time and 0.003 s the second), and threads take their page faults at once.
+template <typename T>
+void assign_on_threads(Threaded_vector<T>& v, std::size_t n, const T& value, int threads) {
+  static_assert(std::is_trivially_copyable<T>::value && std::is_trivially_destructible<T>::value,
+                "assign_on_threads: a trivial type");
+  v.clear();
+  v.resize(n);  // unwritten
+  for_blocks(threads, n, std::size_t(1) << 16, [&](std::size_t lo, std::size_t hi) {
+    std::fill(v.begin() + std::ptrdiff_t(lo), v.begin() + std::ptrdiff_t(hi), value);
+  });
 }
 
 }  // namespace internal
