@@ -109,26 +109,33 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
                         Corner_table& ct, int threads = 1) {
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
   if (nv >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 vertices or more");
-  std::vector<std::pair<Index, halfedge_descriptor>> faces_in;
+  // the faces kept, in face order, and the table's order of them
+  std::vector<halfedge_descriptor> faces_in;
   faces_in.reserve(num_faces(tmesh));
-  for (auto f : faces(tmesh)) {
-    if (!selected(f)) continue;
-    const halfedge_descriptor h = halfedge(f, tmesh);
-    const Index key = by_vertex ? std::min({Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
-                                            Index(vindex(source(h, tmesh)))})
-                                : Index(faces_in.size());
-    faces_in.emplace_back(key, h);
-  }
-  if (by_vertex) {  // a counting sort by smallest vertex: stable, in linear time
-    std::vector<std::size_t> start(nv + 1, 0);
-    for (const auto& f : faces_in) ++start[f.first + 1];
-    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-    std::vector<std::pair<Index, halfedge_descriptor>> sorted(faces_in.size());
-    for (const auto& f : faces_in) sorted[start[f.first]++] = f;
-    faces_in.swap(sorted);
-  }
+  for (auto f : faces(tmesh))
+    if (selected(f)) faces_in.push_back(halfedge(f, tmesh));
   const std::size_t nt = faces_in.size();
   if (3 * nt >= std::size_t(Corner_table::outside)) throw std::length_error("Renka: 2^31 / 3 triangles or more");
+  const int writers = has_array_properties<TriangleMesh>::value ? threads : 1;
+  Threaded_vector<Index> order;  // by_vertex: by the table's triangle, its place in faces_in
+  if (by_vertex) {  // a counting sort by smallest vertex: stable, in linear time
+    Threaded_vector<Index> key, start;
+    key.resize(nt);  // each entry written once, on the threads
+    for_blocks(writers, nt, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t t = lo; t < hi; ++t) {
+        const halfedge_descriptor h = faces_in[t];
+        key[t] = std::min({Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
+                           Index(vindex(source(h, tmesh)))});
+      }
+    });
+    assign_on_threads(start, nv + 1, Index(0), threads);
+    assign_on_threads(order, nt, Index(0), threads);
+    for (std::size_t t = 0; t < nt; ++t) ++start[key[t] + 1];
+    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    for (std::size_t t = 0; t < nt; ++t) order[start[key[t]]++] = Index(t);
+  }
+  // the face of the table's triangle t
+  auto face_halfedge = [&](std::size_t t) { return by_vertex ? faces_in[order[t]] : faces_in[t]; };
   ct.tri = &tri;
   tri.resize(nt);
   // the table's own arrays, first written on the threads (their page faults:
@@ -164,7 +171,7 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   // each triangle writes its own entries: its corners, and their halfedges' in `corner`
   auto corners_of = [&](std::size_t lo, std::size_t hi) {
     for (std::size_t t = lo; t < hi; ++t) {
-      const halfedge_descriptor h = faces_in[t].second;
+      const halfedge_descriptor h = face_halfedge(t);
       tri[t] = {Index(vindex(target(h, tmesh))), Index(vindex(target(next(h, tmesh), tmesh))),
                 Index(vindex(source(h, tmesh)))};
       for (int k = 0; k < 3; ++k) {
@@ -187,7 +194,7 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
 #endif
         g = halfedge_descriptor(ct.side[c]);
       } else {
-        g = side(faces_in[c / 3].second, int(c % 3));
+        g = side(face_halfedge(c / 3), int(c % 3));
       }
       const halfedge_descriptor o = opposite(g, tmesh);
       const Index co = corner(o);
@@ -199,7 +206,6 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
       }
     }
   };
-  const int writers = has_array_properties<TriangleMesh>::value ? threads : 1;
   for_blocks(writers, nt, std::size_t(1) << 14, corners_of);
   for_blocks(writers, nt, std::size_t(1) << 14, opposites_of);
   // a corner at each vertex: its last triangle's
