@@ -139,7 +139,7 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   ct.tri = &tri;
   tri.resize(nt);
   // the table's own arrays, first written on the threads (their page faults:
-  // on the 1M sphere on two threads the table took 0.26 s before, 0.22 after)
+  // with the sort's above, the 1M Hilbert sphere's table took 0.26 -> 0.19 s on two threads)
   assign_on_threads(ct.opp, 3 * nt, no_index, threads);
   assign_on_threads(ct.fixed, 3 * nt, std::uint8_t(1), threads);
   assign_on_threads(ct.corner_of, nv, no_index, threads);
