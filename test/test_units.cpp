@@ -901,7 +901,12 @@ TEST(Lawson, RingsOfTheTouchedVerticesAnewAreAllRingsAnew) {
     kept.pos = pos;
     kept.with_outer = true;
     rings_from_corners(ct, movable, kept, threads);
-    const Colouring col = colour_movers(kept, movers);
+    const Colouring col = colour_movers(kept, movers, threads);
+    if (threads > 1) {  // the same colouring as one thread's
+      const Colouring seq = colour_movers(kept, movers, 1);
+      EXPECT_TRUE(col.order == seq.order && col.block == seq.block && col.colour == seq.colour &&
+                  col.block_of == seq.block_of && col.colour_of == seq.colour_of);
+    }
     Rng rng(5);
     std::size_t passes_touching_some = 0;
     for (int pass = 0; pass < 3; ++pass) {
@@ -937,8 +942,8 @@ TEST(Lawson, RingsOfTheTouchedVerticesAnewAreAllRingsAnew) {
       };
       Colouring one = col;
       std::fill(one.colour_of.begin(), one.colour_of.end(), 0);
-      EXPECT_EQ(colouring_holds(all, col, touched), holds(col)) << "pass " << pass;
-      EXPECT_EQ(colouring_holds(all, one, touched), holds(one)) << "pass " << pass;
+      EXPECT_EQ(colouring_holds(all, col, touched, threads), holds(col)) << "pass " << pass;
+      EXPECT_EQ(colouring_holds(all, one, touched, threads), holds(one)) << "pass " << pass;
       EXPECT_NE(flips > 0, holds(one));
       // a small move after the first pass: a few flips, most rings copied
       for (Vec3& p : kept.pos) p += 0.002 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);

@@ -643,7 +643,7 @@ class Smoother {
     const std::vector<Index>& movers = region_->movers();
     if (threads_ == 1) return sweep_range(m_, movers.data(), movers.data() + movers.size(), relocate, category_, scratch_);
 #ifdef CGAL_LINKED_WITH_TBB
-    if (colouring_stale_) colouring_ = colour_movers(m_, movers);
+    if (colouring_stale_) colouring_ = colour_movers(m_, movers, threads_);
     colouring_stale_ = false;
     return sweep_multicolour(m_, colouring_, relocate, category_, threads_);
 #else
@@ -756,7 +756,7 @@ class Smoother {
       rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_,
                          rings_from_table_ ? &touched_ : nullptr);
       rings_from_table_ = true;
-      if (!colouring_stale_ && !colouring_holds(m_, colouring_, touched_)) colouring_stale_ = true;
+      if (!colouring_stale_ && !colouring_holds(m_, colouring_, touched_, threads_)) colouring_stale_ = true;
     }
     return flips;
   }

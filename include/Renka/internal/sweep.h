@@ -10,6 +10,7 @@
 #include <Renka/internal/threads.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -77,27 +78,31 @@ constexpr std::size_t colouring_block_size = 1024;
 /// Greedy colouring of the blocks of `movers` (in storage order) in block
 /// order (deterministic): each takes the smallest colour that no block it
 /// conflicts with already has. A mover reads its 1-ring and, with the
-/// sharp-side rule, the apexes across its star's outer edges (m.outer).
-inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& movers) {
+/// sharp-side rule, the apexes across its star's outer edges (m.outer). The
+/// blocks each block reads from are found on `threads` threads (each
+/// block's list the same), the rest in sequence.
+inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& movers, int threads = 1) {
   const std::size_t bs = colouring_block_size, nb = (movers.size() + bs - 1) / bs;
   std::vector<Index> block_of(m.pos.size(), no_index);
   for (std::size_t k = 0; k < movers.size(); ++k) block_of[movers[k]] = Index(k / bs);
   // the blocks each block reads from, then both directions
   std::vector<std::vector<Index>> adj(nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    std::vector<Index>& near = adj[b];
-    auto note = [&](Index j) {
-      if (j == no_index || block_of[j] == no_index || block_of[j] == b) return;
-      if (std::find(near.begin(), near.end(), block_of[j]) == near.end()) near.push_back(block_of[j]);
-    };
-    for (std::size_t k = b * bs; k < std::min(movers.size(), (b + 1) * bs); ++k) {
-      const Index i = movers[k];
-      for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e) {
-        note(m.ring[e]);
-        if (!m.outer.empty()) note(m.outer[e]);
+  for_blocks(threads, nb, 1, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t b = lo; b < hi; ++b) {
+      std::vector<Index>& near = adj[b];
+      auto note = [&](Index j) {
+        if (j == no_index || block_of[j] == no_index || block_of[j] == b) return;
+        if (std::find(near.begin(), near.end(), block_of[j]) == near.end()) near.push_back(block_of[j]);
+      };
+      for (std::size_t k = b * bs; k < std::min(movers.size(), (b + 1) * bs); ++k) {
+        const Index i = movers[k];
+        for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e) {
+          note(m.ring[e]);
+          if (!m.outer.empty()) note(m.outer[e]);
+        }
       }
     }
-  }
+  });
   for (std::size_t b = 0; b < nb; ++b)
     for (Index c : adj[b])
       if (c > b && std::find(adj[c].begin(), adj[c].end(), Index(b)) == adj[c].end()) adj[c].push_back(Index(b));
@@ -137,20 +142,27 @@ inline Colouring colour_movers(const Mesh_arrays& m, const std::vector<Index>& m
 /// Whether `col` still keeps apart what the movers read, the rings in `m`
 /// having changed only at the vertices `touched` marks (after Lawson's
 /// flips): a flip that joins two blocks of one colour breaks it. Removed
-/// edges cannot.
-inline bool colouring_holds(const Mesh_arrays& m, const Colouring& col, const std::vector<std::uint8_t>& touched) {
-  for (std::size_t i = 0; i < touched.size(); ++i) {
-    if (!touched[i] || col.block_of[i] == no_index) continue;
-    const Index b = col.block_of[i];
-    auto apart = [&](Index j) {
-      if (j == no_index) return true;
-      const Index c = col.block_of[j];
-      return c == no_index || c == b || col.colour_of[c] != col.colour_of[b];
-    };
-    for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e)
-      if (!apart(m.ring[e]) || (!m.outer.empty() && !apart(m.outer[e]))) return false;
-  }
-  return true;
+/// edges cannot. On `threads` threads (the answer is the same).
+inline bool colouring_holds(const Mesh_arrays& m, const Colouring& col, const std::vector<std::uint8_t>& touched,
+                            int threads = 1) {
+  std::atomic<bool> broken{false};
+  for_blocks(threads, touched.size(), std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi && !broken.load(std::memory_order_relaxed); ++i) {
+      if (!touched[i] || col.block_of[i] == no_index) continue;
+      const Index b = col.block_of[i];
+      auto apart = [&](Index j) {
+        if (j == no_index) return true;
+        const Index c = col.block_of[j];
+        return c == no_index || c == b || col.colour_of[c] != col.colour_of[b];
+      };
+      for (Index e = m.ring_begin[i]; e < m.ring_begin[i + 1]; ++e)
+        if (!apart(m.ring[e]) || (!m.outer.empty() && !apart(m.outer[e]))) {
+          broken.store(true, std::memory_order_relaxed);
+          return;
+        }
+    }
+  });
+  return !broken.load();
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
