@@ -116,6 +116,9 @@ for m in curvature feature-size; do
   "$tool" "$data/sphere162.off" "$work/d.ply" --method $m --angle-iterations 2 --write-density --quiet --report "$work/d.json"
   check "--method $m runs" "[ $? -eq 0 ] && grep -q 'property double density' '$work/d.ply' && grep -q 'property uchar category' '$work/d.ply'"
 done
+# a density beyond the doubles (feature size 1e-300) is written as the largest double, never inf
+"$tool" "$data/accepted/tiny_coordinates.off" "$work/tiny.ply" --method feature-size --write-density --quiet
+check "--write-density writes finite densities" "[ $? -eq 0 ] && ! grep -qi 'inf\\|nan' '$work/tiny.ply'"
 "$tool" "$data/sphere162.off" "$work/d.off" --method curvature --density-bounds 0.5 2 --quiet
 check "--density-bounds accepted" "[ $? -eq 0 ]"
 "$tool" "$data/sphere162.off" "$work/d2.off" --method curvature --density-bounds 2 1 2>/dev/null

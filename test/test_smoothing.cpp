@@ -1345,6 +1345,12 @@ TEST(Density, FlatAndDegenerateInputsGiveBoundedDensities) {
   one.add_face(one.add_vertex({0, 0, 0}), one.add_vertex({1, 0, 0}), one.add_vertex({0, 1, 0}));
   for (bool curvature : {true, false})
     for (double d : densities(one, curvature)) EXPECT_TRUE(std::isfinite(d) && d > 0);
+  // a sphere of radius 1e-300: 1 / LFS^2 is beyond the doubles, and is the
+  // largest double rather than infinity (the curvature, 1e300, fits)
+  Mesh tiny = Renka_test::random_sphere(400, 6);
+  for (V v : tiny.vertices()) tiny.point(v) = CGAL::ORIGIN + (tiny.point(v) - CGAL::ORIGIN) * 1e-300;
+  for (bool curvature : {true, false})
+    for (double d : densities(tiny, curvature)) EXPECT_TRUE(std::isfinite(d) && d > 0) << d;
   // and smoothing with computed densities runs on them
   Mesh s = square;
   Renka::smooth_mesh(s, Renka::parameters::method(Method::feature_size_density).number_of_iterations(3));

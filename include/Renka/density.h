@@ -180,7 +180,9 @@ inline const bool feature_size_registered = (registered_feature_size() = &local_
 /// Named parameters: `vertex_point_map`; `density_bounds`: a
 /// `std::pair<double, double>` (min, max), default (1e-5 / D, +infinity) with D
 /// the bounding-box diagonal: the seed's lower bound on curvature for a mesh of
-/// unit diagonal, the same at any scale.
+/// unit diagonal, the same at any scale. Every density written is finite: one
+/// beyond the doubles (or infinite, where the upper bound lets it be) is
+/// the largest double.
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
@@ -200,7 +202,8 @@ void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
 /// convex hull; negative pole: the farthest Voronoi vertex on the other side).
 /// Named parameters: `vertex_point_map`; `density_bounds` (min, max), default
 /// (1 / D^2, +infinity) with D the bounding-box diagonal, so that a vertex
-/// with no pole on a side, as on a flat input, gets the lower bound.
+/// with no pole on a side, as on a flat input, gets the lower bound. Every
+/// density written is finite, as with curvature_density().
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,

@@ -99,6 +99,14 @@ inline void check_bounds(const std::pair<double, double>& b) {
     throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
 }
 
+/// A density in user units beyond the doubles (a feature size of 1e-300 has
+/// 1e600), or infinite where the default upper bound lets it be, is the
+/// largest double: a density map, and the PLY of --write-density, holds finite
+/// numbers only. The smoother's own densities (frame units) stay as they are.
+inline double finite_in_user_units(double x, bool user_units) {
+  return user_units ? std::min(x, std::numeric_limits<double>::max()) : x;
+}
+
 /// Curvature densities of positions in `frame` (Unit_frame), in user units
 /// (1 / length), clamped to `bounds` (user units too); with `user_units`
 /// false, in the frame's units and clamped to bounds in those (the smoother's
@@ -109,7 +117,9 @@ inline std::vector<double> curvature_densities(const std::vector<Vec3>& pos, con
   check_bounds(bounds);
   const double to_result = user_units ? frame.scale : 1.0;
   std::vector<double> d = largest_normal_curvature(pos, tri);
-  for (double& x : d) x = std::clamp(std::isfinite(x) ? x * to_result : bounds.second, bounds.first, bounds.second);
+  for (double& x : d)
+    x = finite_in_user_units(std::clamp(std::isfinite(x) ? x * to_result : bounds.second, bounds.first, bounds.second),
+                             user_units);
   return d;
 }
 
@@ -139,7 +149,7 @@ inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, 
   for (double& x : d) {
     const double lfs = user_units ? frame.user_length(x) : x;
     const double rho = lfs > 0 ? 1.0 / lfs / lfs : std::numeric_limits<double>::infinity();
-    x = std::clamp(std::isnan(rho) ? bounds.first : rho, bounds.first, bounds.second);
+    x = finite_in_user_units(std::clamp(std::isnan(rho) ? bounds.first : rho, bounds.first, bounds.second), user_units);
   }
   return d;
 }
