@@ -421,6 +421,45 @@ TEST(Measures, ScaleFiguresAreTheIterationFiguresBits) {
 #endif
 }
 
+TEST(Measures, ChangeableAngleIsTheSeparateScansBits) {
+  // the figures' largest cosine of a smallest angle over the triangles with a
+  // movable corner, and their count above cos 30, are those of a scan by
+  // cos_smallest_angle (what the run compared before measuring them in the
+  // figures' pass), on one thread and on two; with no movable corner, none
+  Mesh m = Renka_test::jittered_torus(300, 120, 0.9, 5);
+  Mesh_arrays a;
+  a.pos = positions_of(m);
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    a.tri.push_back({Index(m.target(h).idx()), Index(m.target(m.next(h)).idx()), Index(m.source(h).idx())});
+  }
+  std::vector<std::uint8_t> movable(a.pos.size());
+  for (std::size_t i = 0; i < movable.size(); ++i) movable[i] = i % 5 == 0;
+  double max_cos = -1;
+  std::size_t under_30 = 0, changeable = 0;
+  for (const auto& t : a.tri)
+    if (movable[t[0]] || movable[t[1]] || movable[t[2]]) {
+      const double c = cos_smallest_angle(a.pos[t[0]], a.pos[t[1]], a.pos[t[2]]);
+      max_cos = std::max(max_cos, c);
+      under_30 += c > std::sqrt(0.75);
+      ++changeable;
+    }
+  ASSERT_GT(changeable, 0u);
+  ASSERT_LT(changeable, a.tri.size());
+  ASSERT_GT(under_30, 0u);
+  std::vector<Mesh_figures> figs = {compute_figures(a, nullptr, Figure_set::iteration, movable.data())};
+#ifdef CGAL_LINKED_WITH_TBB
+  figs.push_back(parallel_figures(a, nullptr, 2, Figure_set::iteration, movable.data()));
+#endif
+  for (const Mesh_figures& f : figs) {
+    EXPECT_EQ(f.changeable_max_cos, max_cos);
+    EXPECT_EQ(f.changeable_under_30, under_30);
+  }
+  const Mesh_figures none = compute_figures(a, nullptr);
+  EXPECT_EQ(none.changeable_max_cos, -1.0);
+  EXPECT_EQ(none.changeable_under_30, 0u);
+}
+
 TEST(SurfaceModel, ProjectionWalksToTheNearbyTriangle) {
   // a strip of two unit squares in the plane z = 0: from the first triangle the
   // walk reaches a point above the far end

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace Renka {
@@ -185,6 +186,10 @@ struct Mesh_figures {
   double sigma = 0;               // 100 std(r) / mean(r), r = area times the triangle's weight
   double q_min = 0, q_mean = 0;   // radius ratio (Figure_sum with_quality)
   double area = 0;                // total area (Figure_sum with_quality)
+  // of the triangles added as changeable (with a vertex that may move): the
+  // largest cosine of a smallest angle, and how many are above cos 30 degrees
+  double changeable_max_cos = -1;
+  std::size_t changeable_under_30 = 0;
 };
 
 /// Which figures a Figure_sum makes: the scale (triangles, degenerate ones,
@@ -199,9 +204,11 @@ class Figure_sum {
   explicit Figure_sum(Figure_set set = Figure_set::quality)
       : with_angles_(set != Figure_set::scale), with_q_(set == Figure_set::quality) {}
 
-  /// Adds triangle (a, b, c), its area weighted by `weight` in sigma; the
+  /// Adds triangle (a, b, c), its area weighted by `weight` in sigma, and
+  /// with the angles, when `changeable`, its smallest angle's cosine to
+  /// those of the changeable triangles (cos_smallest_angle's bits); the
   /// corners must outlive result(), which reads those of the extreme triangles.
-  void add(const Vec3& a, const Vec3& b, const Vec3& c, double weight) {
+  void add(const Vec3& a, const Vec3& b, const Vec3& c, double weight, bool changeable = false) {
     const Triangle_measure t = measure_triangle(a, b, c, with_angles_);
     f_.triangles += 1;
     f_.degenerate += t.twice_area > 0 ? 0 : 1;
@@ -209,6 +216,11 @@ class Figure_sum {
     sum_diameter_ += t.longest;
     f_.twice_area_max = std::max(f_.twice_area_max, t.twice_area);
     if (!with_angles_) return;
+    if (changeable) {
+      static const double cos_30 = std::sqrt(0.75);
+      f_.changeable_max_cos = std::max(f_.changeable_max_cos, t.cos_smallest);
+      f_.changeable_under_30 += t.cos_smallest > cos_30;
+    }
     if (t.cos_smallest > f_.max_cos_min_angle) {
       f_.max_cos_min_angle = t.cos_smallest;
       smallest_ = {&a, &b, &c};
@@ -244,6 +256,8 @@ class Figure_sum {
     sum_rr_ += o.sum_rr_;
     sum_q_ += o.sum_q_;
     q_min_ = std::min(q_min_, o.q_min_);
+    f_.changeable_max_cos = std::max(f_.changeable_max_cos, o.f_.changeable_max_cos);
+    f_.changeable_under_30 += o.f_.changeable_under_30;
     if (o.f_.max_cos_min_angle > f_.max_cos_min_angle) {
       f_.max_cos_min_angle = o.f_.max_cos_min_angle;
       smallest_ = o.smallest_;
@@ -289,22 +303,24 @@ class Figure_sum {
 };
 
 /// Adds triangles `tri[lo .. hi)` of the points `pos` to `sum`, each weighted
-/// by the mean `density` of its corners (null: uniform density).
+/// by the mean `density` of its corners (null: uniform density); with
+/// `movable` (by point, else null), a triangle with a movable corner is changeable.
 inline void sum_triangles(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
-                          const double* density, std::size_t lo, std::size_t hi, Figure_sum& sum) {
+                          const double* density, std::size_t lo, std::size_t hi, Figure_sum& sum,
+                          const std::uint8_t* movable = nullptr) {
   for (std::size_t k = lo; k < hi; ++k) {
     const auto& t = tri[k];
     const double weight = density ? (density[t[0]] + density[t[1]] + density[t[2]]) / 3.0 : 1.0;
-    sum.add(pos[t[0]], pos[t[1]], pos[t[2]], weight);
+    sum.add(pos[t[0]], pos[t[1]], pos[t[2]], weight, movable && (movable[t[0]] | movable[t[1]] | movable[t[2]]));
   }
 }
 
 /// Figures of the triangles `tri` of the points `pos`; `density` (by point)
 /// may be null for uniform density.
 inline Mesh_figures measure_triangles(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
-                                      const double* density, Figure_set set) {
+                                      const double* density, Figure_set set, const std::uint8_t* movable = nullptr) {
   Figure_sum sum(set);
-  sum_triangles(pos, tri, density, 0, tri.size(), sum);
+  sum_triangles(pos, tri, density, 0, tri.size(), sum, movable);
   return sum.result();
 }
 

@@ -211,10 +211,11 @@ void build_connectivity(const TriangleMesh& tmesh, const VertexIndex& vindex,
   fill_rings(m, 2 * num_edges(tmesh), has_array_properties<TriangleMesh>::value ? threads : 1, degree, walk);
 }
 
-/// Figures of the triangles of `m`; `density` may be null (uniform density).
+/// Figures of the triangles of `m`; `density` may be null (uniform density),
+/// and `movable` (by vertex) too (then no triangle is changeable).
 inline Mesh_figures compute_figures(const Mesh_arrays& m, const double* density,
-                                    Figure_set set = Figure_set::iteration) {
-  return measure_triangles(m.pos, m.tri, density, set);
+                                    Figure_set set = Figure_set::iteration, const std::uint8_t* movable = nullptr) {
+  return measure_triangles(m.pos, m.tri, density, set, movable);
 }
 
 }  // namespace internal

@@ -209,6 +209,8 @@ class Smoother {
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
                     cos_sharp(), vertex_is_constrained);
     rebuild_rings();
+    movable_.assign(verts_.size(), 0);
+    for (Index i : region_->movers()) movable_[i] = 1;
     fig_ = figures();
     input_mean_diameter_ = fig_.mean_diameter;
     for (std::size_t i = 0; i < verts_.size(); ++i) category_.push_back(region_->role(i));
@@ -530,12 +532,15 @@ class Smoother {
 
   const double* density() const { return density_.empty() ? nullptr : density_.data(); }
 
-  /// The figures of the current triangles (on threads_ threads when more than one).
-  Mesh_figures figures(Figure_set set = Figure_set::iteration) const {
+  /// The figures of the current triangles (on threads_ threads when more
+  /// than one); with `changeable`, of those a run can change too (the bits of
+  /// changeable_max_cos(), in the same pass).
+  Mesh_figures figures(Figure_set set = Figure_set::iteration, bool changeable = false) const {
+    const std::uint8_t* movable = changeable ? movable_.data() : nullptr;
 #ifdef CGAL_LINKED_WITH_TBB
-    if (threads_ > 1) return parallel_figures(m_, density(), threads_, set);
+    if (threads_ > 1) return parallel_figures(m_, density(), threads_, set, movable);
 #endif
-    return compute_figures(m_, density(), set);
+    return compute_figures(m_, density(), set, movable);
   }
 
   /// Between two sweeps: the scale figures the next one reads, anew
@@ -563,7 +568,7 @@ class Smoother {
     if (compute_density_ && phase.weighting == Weighting::density) update_density();
     const double max_disp = sweep(phase, itf);
     if (st_.use_Delaunay_flips && !st_.preserve_volume) itf.flips = flip();
-    fig_ = figures();
+    fig_ = figures(Figure_set::iteration, records_changeable_angle());
     if (st_.check_validity) check_validity(itf.iteration);
     record(itf, max_disp);
     if (visitor && !visitor(itf)) stop_ = true;
@@ -772,7 +777,12 @@ class Smoother {
         throw std::logic_error("Renka::smooth_mesh: non-finite position after iteration " + std::to_string(iteration));
   }
 
-  /// The iteration's figures into the report and the history; remembers the best iterate.
+  /// Whether record() reads the smallest angle of the triangles a run can
+  /// change (changeable_max_cos), which iterate() measures with the figures.
+  bool records_changeable_angle() const { return st_.protect_smallest_angle || st_.stall_iterations > 0; }
+
+  /// The iteration's figures into the report and the history (fig_, measured
+  /// after the iteration's flips); remembers the best iterate.
   void record(Iteration_figures& itf, double max_disp) {
     itf.alpha_min = fig_.min_angle_deg;
     itf.gamma_max = fig_.max_angle_deg;
@@ -785,8 +795,8 @@ class Smoother {
     report_.creases = itf.creases;
     report_.rejected_moves += itf.rejected_moves;
     report_.history.push_back(itf);
-    std::size_t under_30 = 0;
-    const double max_cos = st_.protect_smallest_angle || st_.stall_iterations > 0 ? changeable_max_cos(&under_30) : 1.0;
+    const std::size_t under_30 = fig_.changeable_under_30;
+    const double max_cos = records_changeable_angle() ? fig_.changeable_max_cos : 1.0;
     changeable_angle_deg_ = degrees_of_cos(max_cos);
     if (st_.protect_smallest_angle && prefer_iterate(changeable_angle_deg_, under_30)) {
       best_.angle = changeable_angle_deg_;
@@ -859,6 +869,7 @@ class Smoother {
   std::vector<Index> input_number_;       // by index: its place in vertices(tmesh), when renumbered
   Mesh_arrays m_;
   std::optional<Region<TriangleMesh>> region_;
+  std::vector<std::uint8_t> movable_;  // by index: region_->movable(), for the figures
   std::optional<Surface_model> model_;  // the input surface, when projecting
   std::vector<Index> home_;              // by vertex: its triangle or segment of model_
   double input_diagonal_ = 0;

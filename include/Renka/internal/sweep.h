@@ -280,13 +280,13 @@ constexpr std::size_t figure_block_size = std::size_t(1) << 15;
 /// summed concurrently, merged in block order. The sums differ from the
 /// sequential ones in their last bits, but not with the number of threads.
 inline Mesh_figures parallel_figures(const Mesh_arrays& m, const double* density, int threads,
-                                     Figure_set set = Figure_set::iteration) {
+                                     Figure_set set = Figure_set::iteration, const std::uint8_t* movable = nullptr) {
   const std::size_t nb = (m.tri.size() + figure_block_size - 1) / figure_block_size;
   std::vector<Figure_sum> part(nb, Figure_sum(set));
   for_blocks(threads, nb, 1, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t b = lo; b != hi; ++b)
       sum_triangles(m.pos, m.tri, density, b * figure_block_size, std::min(m.tri.size(), (b + 1) * figure_block_size),
-                    part[b]);
+                    part[b], movable);
   });
   Figure_sum sum(set);
   for (const Figure_sum& p : part) sum.merge(p);
