@@ -396,16 +396,22 @@ TEST(Measures, TriangleMeasureIsItsDefinitionToTheBit) {
   }
 }
 
-TEST(Measures, ScaleFiguresAreTheIterationFiguresBits) {
-  // the figures a sweep reads, measured alone between two sweeps, have the
-  // bits the full set gives them, on one thread and on two
-  Mesh m = Renka_test::jittered_torus(300, 120, 0.9, 3);
+/// The positions and triangles of a jittered torus of 300 by 120 vertices.
+Mesh_arrays torus_arrays(unsigned seed) {
+  const Mesh m = Renka_test::jittered_torus(300, 120, 0.9, seed);
   Mesh_arrays a;
   a.pos = positions_of(m);
   for (auto f : m.faces()) {
     const auto h = m.halfedge(f);
     a.tri.push_back({Index(m.target(h).idx()), Index(m.target(m.next(h)).idx()), Index(m.source(h).idx())});
   }
+  return a;
+}
+
+TEST(Measures, ScaleFiguresAreTheIterationFiguresBits) {
+  // the figures a sweep reads, measured alone between two sweeps, have the
+  // bits the full set gives them, on one thread and on two
+  const Mesh_arrays a = torus_arrays(3);
   std::vector<double> density(a.pos.size());
   for (std::size_t i = 0; i < density.size(); ++i) density[i] = 1.0 + double(i % 7);
   auto same = [](const Mesh_figures& s, const Mesh_figures& f) {
@@ -426,13 +432,7 @@ TEST(Measures, ChangeableAngleIsTheSeparateScansBits) {
   // movable corner, and their count above cos 30, are those of a scan by
   // cos_smallest_angle (what the run compared before measuring them in the
   // figures' pass), on one thread and on two; with no movable corner, none
-  Mesh m = Renka_test::jittered_torus(300, 120, 0.9, 5);
-  Mesh_arrays a;
-  a.pos = positions_of(m);
-  for (auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    a.tri.push_back({Index(m.target(h).idx()), Index(m.target(m.next(h)).idx()), Index(m.source(h).idx())});
-  }
+  const Mesh_arrays a = torus_arrays(5);
   std::vector<std::uint8_t> movable(a.pos.size());
   for (std::size_t i = 0; i < movable.size(); ++i) movable[i] = i % 5 == 0;
   double max_cos = -1;
