@@ -377,8 +377,10 @@ inline bool write_off(std::ostream& os, const Mesh& mesh) {
 /// equal corners: throws Write_error unless every vertex of a face stays
 /// finite there and apart from the vertices it is apart from in double
 /// precision (a mesh at 1e300, or of size 0.1 at 1e7, would come back as
-/// another mesh or none; vertices that share a point, as along a seam, may
-/// share it in the file too, as before).
+/// another mesh or none). Vertices that share a point, as along a seam, share
+/// it in the file too, and come back as one vertex: allowed where the mesh
+/// read back is one the reader accepts (a seam closes), refused where it is
+/// none (a triangle on top of its double: a non-manifold edge).
 inline void check_single_precision(const Mesh& mesh) {
   std::vector<std::pair<std::array<float, 3>, std::uint32_t>> corners;
   corners.reserve(mesh.number_of_vertices());
@@ -399,6 +401,28 @@ inline void check_single_precision(const Mesh& mesh) {
                         std::to_string(std::min(corners[k - 1].second, corners[k].second)) + " and " +
                         std::to_string(std::max(corners[k - 1].second, corners[k].second)) +
                         " become one point there; write .off, .ply or .obj");
+  // the mesh a reader makes of the file: one vertex a point
+  renka_io::Soup back;
+  std::vector<std::size_t> joined(mesh.num_vertices(), 0);  // by index, removed ones too
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    if (k == 0 || corners[k].first != corners[k - 1].first)
+      back.points.push_back({double(corners[k].first[0]), double(corners[k].first[1]), double(corners[k].first[2])});
+    joined[corners[k].second] = back.points.size() - 1;
+  }
+  if (back.points.size() == corners.size()) return;  // no two vertices share a point
+  back.triangles.reserve(mesh.number_of_faces());
+  for (const auto f : mesh.faces()) {
+    std::array<std::size_t, 3> t{};
+    int j = 0;
+    for (const auto v : vertices_around_face(mesh.halfedge(f), mesh)) t[std::size_t(j++)] = joined[std::uint32_t(v)];
+    back.triangles.push_back(t);
+  }
+  try {
+    renka_io::check_soup(back);
+  } catch (const renka_io::Bad_input& e) {
+    throw Write_error("STL keeps no vertex ids, and the vertices that share a point become one there: the file would "
+                      "read back as no valid mesh (" + std::string(e.what()) + "); write .off, .ply or .obj");
+  }
 }
 
 /// Writes `mesh` to `file` in the format of its extension (ASCII with 17

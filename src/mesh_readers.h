@@ -252,9 +252,24 @@ inline Soup parse_off(std::string_view text) {
   return s;
 }
 
-/// Wavefront OBJ: `v x y z [w]` (colours after them ignored) and `f` lines of
-/// three corners `i`, `i/t`, `i//n` or `i/t/n`, indices from 1 or negative
-/// (relative to the last vertex read); other statements are ignored.
+/// Whether `key` is a statement of the OBJ format other than `v` and `f`
+/// (Wavefront's specification, appendix B1 of the Advanced Visualizer manual):
+/// read over. Any other word is an error, since a misspelt `v` or `f` (`F`,
+/// or a byte-order mark before `v`) dropped silently loses part of the mesh.
+inline bool other_obj_statement(std::string_view key) {
+  static constexpr std::string_view known[] = {
+      "vt",    "vn",   "vp",    "l",        "p",         "g",         "o",         "s",      "mg",    "usemtl",
+      "mtllib", "usemap", "maplib", "cstype", "deg",   "bmat",      "step",      "curv",   "curv2", "surf",
+      "parm",  "trim", "hole",  "scrv",     "sp",        "end",       "con",       "bevel",  "c_interp",
+      "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech", "call", "csh",
+      "bsp",   "bzp",  "cdc",   "cdp",      "res"};  // the last five: superseded forms
+  return std::find(std::begin(known), std::end(known), key) != std::end(known);
+}
+
+/// Wavefront OBJ: `v x y z [w]` (colours after them ignored) and `f` (or the
+/// old `fo`) lines of three corners `i`, `i/t`, `i//n` or `i/t/n`, indices
+/// from 1 or negative (relative to the last vertex read); the format's other
+/// statements are read over, and any other word is an error.
 inline Soup parse_obj(std::string_view text) {
   using namespace detail;
   Lines in(text);
@@ -266,7 +281,7 @@ inline Soup parse_obj(std::string_view text) {
     if (key == "v") {
       if (in.tokens.size() < 4) throw Bad_input("vertex " + std::to_string(s.points.size()) + " has fewer than 3 coordinates" + in.where());
       s.points.push_back({number(in.tokens[1], in), number(in.tokens[2], in), number(in.tokens[3], in)});
-    } else if (key == "f") {
+    } else if (key == "f" || key == "fo") {
       const std::size_t f = faces.size();
       if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
       std::array<long long, 3> t{};
@@ -276,8 +291,7 @@ inline Soup parse_obj(std::string_view text) {
         if (t[j] == 0) throw Bad_input("face " + std::to_string(f) + " refers to vertex 0 (OBJ counts from 1)" + in.where());
       }
       faces.push_back({t, s.points.size()});
-    } else if (key.size() > 8) {
-      // statements are short words (v, vt, vn, f, l, g, o, s, usemtl, mtllib, ...)
+    } else if (!other_obj_statement(key)) {
       throw Bad_input("'" + shown(key) + "' is not an OBJ statement" + in.where());
     }
   }
@@ -470,6 +484,7 @@ inline Soup parse_ply(std::string_view text) {
     if (t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "format") {
       if (t.size() < 2) throw Bad_input("the PLY format line names no format" + head.where());
+      if (format >= 0) throw Bad_input("the PLY header has a second format line" + head.where());
       format = t[1] == "ascii" ? 0 : t[1] == "binary_little_endian" ? 1 : t[1] == "binary_big_endian" ? 2 : -2;
       if (format == -2) throw Bad_input("'" + shown(t[1]) + "' is not a PLY format" + head.where());
     } else if (t[0] == "element") {
@@ -494,6 +509,11 @@ inline Soup parse_ply(std::string_view text) {
       } else {
         throw Bad_input("a PLY property line needs a type and a name" + head.where());
       }
+      // a second property of one name in an element: which one is meant would be a guess
+      for (const Ply_property& q : elements.back().properties)
+        if (q.name == p.name)
+          throw Bad_input("the PLY element '" + shown(elements.back().name) + "' has a second property '" +
+                          shown(p.name) + "'" + head.where());
       elements.back().properties.push_back(p);
     } else {
       throw Bad_input("'" + shown(t[0]) + "' is not a PLY header keyword" + head.where());
@@ -644,6 +664,15 @@ inline Soup parse_ascii_stl(std::string_view text) {
 
 }  // namespace detail
 
+/// The triangle count in a binary STL's header (bytes 80 to 83, little
+/// endian), 0 when the file is shorter.
+inline std::uint32_t stl_header_count(std::string_view text) {
+  std::uint32_t n = 0;
+  if (text.size() >= 84)
+    for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(text[80 + std::size_t(k)]);
+  return n;
+}
+
 /// STL: binary when the file is exactly 84 + 50 n bytes for the n triangles
 /// its header announces, else ASCII (starting with `solid`); equal points are
 /// one vertex.
@@ -652,9 +681,7 @@ inline Soup parse_stl(std::string_view text) {
   std::size_t first = 0;
   while (first < text.size() && (is_space(text[first]) || text[first] == '\n')) ++first;
   const bool ascii_start = detail::is_keyword(text.substr(first, 5), "solid") && (first + 5 == text.size() || is_space(text[first + 5]) || text[first + 5] == '\n');
-  std::uint32_t n = 0;
-  if (text.size() >= 84)
-    for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(text[80 + std::size_t(k)]);
+  const std::uint32_t n = stl_header_count(text);
   if (text.size() >= 84 && text.size() == 84 + 50 * std::size_t(n)) {
     Soup s;
     Point_merger merge;
@@ -911,7 +938,13 @@ inline bool supported_extension(const std::string& e) {
 }
 
 /// Parses `bytes` as the format of extension `ext` (one of supported_extension).
+/// A text file that starts with a UTF-8 byte-order mark is refused by name (a
+/// binary STL's free header may start with those bytes).
 inline Soup parse(const std::string& ext, std::string_view bytes) {
+  const bool bom = bytes.substr(0, 3) == "\xEF\xBB\xBF";
+  if (bom && !(ext == "stl" && bytes.size() >= 84 && bytes.size() == 84 + 50 * std::size_t(stl_header_count(bytes))))
+    throw Bad_input("the file starts with a UTF-8 byte-order mark (bytes EF BB BF), which the format does not allow; "
+                    "save it without one");
   if (ext == "off") return parse_off(bytes);
   if (ext == "obj") return parse_obj(bytes);
   if (ext == "ply") return parse_ply(bytes);

@@ -5,6 +5,7 @@
 #include <Renka/version.h>
 
 #include <array>
+#include <atomic>
 #include <climits>
 #include <csignal>
 #include <memory>
@@ -171,7 +172,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--features") o.features = value();
     else if (a == "--preserve-volume") o.s.preserve_volume = true;
     else if (a == "--seed-settings") o.seed_settings = true;
-    else if (a == "--report") o.report = value();
+    else if (a == "--report") {
+      o.report = value();
+      if (o.report.empty()) throw Usage_error("--report needs a file name (or - for standard output)");
+    }
     else if (a == "--quiet") o.quiet = true;
     else if (a.size() > 1 && a[0] == '-') throw Usage_error("unknown option '" + a + "'");
     else positional.push_back(a);
@@ -196,7 +200,20 @@ void print_quality(const char* label, const Renka::Mesh_quality& q) {
 
 }  // namespace
 
+namespace {
+// while OUTPUT and the report are renamed into place: an asynchronous signal
+// waits (on_signal keeps it) until both are, so that none is left without the other
+// (lock-free atomics: safe in a handler, and seen by a handler on another thread)
+std::atomic<int> committing{0}, signal_held{0};
+}  // namespace
+
 extern "C" void on_signal(int sig) {
+  const bool asynchronous = sig != SIGSEGV && sig != SIGBUS && sig != SIGFPE && sig != SIGILL && sig != SIGABRT &&
+                            sig != SIGTRAP && sig != SIGSYS;
+  if (committing && asynchronous) {
+    signal_held = sig;
+    return;
+  }
   // leave no partial output: the input is never written, the temporaries go
   renka_cli::remove_pending_temporaries();
   ::signal(sig, SIG_DFL);
@@ -338,17 +355,30 @@ int main(int argc, char** argv) {
     std::unique_ptr<renka_cli::Atomic_file> report;
     if (!o.report.empty() && o.report != "-") {
       report = std::make_unique<renka_cli::Atomic_file>(o.report, 1);
-      report->stream() << report_json(o, rep, before, after, h, tool).dump(2) << "\n";
+      report->stream() << renka_cli::report_text(report_json(o, rep, before, after, h, tool), 2) << "\n";
       report->finish(true);
     }
     // the report on standard output before OUTPUT is committed: a full disk
     // or a closed pipe there fails the run (status 3) with nothing written
     if (o.report == "-") {
-      std::cout << report_json(o, rep, before, after, h, tool).dump(2) << std::endl;
+      std::cout << renka_cli::report_text(report_json(o, rep, before, after, h, tool), 2) << std::endl;
       if (!std::cout) throw renka_cli::Write_error("cannot write the report to standard output");
     }
-    out.commit();
-    if (report) report->commit();
+    // the renames with the asynchronous signals held (on any thread), so that
+    // none falls between them; once the files are in place, a closed standard
+    // error (the summary below) no longer ends the run with SIGPIPE
+    committing = 1;
+    try {
+      out.commit();
+      if (report) report->commit();
+    } catch (...) {
+      committing = 0;
+      if (signal_held) on_signal(signal_held);
+      throw;
+    }
+    std::signal(SIGPIPE, SIG_IGN);
+    committing = 0;
+    if (signal_held) on_signal(signal_held);
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 3;

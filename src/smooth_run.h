@@ -115,6 +115,13 @@ inline nlohmann::json quality_json(const Renka::Mesh_quality& q) {
           {"sigma", q.sigma}, {"triangles", q.triangles}, {"degenerate", q.degenerate}};
 }
 
+/// The report as JSON text: a file name that is not UTF-8 (Linux allows any
+/// bytes but / and NUL) has its invalid bytes replaced by U+FFFD, since JSON
+/// text holds Unicode only.
+inline std::string report_text(const nlohmann::json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 /// What the report says of where the run came from.
 struct Run_description {
   nlohmann::json input_file, output_file;  // names, or null

@@ -126,6 +126,22 @@ check "bad --density-bounds exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d2.off' ]"
 "$tool" "$data/sphere162.off" "$work/d3.off" --write-density 2>/dev/null
 check "--write-density without .ply exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d3.off' ]"
 
+# a file name that is not UTF-8: the report holds it (invalid bytes as U+FFFD)
+cp "$data/sphere162.off" "$work/"$'t\xe9.off'
+"$tool" "$work/"$'t\xe9.off' "$work/"$'o\xff.off' --iterations 2 --quiet --report "$work/latin.json"
+check "a non-UTF-8 file name with --report exits 0" "[ $? -eq 0 ] && python3 -c 'import json,sys; r = json.load(open(sys.argv[1])); assert \"\\ufffd\" in r[\"input_file\"]' '$work/latin.json'"
+"$tool" "$data/sphere162.off" "$work/e.off" --report '' 2>/dev/null
+check "--report '' exits 1" "[ $? -eq 1 ] && [ ! -e '$work/e.off' ]"
+# a closed standard error after OUTPUT is in place does not fail the run
+rm -f "$work/p.off"
+"$tool" "$data/sphere162.off" "$work/p.off" --iterations 2 2>&1 >/dev/null | true
+rc=${PIPESTATUS[0]}
+check "a closed standard error after the output is written exits 0" "[ $rc -eq 0 ] && [ -s '$work/p.off' ]"
+# STL joins vertices that share a point: refused where that makes no valid mesh
+printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 3 4 5\n' > "$work/twin.off"
+"$tool" "$work/twin.off" "$work/twin.stl" --iterations 0 2> "$work/err"
+check "STL of a triangle on its double exits 3" "[ $? -eq 3 ] && [ ! -e '$work/twin.stl' ] && grep -q 'no valid mesh' '$work/err'"
+
 # bad input: exit 2, one line naming the file, no output
 for f in "$data"/bad/*; do
   rm -f "$work/bad.off"

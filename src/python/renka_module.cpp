@@ -120,7 +120,7 @@ py::array_t<std::int64_t> face_array(const Mesh& mesh) {
 }
 
 py::object to_python(const nlohmann::json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
+  return py::module_::import("json").attr("loads")(renka_cli::report_text(j));
 }
 
 py::dict quality_dict(const Renka::Mesh_quality& q) {
