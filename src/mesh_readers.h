@@ -225,8 +225,10 @@ inline Soup parse_off(std::string_view text) {
   Soup s;
   s.points.reserve(nv);
   s.triangles.reserve(nf);
+  // where a count that lies shows: the file ends early, or the first face is a vertex line
+  const std::string counts_said = " (the header's counts: " + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)";
   for (std::size_t i = 0; i < nv; ++i) {
-    if (!in.next()) throw Bad_input("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (!in.next()) throw Bad_input("the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices" + counts_said);
     if (in.tokens.size() < 3) throw Bad_input("vertex " + std::to_string(i) + " has fewer than 3 coordinates" + in.where());
     if (in.tokens.size() > 12 || in.truncated)
       throw Bad_input("vertex " + std::to_string(i) + " has " +
@@ -235,8 +237,12 @@ inline Soup parse_off(std::string_view text) {
     s.points.push_back({number(in.tokens[0], in), number(in.tokens[1], in), number(in.tokens[2], in)});
   }
   for (std::size_t f = 0; f < nf; ++f) {
-    if (!in.next()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    if (!in.next()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces" + counts_said);
+    if (f == 0 && in.tokens[0].find_first_of(".eE") != std::string_view::npos)
+      throw Bad_input("face 0 starts with '" + shown(in.tokens[0]) + "', not a vertex count: a vertex line?" + counts_said + in.where());
     const long long k = integer(in.tokens[0], "vertex count of a face", in);
+    if (k != 3 && f == 0 && in.tokens.size() == 3)
+      throw Bad_input("face 0 has 3 values, as a vertex line has" + counts_said + in.where());
     if (k != 3) not_a_triangle(f, k);
     if (in.tokens.size() < 4) throw Bad_input("face " + std::to_string(f) + " lists fewer than 3 vertices" + in.where());
     if (in.tokens.size() > 8 || in.truncated)
