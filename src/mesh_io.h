@@ -460,15 +460,18 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
   file.finish(ok && os.good());
 }
 
-/// The arguments, with each `--option=value` split into `--option` and `value`;
+/// The arguments, with each `--option=value` split into `--option` and `value`
+/// (up to a `--`, after which every argument is a name as it is);
 /// `attached[k]` says that argument k is a value split off that way.
 inline std::vector<std::string> split_arguments(int argc, char** argv, std::vector<bool>* attached = nullptr) {
   std::vector<std::string> args;
   std::vector<bool> split;
+  bool names = false;  // after `--`
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const std::size_t eq = a.find('=');
-    if (a.size() > 2 && a.compare(0, 2, "--") == 0 && eq != std::string::npos) {
+    names = names || a == "--";
+    if (!names && a.size() > 2 && a.compare(0, 2, "--") == 0 && eq != std::string::npos) {
       args.push_back(a.substr(0, eq));
       args.push_back(a.substr(eq + 1));
       split.insert(split.end(), {false, true});

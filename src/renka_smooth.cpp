@@ -30,7 +30,7 @@ std::string usage_text() {
     o << x;
     return o.str();
   };
-  return "usage: renka-smooth INPUT OUTPUT [options]\n"
+  return "usage: renka-smooth INPUT OUTPUT [options]   (options may come anywhere; after -- none)\n"
          "  --method M            laplacian | sodt | angle | area | hybrid | curvature | feature-size\n"
          "                        (default hybrid)\n"
          "  --iterations N        upper bound on outer iterations of the main phase (default " +
@@ -136,6 +136,10 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= n) throw Usage_error(a + " needs a value");
       return args[++i].c_str();
     };
+    if (a == "--") {  // the end of the options: INPUT and OUTPUT may start with '-'
+      positional.insert(positional.end(), args.begin() + i + 1, args.end());
+      break;
+    }
     if (a == "--help" || a == "-h") { std::cout << usage_text(); std::exit(0); }
     else if (a == "--version") { std::cout << "renka-smooth " << RENKA_VERSION << "\n"; std::exit(0); }
     else if (a == "--method") {

@@ -132,6 +132,10 @@ cp "$data/sphere162.off" "$work/"$'t\xe9.off'
 check "a non-UTF-8 file name with --report exits 0" "[ $? -eq 0 ] && python3 -c 'import json,sys; r = json.load(open(sys.argv[1])); assert \"\\ufffd\" in r[\"input_file\"]' '$work/latin.json'"
 "$tool" "$data/sphere162.off" "$work/e.off" --report '' 2>/dev/null
 check "--report '' exits 1" "[ $? -eq 1 ] && [ ! -e '$work/e.off' ]"
+# after --, names that start with '-' (and hold '=') are INPUT and OUTPUT
+cp "$data/sphere162.off" "$work/-in.off"
+(cd "$work" && "$tool" --quiet --iterations 2 -- -in.off --out=x.off)
+check "-- ends the options" "[ $? -eq 0 ] && [ -s '$work/--out=x.off' ]"
 # a closed standard error after OUTPUT is in place does not fail the run
 rm -f "$work/p.off"
 "$tool" "$data/sphere162.off" "$work/p.off" --iterations 2 2>&1 >/dev/null | true
