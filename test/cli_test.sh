@@ -134,7 +134,7 @@ check "a non-UTF-8 file name with --report exits 0" "[ $? -eq 0 ] && python3 -c 
 check "--report '' exits 1" "[ $? -eq 1 ] && [ ! -e '$work/e.off' ]"
 # after --, names that start with '-' (and hold '=') are INPUT and OUTPUT
 cp "$data/sphere162.off" "$work/-in.off"
-(cd "$work" && "$tool" --quiet --iterations 2 -- -in.off --out=x.off)
+(tool_path=$(realpath "$tool") && cd "$work" && "$tool_path" --quiet --iterations 2 -- -in.off --out=x.off)
 check "-- ends the options" "[ $? -eq 0 ] && [ -s '$work/--out=x.off' ]"
 # a closed standard error after OUTPUT is in place does not fail the run
 rm -f "$work/p.off"
