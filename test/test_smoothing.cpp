@@ -902,6 +902,46 @@ TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
   EXPECT_EQ(Renka::smooth_mesh(empty).iterations, 0);
 }
 
+TEST(Driver, EnumValuesOutsideTheirEnumeratorsAreRefused) {
+  // an enum holds any value of its underlying type: Method(99) once went to
+  // the density phase without densities and read a null pointer
+  const Mesh in = Renka_test::random_sphere(100, 2);
+  namespace P = Renka::parameters;
+  auto refused = [&](const auto& np, const char* what) {
+    Mesh m = in;
+    EXPECT_THROW(Renka::smooth_mesh(m, np), std::invalid_argument) << what;
+    for (V v : m.vertices()) ASSERT_TRUE(same_bits(m.point(v), in.point(v))) << what;
+  };
+  refused(P::method(static_cast<Method>(99)), "Method 99");
+  refused(P::method(static_cast<Method>(-1)), "Method -1");
+  refused(P::feature_detection(static_cast<Renka::Feature_detection>(7)), "Feature_detection 7");
+  refused(P::flip_guard(static_cast<Renka::Flip_guard>(7)), "Flip_guard 7");
+  Mesh m = in;
+  auto cat = m.add_property_map<V, Renka::Vertex_category>("v:cat").first;
+  EXPECT_THROW(Renka::categorize_vertices(m, cat, P::feature_detection(static_cast<Renka::Feature_detection>(7))),
+               std::invalid_argument);
+}
+
+TEST(Driver, RangeFacesThatAreNotTheMeshsAreRefused) {
+  // the null face, a removed face, a face beyond the mesh's: Invalid_input,
+  // not a read out of bounds (the null face crashed the run)
+  const Mesh in = Renka_test::random_sphere(200, 3);
+  using F = Mesh::Face_index;
+  Mesh removed = in;
+  const F gone = *removed.faces().begin();
+  CGAL::Euler::remove_face(removed.halfedge(gone), removed);
+  const std::vector<std::pair<const Mesh*, F>> cases = {
+      {&in, F()}, {&removed, gone}, {&in, F(Mesh::size_type(in.num_faces() + 5))}};
+  for (const auto& [source, face] : cases) {
+    Mesh mesh = *source;
+    std::vector<F> range(std::next(mesh.faces().begin(), 10), std::next(mesh.faces().begin(), 30));
+    range.push_back(face);
+    const Mesh before = mesh;
+    EXPECT_THROW(Renka::smooth_mesh(range, mesh), Renka::Invalid_input);
+    for (V v : mesh.vertices()) ASSERT_TRUE(same_bits(mesh.point(v), before.point(v)));
+  }
+}
+
 TEST(Driver, RemovedElementsAreSkippedAsCgalDoes) {
   // a Surface_mesh with removed, uncollected elements (isotropic_remeshing leaves
   // them): the valid elements are smoothed, the removed ones left alone
@@ -1355,6 +1395,23 @@ TEST(Density, FlatAndDegenerateInputsGiveBoundedDensities) {
   Mesh s = square;
   Renka::smooth_mesh(s, Renka::parameters::method(Method::feature_size_density).number_of_iterations(3));
   check_invariants(square, s, [&](V v) { return square.is_border(v); }, "square, feature size");
+}
+
+TEST(Density, NonFiniteCoordinatesAndQuadsAreRefused) {
+  // as smooth_mesh refuses them: a NaN went on into the 3D triangulation
+  // (a CGAL assertion with assertions on, made-up densities without), and a
+  // quad was measured as its first three corners
+  Mesh nan = Renka_test::random_sphere(200, 3);
+  nan.point(*nan.vertices().begin()) = K::Point_3(std::nan(""), 0, 0);
+  Mesh quad;
+  quad.add_face(quad.add_vertex({0, 0, 0}), quad.add_vertex({1, 0, 0}), quad.add_vertex({1, 1, 0}), quad.add_vertex({0, 1, 0}));
+  for (Mesh* m : {&nan, &quad}) {
+    auto d = m->add_property_map<V, double>("v:d", -7.0).first;
+    EXPECT_THROW(Renka::curvature_density(*m, d), Renka::Invalid_input);
+    EXPECT_THROW(Renka::feature_size_density(*m, d), Renka::Invalid_input);
+    for (V v : m->vertices()) EXPECT_EQ(d[v], -7.0);  // unchanged
+    EXPECT_THROW(Renka::mesh_quality(*m), Renka::Invalid_input);
+  }
 }
 
 TEST(Density, EllipsoidIsGraded) {

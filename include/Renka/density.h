@@ -182,7 +182,8 @@ inline const bool feature_size_registered = (registered_feature_size() = &local_
 /// the bounding-box diagonal: the seed's lower bound on curvature for a mesh of
 /// unit diagonal, the same at any scale. Every density written is finite: one
 /// beyond the doubles (or infinite, where the upper bound lets it be) is
-/// the largest double.
+/// the largest double. @throws Invalid_input for a face that is not a
+/// triangle or a non-finite coordinate, with `density` unchanged.
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
@@ -203,7 +204,8 @@ void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
 /// Named parameters: `vertex_point_map`; `density_bounds` (min, max), default
 /// (1 / D^2, +infinity) with D the bounding-box diagonal, so that a vertex
 /// with no pole on a side, as on a flat input, gets the lower bound. Every
-/// density written is finite, as with curvature_density().
+/// density written is finite, as with curvature_density(). @throws
+/// Invalid_input as curvature_density() does.
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,

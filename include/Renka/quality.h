@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 #ifdef CGAL_LINKED_WITH_TBB
@@ -47,7 +48,9 @@ namespace internal {
 
 /// Positions (user units, through `vpm`) and triangles of a face graph, in
 /// vertex order, the corners in the order of the smoother's triangles
-/// (internal/mesh_arrays.h).
+/// (internal/mesh_arrays.h). Throws Invalid_input, as smooth_mesh does, for
+/// a face that is not a triangle or a non-finite coordinate (the figures of
+/// either would be made up: a quad measured as its first three corners).
 template <typename TriangleMesh, typename VertexPointMap>
 void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::vector<Vec3>& pos,
                     std::vector<std::array<Index, 3>>& tri) {
@@ -58,10 +61,13 @@ void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::v
     put(vindex, v, Index(pos.size()));
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    if (!is_finite(pos.back()))
+      throw Invalid_input("vertex " + std::to_string(pos.size() - 1) + " has a non-finite coordinate");
   }
   tri.reserve(num_faces(tmesh));
   for (auto f : faces(tmesh)) {
     const auto h = halfedge(f, tmesh);
+    if (next(next(next(h, tmesh), tmesh), tmesh) != h) throw Invalid_input("the mesh has a face that is not a triangle");
     tri.push_back({get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh)), get(vindex, source(h, tmesh))});
   }
 }
@@ -79,6 +85,8 @@ void mesh_arrays_of(const TriangleMesh& tmesh, std::vector<Vec3>& pos, std::vect
 /// Named parameters: `vertex_point_map`; `vertex_density_map` (readable map
 /// vertex -> double): when given, sigma weighs each area by the mean density
 /// of the triangle's vertices (seed: area over the target area 1 / density).
+/// @throws Invalid_input for a face that is not a triangle or a non-finite
+/// coordinate (as smooth_mesh does).
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Mesh_quality mesh_quality(const TriangleMesh& tmesh,
                           const NamedParameters& np = parameters::default_values()) {

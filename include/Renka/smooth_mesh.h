@@ -52,8 +52,12 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///      for non-finite coordinates (any finite ones are accepted: the run computes in
 ///      a unit frame, so the result does not depend on the scale); removed elements
 ///      of a `Surface_mesh` (left by `isotropic_remeshing`) are skipped, as CGAL's
-///      functions skip them; a vertex whose faces form several umbrellas stays in place
-/// @throws std::invalid_argument for an out-of-range option or bad density bounds
+///      functions skip them; a vertex whose faces form several umbrellas stays in place.
+///      The faces of `face_range` are faces of `tmesh`: the null face, and for a
+///      `Surface_mesh` a removed face or one beyond its faces, throw Invalid_input
+///      (a face of another mesh is not detected on other face graphs)
+/// @throws std::invalid_argument for an out-of-range option (an enum value outside
+///      its enumerators too) or bad density bounds
 ///      (before anything changes). An exception that escapes the run itself (one the
 ///      iteration visitor throws, `std::bad_alloc`) leaves the positions as they were
 ///      but the edge flips of the iterations done in the mesh: the connectivity is a

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -156,7 +157,10 @@ inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, 
 
 /// Copies positions (in their Unit_frame) and triangles of `tmesh` into
 /// arrays, lets `compute(pos, tri, frame)` return one density per vertex, and
-/// writes them into `density`.
+/// writes them into `density`. Throws Invalid_input, as smooth_mesh does, for
+/// a face that is not a triangle or a non-finite coordinate (a NaN went on
+/// into the 3D triangulation, and a quad was read as its first three corners),
+/// with `density` unchanged.
 template <typename TriangleMesh, typename VertexDensityMap, typename NP, typename Compute>
 void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const NP& np, const Compute& compute) {
   using CGAL::parameters::choose_parameter;
@@ -171,10 +175,13 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
     verts.push_back(v);
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    if (!is_finite(pos.back()))
+      throw Invalid_input("vertex " + std::to_string(pos.size() - 1) + " has a non-finite coordinate");
   }
   std::vector<std::array<Index, 3>> tri;
   for (auto f : faces(tmesh)) {
     const auto h = halfedge(f, tmesh);
+    if (next(next(next(h, tmesh), tmesh), tmesh) != h) throw Invalid_input("the mesh has a face that is not a triangle");
     tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
                    Index(get(vindex, target(next(h, tmesh), tmesh)))});
   }

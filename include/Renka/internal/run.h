@@ -17,7 +17,9 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Kernel_traits.h>
 
+#include <cstddef>
 #include <functional>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -70,6 +72,14 @@ struct Run_request {
   std::function<void(vertex_descriptor, Vertex_category)> put_category;
 };
 
+/// Whether the mesh type can tell a removed face and its number of faces,
+/// used and removed (CGAL::Surface_mesh's is_removed and num_faces).
+template <typename M, typename F, typename = void>
+struct tells_removed_faces : std::false_type {};
+template <typename M, typename F>
+struct tells_removed_faces<M, F, std::void_t<decltype(std::declval<const M&>().is_removed(std::declval<F>())),
+                                             decltype(std::declval<const M&>().num_faces())>> : std::true_type {};
+
 /// The run of smooth_mesh once its parameters are read.
 template <typename TriangleMesh, typename VertexPointMap>
 Smoothing_report run_smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Run_request<TriangleMesh>& rq) {
@@ -80,10 +90,22 @@ Smoothing_report run_smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Run
       throw Invalid_input(rq.whole_mesh ? "the mesh has a face that is not a triangle"
                                         : "a face of the range to smooth is not a triangle");
   };
+  // a face of the range that is not one of the mesh's would be read out of bounds
+  auto check_in_mesh = [&](auto f) {
+    using GT = boost::graph_traits<TriangleMesh>;
+    if (f == GT::null_face()) throw Invalid_input("the range to smooth holds the null face");
+    if constexpr (tells_removed_faces<TriangleMesh, decltype(f)>::value)
+      if (std::size_t(f) >= std::size_t(tmesh.num_faces()) || tmesh.is_removed(f))
+        throw Invalid_input("face " + std::to_string(std::size_t(f)) +
+                            " of the range to smooth is not a face of the mesh (removed, or beyond its faces)");
+  };
   if (rq.whole_mesh)
     for (auto f : faces(tmesh)) check_degree(f);
   else
-    for (auto f : rq.faces) check_degree(f);
+    for (auto f : rq.faces) {
+      check_in_mesh(f);
+      check_degree(f);
+    }
   if (num_faces(tmesh) == 0 && !rq.categorize_only) return Smoothing_report();
   Smoother<TriangleMesh, VertexPointMap> smoother(tmesh, vpm, rq.settings);
   if (rq.categorize_only) {

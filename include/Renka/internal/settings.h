@@ -108,6 +108,14 @@ inline void check_settings(const Settings& s) {
   if (s.number_of_threads < 0) fail("number_of_threads must be >= 0");
   if (s.lift_iterations && *s.lift_iterations < 0) fail("lift_iterations must be >= 0");
   if (s.stall_iterations < 0) fail("stall_iterations must be >= 0");
+  // an enum holds any value of its underlying type (a cast, memory from elsewhere)
+  if (int(s.method) < int(Method::laplacian) || int(s.method) > int(Method::feature_size_density))
+    fail("method is not a Renka::Method (" + std::to_string(int(s.method)) + ")");
+  if (int(s.feature_detection) < int(Feature_detection::sharp_edges) ||
+      int(s.feature_detection) > int(Feature_detection::shape_weighted))
+    fail("feature_detection is not a Renka::Feature_detection (" + std::to_string(int(s.feature_detection)) + ")");
+  if (int(s.flip_guard) < int(Flip_guard::seed) || int(s.flip_guard) > int(Flip_guard::dihedral))
+    fail("flip_guard is not a Renka::Flip_guard (" + std::to_string(int(s.flip_guard)) + ")");
 #ifndef CGAL_LINKED_WITH_TBB
   if (s.number_of_threads != 1)
     fail("number_of_threads other than 1 needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
