@@ -270,7 +270,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{iteration_visitor}
 ///     \cgalParamDescription{called after each outer iteration with its Iteration_figures;
-///       returning `false` stops the run.}
+///       returning `false` stops the run. The figures are the iteration's; the mesh is
+///       not: its edges are already flipped, but its points are written only when the
+///       run ends, so a visitor measures nothing of `tmesh` and changes nothing in it.}
 ///     \cgalParamType{callable}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
