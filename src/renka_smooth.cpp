@@ -4,6 +4,7 @@
 
 #include <Renka/version.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <climits>
@@ -388,6 +389,15 @@ int main(int argc, char** argv) {
     return 3;
   }
   if (!o.quiet) {
+    // STL lists triangles only: a vertex on no face is not in the file (a
+    // reader makes the same mesh less that vertex, so the file is written)
+    if (renka_cli::lower_extension(o.output) == "stl") {
+      const auto isolated = std::count_if(mesh.vertices().begin(), mesh.vertices().end(),
+                                          [&](renka_cli::Mesh::Vertex_index v) { return mesh.is_isolated(v); });
+      if (isolated > 0)
+        std::fprintf(stderr, "note: STL holds no vertex without a face: %lld of the %zu vertices are not in %s\n",
+                     (long long)isolated, std::size_t(mesh.number_of_vertices()), o.output.c_str());
+    }
     print_quality("input", before);
     print_quality("output", after);
     std::string hs;

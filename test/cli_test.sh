@@ -141,6 +141,9 @@ rm -f "$work/p.off"
 "$tool" "$data/sphere162.off" "$work/p.off" --iterations 2 2>&1 >/dev/null | true
 rc=${PIPESTATUS[0]}
 check "a closed standard error after the output is written exits 0" "[ $rc -eq 0 ] && [ -s '$work/p.off' ]"
+# STL lists triangles only: a vertex on no face is left out, and the summary says so
+"$tool" "$data/isolated_vertex.off" "$work/iso.stl" --iterations 1 2> "$work/err"
+check "STL without the isolated vertex says so" "[ $? -eq 0 ] && grep -q 'no vertex without a face: 1 of' '$work/err'"
 # STL joins vertices that share a point: refused where that makes no valid mesh
 printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 3 4 5\n' > "$work/twin.off"
 "$tool" "$work/twin.off" "$work/twin.stl" --iterations 0 2> "$work/err"
