@@ -476,7 +476,12 @@ inline Soup parse_ply(std::string_view text) {
   };
   while (header_end != std::string_view::npos && !is_the_line(header_end)) header_end = text.find("end_header", header_end + 1);
   if (text.substr(0, 3) != "ply") throw Bad_input("the file does not start with 'ply'");
-  if (header_end == std::string_view::npos) throw Bad_input("the PLY header has no end_header line");
+  if (header_end == std::string_view::npos) {
+    const std::string_view start = text.substr(0, 4096);
+    const bool cr_alone = start.find('\r') != std::string_view::npos && start.find('\n') == std::string_view::npos;
+    throw Bad_input(std::string("the PLY header has no end_header line") +
+                    (cr_alone ? " (its lines end in CR alone, as on classic Mac OS: LF or CR LF is read)" : ""));
+  }
   std::size_t body_begin = text.find('\n', header_end);
   body_begin = body_begin == std::string_view::npos ? text.size() : body_begin + 1;
   Lines head(text.substr(0, header_end), 0);
