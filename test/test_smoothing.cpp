@@ -922,6 +922,32 @@ TEST(Driver, EnumValuesOutsideTheirEnumeratorsAreRefused) {
                std::invalid_argument);
 }
 
+TEST(Driver, MessagesNameAVertexByItsIndexToo) {
+  // a Surface_mesh whose v0 is removed: vertex 100 of vertices(g) is v101,
+  // and a message gives both
+  const Mesh m = Renka_test::random_sphere(200, 3);
+  Mesh g;
+  const V gone = g.add_vertex(K::Point_3(9, 9, 9));
+  for (V v : m.vertices()) g.add_vertex(m.point(v));
+  auto shifted = [](V v) { return V(Mesh::size_type(std::size_t(v) + 1)); };
+  for (auto f : m.faces()) {
+    std::vector<V> c;
+    for (V v : vertices_around_face(m.halfedge(f), m)) c.push_back(shifted(v));
+    g.add_face(c);
+  }
+  g.remove_vertex(gone);
+  g.point(V(Mesh::size_type(101))) = K::Point_3(std::nan(""), 0, 0);
+  for (int k = 0; k < 2; ++k) {
+    try {
+      if (k == 0) Renka::smooth_mesh(g);
+      else Renka::mesh_quality(g);
+      ADD_FAILURE() << "no exception";
+    } catch (const Renka::Invalid_input& e) {
+      EXPECT_NE(std::string(e.what()).find("vertex 100 (index 101)"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Driver, RangeFacesThatAreNotTheMeshsAreRefused) {
   // the null face, a removed face, a face beyond the mesh's: Invalid_input,
   // not a read out of bounds (the null face crashed the run)

@@ -62,7 +62,7 @@ void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::v
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     if (!is_finite(pos.back()))
-      throw Invalid_input("vertex " + std::to_string(pos.size() - 1) + " has a non-finite coordinate");
+      throw Invalid_input(vertex_label(pos.size() - 1, v) + " has a non-finite coordinate");
   }
   tri.reserve(num_faces(tmesh));
   for (auto f : faces(tmesh)) {

@@ -176,7 +176,7 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     if (!is_finite(pos.back()))
-      throw Invalid_input("vertex " + std::to_string(pos.size() - 1) + " has a non-finite coordinate");
+      throw Invalid_input(vertex_label(pos.size() - 1, v) + " has a non-finite coordinate");
   }
   std::vector<std::array<Index, 3>> tri;
   for (auto f : faces(tmesh)) {

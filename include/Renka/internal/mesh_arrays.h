@@ -14,11 +14,29 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace Renka {
 namespace internal {
+
+template <typename T, typename = void>
+struct has_idx : std::false_type {};
+template <typename T>
+struct has_idx<T, std::void_t<decltype(std::size_t(std::declval<const T&>().idx()))>> : std::true_type {};
+
+/// "vertex N", N the vertex's place in the order of vertices(tmesh), and the
+/// index of a descriptor that has one (Surface_mesh) where that differs (a
+/// mesh with removed vertices), in the library's messages.
+template <typename VertexDescriptor>
+std::string vertex_label(std::size_t place, const VertexDescriptor& v) {
+  std::string s = "vertex " + std::to_string(place);
+  if constexpr (has_idx<VertexDescriptor>::value)
+    if (std::size_t(v.idx()) != place) s += " (index " + std::to_string(std::size_t(v.idx())) + ")";
+  return s;
+}
 
 struct Mesh_arrays {
   std::vector<Vec3> pos;                  // by vertex index
