@@ -307,9 +307,12 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// every edge is sampled), and the largest distance of a sample to the other
 /// surface is exact (a hierarchy of boxes of its triangles), so the figure is the Hausdorff distance
 /// to within about the spacing. Deterministic, in the unit frame (any scale),
-/// and finite on any finite input (zero or degenerate areas included); NaN
-/// when a vertex of either mesh is not finite, 0 when either has no face. The
-/// diagonal is that of the smoothed mesh's triangles (not of isolated vertices). With
+/// and finite on any finite input (zero or degenerate areas included); 0 when
+/// either has no face. Where the smoothed mesh's triangles are one point (a
+/// zero diagonal), 0 if the original's are that point too, else infinity. The
+/// diagonal is that of the smoothed mesh's triangles (not of isolated vertices).
+/// @throws Invalid_input, as mesh_quality does, for a face that is not a
+/// triangle or a non-finite coordinate of either mesh. With
 /// `threads` other than 1 (0: all cores) and TBB, the two directed distances
 /// are measured at once, on two threads: the same figure.
 template <typename TriangleMesh1, typename TriangleMesh2>
@@ -334,7 +337,13 @@ double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
   const double diag = bbox_diagonal(pb, tb);
-  if (!(diag > 0)) return 0.0;
+  if (!(diag > 0)) {  // a distance in percent of zero: none, or beyond any
+    const Vec3 c = pb[tb[0][0]];
+    for (const auto& t : ta)
+      for (Index v : t)
+        if (!(pa[v].x == c.x && pa[v].y == c.y && pa[v].z == c.z)) return std::numeric_limits<double>::infinity();
+    return 0.0;
+  }
   const std::size_t faces = std::max(ta.size(), tb.size());
   const int cap = std::max(1, int(std::sqrt(2e6 / double(faces))));
   const double spacing = 1e-3 * diag;
@@ -436,8 +445,9 @@ double feature_distance_percent(const TriangleMesh1& original, const TriangleMes
   if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
   for (auto& p : pb) p = frame.to_unit(p);
   const double diag = internal::bbox_diagonal(pb, tb);
-  if (!(diag > 0)) return 0.0;
-  return 100.0 * std::max(internal::directed_segment_distance(a, b), internal::directed_segment_distance(b, a)) / diag;
+  const double d = std::max(internal::directed_segment_distance(a, b), internal::directed_segment_distance(b, a));
+  if (!(diag > 0)) return d > 0 ? std::numeric_limits<double>::infinity() : 0.0;  // in percent of zero
+  return 100.0 * d / diag;
 }
 
 }  // namespace Renka

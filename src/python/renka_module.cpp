@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <new>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,6 +42,14 @@ std::string shape_of(const py::array& a) {
 }
 
 /// The (n, 3) float array `a` as points; ValueError unless it is one.
+/// An array that py::array_t::ensure made: a null one means that the copy it
+/// needed did not fit in memory (ensure clears NumPy's error): MemoryError.
+template <typename Array>
+Array checked(Array a) {
+  if (!a) throw std::bad_alloc();
+  return a;
+}
+
 std::vector<std::array<double, 3>> read_vertices(const py::array& a, const char* name) {
   if (a.ndim() != 2 || a.shape(1) != 3)
     throw Bad_argument(std::string(name) + " must be an (n, 3) array, got shape " + shape_of(a));
@@ -49,7 +58,7 @@ std::vector<std::array<double, 3>> read_vertices(const py::array& a, const char*
     throw Bad_argument(std::string(name) + " must hold float64 (or float32) numbers, got dtype " +
                        std::string(py::str(a.dtype())));
   // float32 widens exactly; any strides are read as they are
-  const auto d = py::array_t<double, py::array::forcecast>::ensure(a);
+  const auto d = checked(py::array_t<double, py::array::forcecast>::ensure(a));  // float32 widened
   const auto r = d.unchecked<2>();
   std::vector<std::array<double, 3>> out(std::size_t(r.shape(0)));
   for (py::ssize_t i = 0; i < r.shape(0); ++i) out[std::size_t(i)] = {r(i, 0), r(i, 1), r(i, 2)};
@@ -66,8 +75,16 @@ std::vector<std::array<std::size_t, K>> read_indices(const py::array& a, const c
   const char kind = a.dtype().kind();
   if (kind != 'i' && kind != 'u')
     throw Bad_argument(std::string(name) + " must hold integers, got dtype " + std::string(py::str(a.dtype())));
-  const auto d = py::array_t<long long, py::array::forcecast>::ensure(a);
-  if (!d) throw Bad_argument(std::string(name) + ": integers beyond the range of int64");
+  if (kind == 'u' && a.itemsize() == 8) {  // forcecast would wrap 2^63 and beyond to negative numbers
+    const auto u = checked(py::array_t<unsigned long long, py::array::forcecast>::ensure(a));
+    const auto r = u.unchecked<2>();
+    for (py::ssize_t i = 0; i < r.shape(0); ++i)
+      for (py::ssize_t k = 0; k < py::ssize_t(K); ++k)
+        if (r(i, k) > 9223372036854775807ull)
+          throw Bad_argument(std::string(name) + "[" + std::to_string(i) + "] has the index " + std::to_string(r(i, k)) +
+                             ", beyond the range of int64");
+  }
+  const auto d = checked(py::array_t<long long, py::array::forcecast>::ensure(a));
   const auto r = d.unchecked<2>();
   std::vector<std::array<std::size_t, K>> out(std::size_t(r.shape(0)));
   for (py::ssize_t i = 0; i < r.shape(0); ++i)
@@ -165,7 +182,7 @@ void mark_vertices(const py::object& selection, Mesh& mesh, renka_cli::Vertex_fl
     if (std::size_t(sel.shape(0)) != n)
       throw Bad_argument("constrained_vertices as a mask needs one entry per vertex (" + std::to_string(n) + "), got " +
                          std::to_string(sel.shape(0)));
-    const auto m = py::array_t<bool, py::array::forcecast>::ensure(sel).unchecked<1>();
+    const auto m = checked(py::array_t<bool, py::array::forcecast>::ensure(sel)).unchecked<1>();
     for (std::size_t i = 0; i < n; ++i) flags[Mesh::Vertex_index(Mesh::size_type(i))] = m(py::ssize_t(i));
     return;
   }
@@ -198,7 +215,7 @@ void read_densities(const py::object& values, Mesh& mesh, renka_cli::Vertex_valu
   if (a.ndim() != 1 || std::size_t(a.shape(0)) != n || a.dtype().kind() != 'f')
     throw Bad_argument("vertex_density must be a 1-D float array of one entry per vertex (" + std::to_string(n) +
                        "), got shape " + shape_of(a) + " and dtype " + std::string(py::str(a.dtype())));
-  const auto r = py::array_t<double, py::array::forcecast>::ensure(a).unchecked<1>();
+  const auto r = checked(py::array_t<double, py::array::forcecast>::ensure(a)).unchecked<1>();
   for (std::size_t i = 0; i < n; ++i) {
     const double x = r(py::ssize_t(i));
     if (!(x > 0) || !std::isfinite(x))
@@ -259,20 +276,34 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
     read_densities(*vertex_density, mesh, *ro.densities);
   }
   nlohmann::json report;
+  bool interrupted = false;
   {
     py::gil_scoped_release free;
     const Mesh original = hausdorff ? mesh : Mesh();
     const Renka::Mesh_quality before = Renka::mesh_quality(mesh);
     auto category = mesh.add_property_map<Mesh::Vertex_index, Renka::Vertex_category>("v:renka-category").first;
-    const Renka::Smoothing_report rep =
-        renka_cli::smooth_with_settings(mesh, st, ro, category, [](const Renka::Iteration_figures&) {});
-    auto density = mesh.add_property_map<Mesh::Vertex_index, double>("v:renka-density", 1.0).first;
-    const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density);
-    std::optional<double> h;
-    if (hausdorff) h = Renka::hausdorff_percent(original, mesh, threads);
-    const renka_cli::Run_description d{nullptr, nullptr, method, seed_settings, threads};
-    report = renka_cli::report_json(d, rep, before, after, h);
+    // after each iteration: a Ctrl-C (or another signal's handler raising)
+    // stops the run, and smooth() raises it
+    auto visitor = [&interrupted](const Renka::Iteration_figures&) {
+      py::gil_scoped_acquire gil;
+      interrupted = PyErr_CheckSignals() != 0;
+      return !interrupted;
+    };
+    const Renka::Smoothing_report rep = renka_cli::smooth_with_settings(mesh, st, ro, category, visitor);
+    if (!interrupted) {
+      // with given densities, sigma is weighted by them, the ones the run used
+      auto density = mesh.add_property_map<Mesh::Vertex_index, double>("v:renka-density", 1.0).first;
+      const Renka::Mesh_quality after =
+          ro.densities && st.density_method()
+              ? Renka::mesh_quality(mesh, Renka::parameters::vertex_density_map(*ro.densities))
+              : renka_cli::result_quality(mesh, st, density);
+      std::optional<double> h;
+      if (hausdorff) h = Renka::hausdorff_percent(original, mesh, threads);
+      const renka_cli::Run_description d{nullptr, nullptr, method, seed_settings, threads};
+      report = renka_cli::report_json(d, rep, before, after, h);
+    }
   }
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
   return py::make_tuple(vertex_array(mesh), face_array(mesh), to_python(report));
 }
 

@@ -233,6 +233,57 @@ def test_given_densities_are_the_ones_used():
             renka.smooth(v, f, vertex_density=bad)
 
 
+def test_sigma_is_weighted_by_the_densities_used():
+    # uniform given densities make the curvature method uniform area: the
+    # same result, and the output's sigma the plain one
+    v, f = torus(20, 10, 0.8)
+    opts = {"iterations": 5, "angle_iterations": 0, "lift_iterations": 0}
+    a, b, r1 = renka.smooth(v, f, method="curvature", vertex_density=np.ones(len(v)), **opts)
+    c, d, r2 = renka.smooth(v, f, method="area", **opts)
+    assert np.array_equal(a, c) and np.array_equal(b, d)
+    assert r1["output"]["sigma"] == pytest.approx(renka.quality(a, b)["sigma"], rel=1e-12)
+    assert r1["output"]["sigma"] == pytest.approx(r2["output"]["sigma"], rel=1e-12)
+
+
+def test_ctrl_c_stops_a_long_run():
+    # a SIGINT a moment into a run of thousands of iterations: KeyboardInterrupt
+    # at the end of the iteration, not when the work is done
+    import signal
+    v, f = torus(60, 30, 0.8)
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        renka.smooth(v, f, method="area", iterations=100000, convergence_tolerance=0, stall_iterations=10**6,
+                     angle_iterations=0, lift_iterations=0)
+    timer.join()
+    assert time.perf_counter() - start < 20
+
+
+def test_float32_vertices_too_many_to_widen_raise_memory_error():
+    # a view of 10^11 float32 rows takes no memory; its float64 copy cannot be
+    # made (the failed copy was dereferenced: a segfault)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    v = np.broadcast_to(np.zeros(3, np.float32), (10**11, 3))
+    with pytest.raises(MemoryError):
+        renka.quality(v, f)
+
+
+def test_uint64_indices_beyond_int64_are_named():
+    # they were cast to negative numbers, and named as such
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 2**64 - 1]], np.uint64)
+    with pytest.raises(ValueError, match="18446744073709551615, beyond the range of int64"):
+        renka.quality(v, f)
+
+
+def test_hausdorff_to_a_point_is_infinite():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    assert renka.hausdorff(v, f, np.zeros((4, 3)), f) == float("inf")
+    assert renka.hausdorff(np.zeros((4, 3)), f, np.zeros((4, 3)), f) == 0.0
+
+
 def test_categories_and_densities():
     v, f = read_off(SPHERE)
     assert (renka.categorize(v, f) == 0).all()
