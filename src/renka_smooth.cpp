@@ -212,6 +212,22 @@ namespace {
 std::atomic<int> committing{0}, signal_held{0};
 }  // namespace
 
+extern "C" void on_signal(int sig);
+
+namespace {
+/// While it lives, on_signal keeps an asynchronous signal rather than acting
+/// on it; it acts on the last one kept when it ends.
+struct Signals_held {
+  Signals_held() { committing = 1; }
+  ~Signals_held() {
+    committing = 0;
+    if (signal_held) on_signal(signal_held);
+  }
+  Signals_held(const Signals_held&) = delete;
+  Signals_held& operator=(const Signals_held&) = delete;
+};
+}  // namespace
+
 extern "C" void on_signal(int sig) {
   const bool asynchronous = sig != SIGSEGV && sig != SIGBUS && sig != SIGFPE && sig != SIGILL && sig != SIGABRT &&
                             sig != SIGTRAP && sig != SIGSYS;
@@ -369,21 +385,15 @@ int main(int argc, char** argv) {
       std::cout << renka_cli::report_text(report_json(o, rep, before, after, h, tool), 2) << std::endl;
       if (!std::cout) throw renka_cli::Write_error("cannot write the report to standard output");
     }
-    // the renames with the asynchronous signals held (on any thread), so that
-    // none falls between them; once the files are in place, a closed standard
-    // error (the summary below) no longer ends the run with SIGPIPE
-    committing = 1;
-    try {
+    {
+      // the renames with the asynchronous signals held (on any thread), so
+      // that none falls between them; once the files are in place, a closed
+      // standard error (the summary below) no longer ends the run with SIGPIPE
+      const Signals_held held;
       out.commit();
       if (report) report->commit();
-    } catch (...) {
-      committing = 0;
-      if (signal_held) on_signal(signal_held);
-      throw;
+      std::signal(SIGPIPE, SIG_IGN);
     }
-    std::signal(SIGPIPE, SIG_IGN);
-    committing = 0;
-    if (signal_held) on_signal(signal_held);
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";
     return 3;

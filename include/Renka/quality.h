@@ -61,13 +61,12 @@ void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::v
     put(vindex, v, Index(pos.size()));
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    if (!is_finite(pos.back()))
-      throw Invalid_input(vertex_label(pos.size() - 1, v) + " has a non-finite coordinate");
+    require_finite(pos.back(), pos.size() - 1, v);
   }
   tri.reserve(num_faces(tmesh));
   for (auto f : faces(tmesh)) {
     const auto h = halfedge(f, tmesh);
-    if (next(next(next(h, tmesh), tmesh), tmesh) != h) throw Invalid_input("the mesh has a face that is not a triangle");
+    require_triangle(h, tmesh);
     tri.push_back({get(vindex, target(h, tmesh)), get(vindex, target(next(h, tmesh), tmesh)), get(vindex, source(h, tmesh))});
   }
 }

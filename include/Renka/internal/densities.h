@@ -175,13 +175,12 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
     verts.push_back(v);
     const auto& p = get(vpm, v);
     pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    if (!is_finite(pos.back()))
-      throw Invalid_input(vertex_label(pos.size() - 1, v) + " has a non-finite coordinate");
+    require_finite(pos.back(), pos.size() - 1, v);
   }
   std::vector<std::array<Index, 3>> tri;
   for (auto f : faces(tmesh)) {
     const auto h = halfedge(f, tmesh);
-    if (next(next(next(h, tmesh), tmesh), tmesh) != h) throw Invalid_input("the mesh has a face that is not a triangle");
+    require_triangle(h, tmesh);
     tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
                    Index(get(vindex, target(next(h, tmesh), tmesh)))});
   }

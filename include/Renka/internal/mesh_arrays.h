@@ -6,6 +6,7 @@
 #include <Renka/internal/measures.h>
 #include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
+#include <Renka/types.h>
 
 #include <boost/graph/graph_traits.hpp>
 #include <CGAL/boost/graph/iterator.h>
@@ -36,6 +37,19 @@ std::string vertex_label(std::size_t place, const VertexDescriptor& v) {
   if constexpr (has_idx<VertexDescriptor>::value)
     if (std::size_t(v.idx()) != place) s += " (index " + std::to_string(std::size_t(v.idx())) + ")";
   return s;
+}
+
+/// Invalid_input unless `p`, the position of vertex `v` at `place` in
+/// vertices(tmesh), is finite: what every reader of a mesh's points refuses.
+template <typename VertexDescriptor>
+void require_finite(const Vec3& p, std::size_t place, const VertexDescriptor& v) {
+  if (!is_finite(p)) throw Invalid_input(vertex_label(place, v) + " has a non-finite coordinate");
+}
+
+/// Invalid_input unless the face of halfedge `h` is a triangle.
+template <typename TriangleMesh, typename Halfedge>
+void require_triangle(Halfedge h, const TriangleMesh& tmesh) {
+  if (next(next(next(h, tmesh), tmesh), tmesh) != h) throw Invalid_input("the mesh has a face that is not a triangle");
 }
 
 struct Mesh_arrays {

@@ -321,7 +321,7 @@ class Smoother {
   Vec3 read_position(std::size_t i) const {
     const Point& p = get(vpm_, verts_[i]);
     const Vec3 x(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    if (!is_finite(x)) throw Invalid_input(vertex_label(i, verts_[i]) + " has a non-finite coordinate");
+    require_finite(x, i, verts_[i]);
     return x;
   }
 
