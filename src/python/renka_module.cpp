@@ -397,18 +397,20 @@ PYBIND11_MODULE(_renka, m) {
 
   const renka_cli::Settings d;  // the library's defaults
   using py::arg;
+  // the switches take True or False (NumPy's too), not any object: None once
+  // meant False for do_project, whose default is True
   m.def("smooth", &smooth, arg("vertices"), arg("faces"), py::kw_only(), arg("method") = "hybrid",
         arg("iterations") = py::none(), arg("angle_iterations") = py::none(), arg("lift_iterations") = py::none(),
         arg("stall_iterations") = d.stall_iterations, arg("sweeps_per_iteration") = d.sweeps_per_iteration,
         arg("max_step") = d.max_step, arg("convergence_tolerance") = d.convergence_tolerance,
         arg("feature_epsilon") = d.feature_epsilon, arg("feature_eta") = d.feature_eta,
-        arg("feature_detection") = "sharp_edges", arg("sharp_angle") = d.sharp_angle, arg("do_project") = d.do_project,
-        arg("preserve_volume") = d.preserve_volume, arg("use_delaunay_flips") = d.use_Delaunay_flips,
-        arg("protect_smallest_angle") = d.protect_smallest_angle, arg("local_step_cap") = d.local_step_cap,
-        arg("use_safety_constraints") = d.use_safety_constraints, arg("flip_guard") = "dihedral",
+        arg("feature_detection") = "sharp_edges", arg("sharp_angle") = d.sharp_angle, arg("do_project").noconvert() = d.do_project,
+        arg("preserve_volume").noconvert() = d.preserve_volume, arg("use_delaunay_flips").noconvert() = d.use_Delaunay_flips,
+        arg("protect_smallest_angle").noconvert() = d.protect_smallest_angle, arg("local_step_cap").noconvert() = d.local_step_cap,
+        arg("use_safety_constraints").noconvert() = d.use_safety_constraints, arg("flip_guard") = "dihedral",
         arg("flip_dihedral_bound") = d.flip_dihedral_bound, arg("density_bounds") = py::none(),
-        arg("seed_settings") = false, arg("constrained_vertices") = py::none(), arg("constrained_edges") = py::none(),
-        arg("vertex_density") = py::none(), arg("threads") = d.number_of_threads, arg("hausdorff") = false,
+        arg("seed_settings").noconvert() = false, arg("constrained_vertices") = py::none(), arg("constrained_edges") = py::none(),
+        arg("vertex_density") = py::none(), arg("threads") = d.number_of_threads, arg("hausdorff").noconvert() = false,
         "Improves the triangles of the mesh without changing its shape (Renka::smooth_mesh).\n\n"
         "Returns (vertices, faces, report): new float64 (n, 3) positions in the input's vertex order, int64\n"
         "(m, 3) faces after the flips in the input's face order, and the report of renka-smooth --report as a\n"

@@ -277,6 +277,17 @@ def test_uint64_indices_beyond_int64_are_named():
         renka.quality(v, f)
 
 
+def test_switches_take_true_or_false_only():
+    # None once meant False for do_project, whose default is True
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    for bad in (None, 0.5, 2):
+        with pytest.raises(TypeError):
+            renka.smooth(v, f, do_project=bad, iterations=1)
+    for good in (True, np.bool_(False)):
+        renka.smooth(v, f, do_project=good, hausdorff=good, iterations=1)
+
+
 def test_hausdorff_to_a_point_is_infinite():
     v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
     f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
