@@ -92,11 +92,16 @@ Renka::Smoothing_report smooth_with_settings(Mesh& mesh, const Settings& st, con
   return ro.seed_settings ? with_bounds(np.seed_settings()) : with_bounds(np);
 }
 
-/// The densities a density method gives `mesh` (1 for the other methods), and
-/// its quality measured with them.
+/// The densities a density method gives `mesh` (1 for the other methods),
+/// or the run's fixed ones when `given`, and its quality measured with them.
 inline Renka::Mesh_quality result_quality(const Mesh& mesh, const Settings& st,
-                                          Mesh::Property_map<Mesh::Vertex_index, double> density) {
+                                          Mesh::Property_map<Mesh::Vertex_index, double> density,
+                                          const std::optional<Vertex_values>& given = std::nullopt) {
   if (!st.density_method()) return Renka::mesh_quality(mesh);
+  if (given) {
+    for (auto v : mesh.vertices()) density[v] = (*given)[v];
+    return Renka::mesh_quality(mesh, Renka::parameters::vertex_density_map(density));
+  }
   const bool curvature = st.method == Renka::Method::curvature_density;
   if (st.density_bounds) {
     const auto np = Renka::parameters::density_bounds(*st.density_bounds);

@@ -291,12 +291,8 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
     };
     const Renka::Smoothing_report rep = renka_cli::smooth_with_settings(mesh, st, ro, category, visitor);
     if (!interrupted) {
-      // with given densities, sigma is weighted by them, the ones the run used
       auto density = mesh.add_property_map<Mesh::Vertex_index, double>("v:renka-density", 1.0).first;
-      const Renka::Mesh_quality after =
-          ro.densities && st.density_method()
-              ? Renka::mesh_quality(mesh, Renka::parameters::vertex_density_map(*ro.densities))
-              : renka_cli::result_quality(mesh, st, density);
+      const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density, ro.densities);
       std::optional<double> h;
       if (hausdorff) h = Renka::hausdorff_percent(original, mesh, threads);
       const renka_cli::Run_description d{nullptr, nullptr, method, seed_settings, threads};

@@ -206,7 +206,7 @@ class Figure_sum {
 
   /// Adds triangle (a, b, c), its area weighted by `weight` in sigma, and
   /// with the angles, when `changeable`, its smallest angle's cosine to
-  /// those of the changeable triangles (cos_smallest_angle's bits); the
+  /// those of the changeable triangles (the bits of cos_smallest_angle); the
   /// corners must outlive result(), which reads those of the extreme triangles.
   void add(const Vec3& a, const Vec3& b, const Vec3& c, double weight, bool changeable = false) {
     const Triangle_measure t = measure_triangle(a, b, c, with_angles_);

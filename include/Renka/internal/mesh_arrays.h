@@ -46,10 +46,17 @@ void require_finite(const Vec3& p, std::size_t place, const VertexDescriptor& v)
   if (!is_finite(p)) throw Invalid_input(vertex_label(place, v) + " has a non-finite coordinate");
 }
 
+/// Whether the face of halfedge `h` is a triangle: three halfedges, no fewer.
+template <typename TriangleMesh, typename Halfedge>
+bool is_triangle_face(Halfedge h, const TriangleMesh& tmesh) {
+  const Halfedge n = next(h, tmesh), nn = next(n, tmesh);
+  return n != h && nn != h && next(nn, tmesh) == h;
+}
+
 /// Invalid_input unless the face of halfedge `h` is a triangle.
 template <typename TriangleMesh, typename Halfedge>
 void require_triangle(Halfedge h, const TriangleMesh& tmesh) {
-  if (next(next(next(h, tmesh), tmesh), tmesh) != h) throw Invalid_input("the mesh has a face that is not a triangle");
+  if (!is_triangle_face(h, tmesh)) throw Invalid_input("the mesh has a face that is not a triangle");
 }
 
 struct Mesh_arrays {

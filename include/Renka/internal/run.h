@@ -86,7 +86,7 @@ Smoothing_report run_smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Run
   check_settings(rq.settings);
   // faces outside the range may have any degree: their vertices do not move
   auto check_degree = [&](auto f) {
-    if (CGAL::halfedges_around_face(halfedge(f, tmesh), tmesh).size() != 3)
+    if (!is_triangle_face(halfedge(f, tmesh), tmesh))
       throw Invalid_input(rq.whole_mesh ? "the mesh has a face that is not a triangle"
                                         : "a face of the range to smooth is not a triangle");
   };

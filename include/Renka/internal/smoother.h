@@ -211,13 +211,14 @@ class Smoother {
     rebuild_rings();
     movable_.assign(verts_.size(), 0);
     for (Index i : region_->movers()) movable_[i] = 1;
-    fig_ = figures();
+    fig_ = figures(Figure_set::iteration, st_.protect_smallest_angle);
     input_mean_diameter_ = fig_.mean_diameter;
     for (std::size_t i = 0; i < verts_.size(); ++i) category_.push_back(region_->role(i));
     if (st_.projects()) keep_input_surface();
     if (st_.protect_smallest_angle) {
       best_.pos = m_.pos;
-      best_.angle = best_.input_angle = best_.largest_angle = degrees_of_cos(changeable_max_cos(&best_.under_30));
+      best_.angle = best_.input_angle = best_.largest_angle = degrees_of_cos(fig_.changeable_max_cos);
+      best_.under_30 = fig_.changeable_under_30;
     }
   }
 
@@ -330,39 +331,6 @@ class Smoother {
     build_connectivity(tmesh_, [this](vertex_descriptor v) { return index(v); }, verts_, *region_, m_, threads_);
     corners_stale_ = true;
     rings_from_table_ = false;
-  }
-
-  /// Cosine of the smallest angle of the triangles a run can change, those with
-  /// a vertex that may move: what "better" compares (a triangle of three
-  /// corners would otherwise hold the whole run back to the input).
-  double changeable_max_cos(std::size_t* under_30 = nullptr) const {
-    static const double cos_30 = std::sqrt(0.75);
-    using Scan = std::pair<double, std::size_t>;  // the largest cosine, and the cosines above cos_30
-    auto scan = [&](std::size_t lo, std::size_t hi, Scan acc) {
-      for (std::size_t k = lo; k < hi; ++k) {
-        const auto& t = m_.tri[k];
-        if (region_->movable(t[0]) || region_->movable(t[1]) || region_->movable(t[2])) {
-          const double ct = cos_smallest_angle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
-          acc.first = std::max(acc.first, ct);
-          acc.second += ct > cos_30;
-        }
-      }
-      return acc;
-    };
-    Scan all(-1.0, 0);
-#ifdef CGAL_LINKED_WITH_TBB
-    if (threads_ > 1) {  // a largest value and a count: the same whatever the split
-      all = on_threads(threads_, [&] {
-        return tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(0, m_.tri.size(), std::size_t(1) << 14), all,
-            [&](const tbb::blocked_range<std::size_t>& r, Scan acc) { return scan(r.begin(), r.end(), acc); },
-            [](Scan a, const Scan& b) { return Scan(std::max(a.first, b.first), a.second + b.second); });
-      });
-    } else
-#endif
-      all = scan(0, m_.tri.size(), all);
-    if (under_30) *under_30 = all.second;
-    return all.first;
   }
 
   /// The feature edges: the caller's `edge_is_constrained_map` (`constrained`,
@@ -533,8 +501,10 @@ class Smoother {
   const double* density() const { return density_.empty() ? nullptr : density_.data(); }
 
   /// The figures of the current triangles (on threads_ threads when more
-  /// than one); with `changeable`, of those a run can change too (the bits of
-  /// changeable_max_cos(), in the same pass).
+  /// than one); with `changeable`, the smallest angle of the triangles a run
+  /// can change too (those with a vertex that may move: what "better"
+  /// compares, since a triangle of three corners would otherwise hold the
+  /// whole run back to the input), in the same pass.
   Mesh_figures figures(Figure_set set = Figure_set::iteration, bool changeable = false) const {
     const std::uint8_t* movable = changeable ? movable_.data() : nullptr;
 #ifdef CGAL_LINKED_WITH_TBB
@@ -778,7 +748,7 @@ class Smoother {
   }
 
   /// Whether record() reads the smallest angle of the triangles a run can
-  /// change (changeable_max_cos), which iterate() measures with the figures.
+  /// change, which iterate() measures with the figures.
   bool records_changeable_angle() const { return st_.protect_smallest_angle || st_.stall_iterations > 0; }
 
   /// The iteration's figures into the report and the history (fig_, measured
