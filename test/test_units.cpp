@@ -335,10 +335,11 @@ TEST(SurfaceModel, ClosestPointOnTriangleBeatsEverySample) {
 
 TEST(Measures, SineBelowABoundIsTheSineOrCertainlyAbove) {
   // where sin_smallest_angle_below gives a value, it is sin_smallest_angle's to
-  // the bit; where it passes (2), the sine is at least the bound; over
-  // needles, flat and point-like triangles, scales 1e-100 to 1e100
+  // the bit; where it passes (2), the sine is at least the bound; where it
+  // stops (-1), the sine as computed is below the floor; over needles, flat
+  // and point-like triangles, scales 1e-100 to 1e100
   Rng rng(17);
-  std::size_t passed = 0, computed = 0;
+  std::size_t passed = 0, computed = 0, stopped = 0;
   for (int trial = 0; trial < 200000; ++trial) {
     const double scale = std::pow(10.0, rng.uniform(-100, 100));
     const Vec3 a(rng.normal(), rng.normal(), rng.normal());
@@ -349,10 +350,17 @@ TEST(Measures, SineBelowABoundIsTheSineOrCertainlyAbove) {
     const Vec3 pa = scale * a, pb = scale * b, pc = scale * c;
     const double sine = sin_smallest_angle(pa, pb, pc);
     const double bound = trial % 5 == 0 ? sine * (1 + 1e-12 * rng.normal()) : rng.uniform();
-    const double below = sin_smallest_angle_below(pa, pb, pc, bound);
+    // a floor at most the bound, as star_min_sine gives: none, near the sine, or any
+    const double floor = trial % 3 == 0   ? -1.0
+                         : trial % 3 == 1 ? std::min(bound, sine * (1 + 1e-12 * rng.normal()))
+                                          : bound * rng.uniform();
+    const double below = sin_smallest_angle_below(pa, pb, pc, bound, floor);
     if (below == 2.0) {
       ++passed;
       ASSERT_GE(sine, bound) << "trial " << trial;
+    } else if (below == -1.0) {
+      ++stopped;
+      ASSERT_LT(sine, floor) << "trial " << trial;
     } else {
       ++computed;
       ASSERT_TRUE(below == sine || (std::isnan(below) && std::isnan(sine))) << "trial " << trial;
@@ -360,6 +368,7 @@ TEST(Measures, SineBelowABoundIsTheSineOrCertainlyAbove) {
   }
   EXPECT_GT(passed, std::size_t(10000));
   EXPECT_GT(computed, std::size_t(10000));
+  EXPECT_GT(stopped, std::size_t(10000));
 }
 
 TEST(Measures, TriangleMeasureIsItsDefinitionToTheBit) {

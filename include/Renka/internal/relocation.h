@@ -442,14 +442,16 @@ inline bool keeps_sides(const Star& s, const Vec3& v, const Sharp_side& sharp) {
 }
 
 /// The smallest angle's sine over the star with its centre at v; once it is
-/// at most `floor`, that sine (the caller needs to know no more). The scan
-/// starts at triangle `first` and leaves there the triangle that stopped it,
-/// which is likely to stop the next trial nearby too.
+/// at most `floor`, some value at most `floor` (the caller needs to know no
+/// more: most trials of the compass search stop at their first triangle, whose
+/// square roots and division are then left out). The scan starts at triangle
+/// `first` and leaves there the triangle that stopped it, which is likely to
+/// stop the next trial nearby too.
 inline double star_min_sine(const Star& s, const Vec3& v, double floor, int& first) {
   double q = 1.0;
   const int n = s.ring.n;
   for (int j = 0, k = first; j < n; ++j, k = k + 1 == n ? 0 : k + 1) {
-    q = std::min(q, sin_smallest_angle_below(v, s.ring(k), s.ring(s.ring.next(k)), q));
+    q = std::min(q, sin_smallest_angle_below(v, s.ring(k), s.ring(s.ring.next(k)), q, std::min(floor, q)));
     if (q <= floor) {
       first = k;
       break;
