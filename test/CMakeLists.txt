@@ -44,6 +44,11 @@ foreach(case epeck_points geom_traits_not_a_kernel)
   set_tests_properties(compile_refuses_${case} PROPERTIES
                        PASS_REGULAR_EXPRESSION "static assertion failed: Renka::smooth_mesh")
 endforeach()
+add_test(NAME compile_refuses_categorize_const_mesh
+         COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/categorize_const_mesh.cpp
+                 COMMAND_EXPAND_LISTS)
+set_tests_properties(compile_refuses_categorize_const_mesh PROPERTIES
+                     PASS_REGULAR_EXPRESSION "static assertion failed: Renka::categorize_vertices needs a mesh")
 foreach(case geom_traits_epick smooth_mesh_without_triangulation)
   add_test(NAME compile_accepts_${case}
            COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/${case}.cpp COMMAND_EXPAND_LISTS)

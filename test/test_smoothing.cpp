@@ -491,8 +491,51 @@ TEST(Properties, FarIsolatedVertexLeavesTheShapeGuards) {
   without.remove_vertex(far);
   without.collect_garbage();
   EXPECT_LE(Renka::hausdorff_percent(in, without), 0.5);
-  // the same to rounding (the unit frame holds the isolated vertex too)
-  EXPECT_NEAR(Renka::hausdorff_percent(in, out), Renka::hausdorff_percent(in, without), 1e-9);
+  // the same (the unit frame is that of the triangles)
+  EXPECT_EQ(Renka::hausdorff_percent(in, out), Renka::hausdorff_percent(in, without));
+}
+
+TEST(Properties, FarIsolatedVertexChangesNothingElse) {
+  // the unit frame is the box of the triangles: a vertex on no face 1e16
+  // widths off rounded a unit sphere's coordinates to 2 in the frame of all
+  // the points (mesh_quality's alpha 27.7 -> 0.4, the result's h 7.6%); one
+  // past the doubles in the frame of a tiny sphere must not matter either.
+  // The figures, the densities and the result are those without it, to the bit.
+  for (const auto& [scale, offset] : {std::pair{1.0, 1e3}, {1.0, 1e17}, {1.0, 1e300}, {1e-300, 1e10}}) {
+    Mesh in = Renka_test::random_sphere(422, 5);
+    for (const V v : in.vertices()) {
+      const K::Point_3 p = in.point(v);
+      in.point(v) = K::Point_3(scale * p.x(), scale * p.y(), scale * p.z());
+    }
+    Mesh with = in;
+    const V far = with.add_vertex(K::Point_3(offset, -offset / 3, 0));
+    const std::string what = "scale " + std::to_string(scale) + ", offset " + std::to_string(offset);
+    const Renka::Mesh_quality qa = Renka::mesh_quality(in), qb = Renka::mesh_quality(with);
+    EXPECT_EQ(qa.alpha_min, qb.alpha_min) << what;
+    EXPECT_EQ(qa.sigma, qb.sigma) << what;
+    for (const bool curvature : {true, false}) {
+      auto da = in.add_property_map<V, double>("v:d", 0).first;
+      auto db = with.add_property_map<V, double>("v:d", 0).first;
+      if (curvature) {
+        Renka::curvature_density(in, da);
+        Renka::curvature_density(with, db);
+      } else {
+        Renka::feature_size_density(in, da);
+        Renka::feature_size_density(with, db);
+      }
+      for (const V v : in.vertices()) ASSERT_EQ(da[v], db[v]) << what << (curvature ? ", curvature" : ", feature size");
+      EXPECT_TRUE(std::isfinite(db[far]) && db[far] > 0) << what;
+      in.remove_property_map(da);
+      with.remove_property_map(db);
+    }
+    for (const Method meth : {Method::hybrid, Method::feature_size_density}) {
+      Mesh a = in, b = with;
+      Renka::smooth_mesh(a, Renka::parameters::method(meth));
+      Renka::smooth_mesh(b, Renka::parameters::method(meth));
+      EXPECT_EQ(b.point(far), with.point(far)) << what;
+      for (const V v : a.vertices()) ASSERT_EQ(a.point(v), b.point(v)) << what << ", vertex " << v;
+    }
+  }
 }
 
 TEST(Properties, PreserveVolumeKeepsTheVolume) {
@@ -704,6 +747,24 @@ TEST(Quality, FiguresOfDegenerateMeshesAreFiniteAndQuick) {
   const double h = Renka::hausdorff_percent(cone, out);
   EXPECT_TRUE(std::isfinite(h));
   EXPECT_LE(h, 0.5);
+}
+
+TEST(Quality, DensitiesThatAreNotPositiveAndFiniteAreRefused) {
+  // as smooth_mesh refuses them: a single NaN density gave sigma 0
+  Mesh m = Renka_test::random_sphere(422, 5);
+  auto d = m.add_property_map<V, double>("v:d", 1.0).first;
+  const double sigma = Renka::mesh_quality(m, Renka::parameters::vertex_density_map(d)).sigma;
+  EXPECT_TRUE(sigma > 0 && std::isfinite(sigma));
+  const V v = *std::next(m.vertices().begin(), 7);
+  for (const double bad : {std::nan(""), 0.0, -5.0, std::numeric_limits<double>::infinity()}) {
+    d[v] = bad;
+    try {
+      Renka::mesh_quality(m, Renka::parameters::vertex_density_map(d));
+      ADD_FAILURE() << "density " << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("vertex 7 is not positive and finite"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Quality, HausdorffOnTwoThreadsIsTheSameFigure) {
@@ -1339,7 +1400,7 @@ TEST(Density, FeatureSizeWithoutThePoleCodeSaysWhatToInclude) {
   EXPECT_NE(Renka::internal::registered_feature_size(), nullptr);  // this program includes density.h
   const std::vector<Renka::internal::Vec3> pos = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   try {
-    Renka::internal::feature_size_densities(pos, {1e-3, 1e3}, Renka::internal::Unit_frame(), nullptr);
+    Renka::internal::feature_size_densities(pos, {1, 1, 1, 1}, {1e-3, 1e3}, Renka::internal::Unit_frame(), nullptr);
     FAIL() << "no error without a feature-size function";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("<Renka/density.h>"), std::string::npos) << e.what();

@@ -8,6 +8,8 @@
 #include <Renka/parameters.h>
 #include <Renka/types.h>
 
+#include <type_traits>
+
 namespace Renka {
 
 /// Writes into `category_map` (a writable map vertex -> Renka::Vertex_category)
@@ -15,7 +17,10 @@ namespace Renka {
 /// `fixed` for border, isolated and constrained vertices and the end vertices
 /// of constrained edges, else corner, crease or smooth.
 ///
-/// @tparam TriangleMesh a model of `FaceGraph` whose faces are all triangles
+/// @tparam TriangleMesh a model of `FaceGraph` whose faces are all triangles,
+///         not const: the run adds its temporary vertex and face properties
+///         to the mesh (and removes them) as smooth_mesh does, and changes
+///         nothing else
 /// @throws Invalid_input as smooth_mesh does (a face that is not a triangle, a
 ///         non-finite coordinate, a vertex index out of range)
 ///
@@ -26,6 +31,8 @@ template <typename TriangleMesh, typename VertexCategoryMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void categorize_vertices(TriangleMesh& tmesh, VertexCategoryMap category_map,
                          const NamedParameters& np = parameters::default_values()) {
+  static_assert(!std::is_const_v<TriangleMesh>,
+                "Renka::categorize_vertices needs a mesh it may add its temporary properties to: not a const one");
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   internal::Run_request<TriangleMesh> rq = internal::read_request<TriangleMesh>(np);
   rq.categorize_only = true;

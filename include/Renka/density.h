@@ -179,8 +179,9 @@ inline const bool feature_size_registered = (registered_feature_size() = &local_
 /// curvature at each vertex (seed 2.4), clamped to `density_bounds`.
 /// Named parameters: `vertex_point_map`; `density_bounds`: a
 /// `std::pair<double, double>` (min, max), default (1e-5 / D, +infinity) with D
-/// the bounding-box diagonal: the seed's lower bound on curvature for a mesh of
-/// unit diagonal, the same at any scale. Every density written is finite: one
+/// the diagonal of the triangles' bounding box (isolated vertices left out):
+/// the seed's lower bound on curvature for a mesh of unit diagonal, the same
+/// at any scale. Every density written is finite: one
 /// beyond the doubles (or infinite, where the upper bound lets it be) is
 /// the largest double. @throws Invalid_input for a face that is not a
 /// triangle or a non-finite coordinate, with `density` unchanged.
@@ -191,7 +192,7 @@ void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
   internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri, const auto& frame) {
     const auto bounds = CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),
-        internal::default_curvature_bounds(frame.user_length(internal::bbox_diagonal(pos))));
+        internal::default_curvature_bounds(frame.user_length(internal::surface_diagonal(pos, tri))));
     return internal::curvature_densities(pos, tri, bounds, frame);
   });
 }
@@ -202,19 +203,20 @@ void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
 /// Voronoi vertex, at infinity along the mean outer normal for a vertex of the
 /// convex hull; negative pole: the farthest Voronoi vertex on the other side).
 /// Named parameters: `vertex_point_map`; `density_bounds` (min, max), default
-/// (1 / D^2, +infinity) with D the bounding-box diagonal, so that a vertex
-/// with no pole on a side, as on a flat input, gets the lower bound. Every
+/// (1 / D^2, +infinity) with D the diagonal of the triangles' bounding box,
+/// so that a vertex with no pole on a side, as on a flat input, or on no
+/// face (no sample of the surface), gets the lower bound. Every
 /// density written is finite, as with curvature_density(). @throws
 /// Invalid_input as curvature_density() does.
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,
                           const NamedParameters& np = parameters::default_values()) {
-  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto&, const auto& frame) {
+  internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri, const auto& frame) {
     const auto bounds = CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),
-        internal::default_feature_size_bounds(frame.user_length(internal::bbox_diagonal(pos))));
-    return internal::feature_size_densities(pos, bounds, frame, &internal::local_feature_size);
+        internal::default_feature_size_bounds(frame.user_length(internal::surface_diagonal(pos, tri))));
+    return internal::feature_size_densities(pos, internal::corner_flags(pos.size(), tri), bounds, frame, &internal::local_feature_size);
   });
 }
 

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,7 +86,8 @@ void mesh_arrays_of(const TriangleMesh& tmesh, std::vector<Vec3>& pos, std::vect
 /// vertex -> double): when given, sigma weighs each area by the mean density
 /// of the triangle's vertices (seed: area over the target area 1 / density).
 /// @throws Invalid_input for a face that is not a triangle or a non-finite
-/// coordinate (as smooth_mesh does).
+/// coordinate, std::invalid_argument for a density that is not positive and
+/// finite (as smooth_mesh does).
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Mesh_quality mesh_quality(const TriangleMesh& tmesh,
                           const NamedParameters& np = parameters::default_values()) {
@@ -100,10 +102,16 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   internal::mesh_arrays_of(tmesh, vpm, pos, tri);
   std::vector<double> density;
   if constexpr (has_density)
-    for (auto v : vertices(tmesh)) density.push_back(double(get(get_parameter(np, internal_np::vertex_density_map_tag), v)));
+    for (auto v : vertices(tmesh)) {
+      density.push_back(double(get(get_parameter(np, internal_np::vertex_density_map_tag), v)));
+      // as smooth_mesh refuses them: a NaN gave sigma 0, "perfectly uniform"
+      if (!(density.back() > 0) || !std::isfinite(density.back()))
+        throw std::invalid_argument("Renka::mesh_quality: vertex_density_map value at " +
+                                    internal::vertex_label(density.size() - 1, v) + " is not positive and finite");
+    }
   internal::normalise_densities(density);  // sigma is a ratio: the same, and no area times density under- or overflows
   // in the unit frame: no squared area overflows or underflows at any scale
-  const internal::Unit_frame frame = internal::Unit_frame::of(pos);
+  const internal::Unit_frame frame = internal::Unit_frame::of_surface(pos, tri);
   for (internal::Vec3& p : pos) p = frame.to_unit(p);
   const internal::Mesh_figures fig = internal::measure_triangles(pos, tri, has_density ? density.data() : nullptr,
                                                                    internal::Figure_set::quality);
@@ -332,7 +340,7 @@ double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 
   for (const auto* pos : {&pa, &pb})
     for (const Vec3& p : *pos)
       if (!is_finite(p)) return std::numeric_limits<double>::quiet_NaN();
-  const Unit_frame frame = Unit_frame::of(pb);
+  const Unit_frame frame = Unit_frame::of_surface(pb, tb);
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
   const double diag = bbox_diagonal(pb, tb);
@@ -438,7 +446,7 @@ double feature_distance_percent(const TriangleMesh1& original, const TriangleMes
   std::vector<internal::Vec3> pb;
   std::vector<std::array<internal::Index, 3>> tb;
   internal::mesh_arrays_of(smoothed, pb, tb);
-  const internal::Unit_frame frame = internal::Unit_frame::of(pb);
+  const internal::Unit_frame frame = internal::Unit_frame::of_surface(pb, tb);
   const auto a = internal::sharp_segments(original, degrees, frame), b = internal::sharp_segments(smoothed, degrees, frame);
   if (a.empty() && b.empty()) return 0.0;
   if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();

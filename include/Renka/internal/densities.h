@@ -137,16 +137,30 @@ inline Feature_size_function& registered_feature_size() {
 
 /// 1 / LFS^2 of positions in `frame`, in user units (1 / length^2), clamped to
 /// `bounds`, with the local feature size from `feature_size`; with
-/// `user_units` false in the frame's units, as curvature_densities.
-inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, std::pair<double, double> bounds,
-                                                  const Unit_frame& frame, Feature_size_function feature_size,
-                                                  bool user_units = true) {
+/// `user_units` false in the frame's units, as curvature_densities. The
+/// poles are those of the vertices on a face (`on_face`, by vertex): a vertex
+/// on none is no sample of the surface (one far off would change the poles of
+/// the surface's), and gets the lower bound.
+inline std::vector<double> feature_size_densities(const std::vector<Vec3>& pos, const std::vector<std::uint8_t>& on_face,
+                                                  std::pair<double, double> bounds, const Unit_frame& frame,
+                                                  Feature_size_function feature_size, bool user_units = true) {
   check_bounds(bounds);
   if (!feature_size)
     throw std::invalid_argument(
         "Renka::smooth_mesh: Method::feature_size_density needs #include <Renka/density.h> in the program "
         "(the poles come from CGAL's Delaunay_triangulation_3, which <Renka/smooth_mesh.h> leaves out)");
-  std::vector<double> d = feature_size(pos);
+  std::vector<double> d;
+  if (std::find(on_face.begin(), on_face.end(), 0) == on_face.end()) {
+    d = feature_size(pos);
+  } else {
+    std::vector<Vec3> samples;
+    for (std::size_t i = 0; i < pos.size(); ++i)
+      if (on_face[i]) samples.push_back(pos[i]);
+    const std::vector<double> at = feature_size(samples);
+    d.assign(pos.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0, k = 0; i < pos.size(); ++i)
+      if (on_face[i]) d[i] = at[k++];
+  }
   for (double& x : d) {
     const double lfs = user_units ? frame.user_length(x) : x;
     const double rho = lfs > 0 ? 1.0 / lfs / lfs : std::numeric_limits<double>::infinity();
@@ -184,7 +198,7 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
     tri.push_back({Index(get(vindex, source(h, tmesh))), Index(get(vindex, target(h, tmesh))),
                    Index(get(vindex, target(next(h, tmesh), tmesh)))});
   }
-  const Unit_frame frame = Unit_frame::of(pos);
+  const Unit_frame frame = Unit_frame::of_surface(pos, tri);
   for (Vec3& p : pos) p = frame.to_unit(p);
   const std::vector<double> d = compute(pos, tri, frame);
   for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);

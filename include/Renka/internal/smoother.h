@@ -157,7 +157,7 @@ class Smoother {
     for (std::size_t i = 0; i < nv; ++i) m_.pos[i] = read_position(i);
     if (nv >= spatial_order_min_vertices) order_in_space();
     for (std::size_t i = 0; i < nv; ++i) put(vindex_, verts_[i], Index(i));
-    frame_ = Unit_frame::of(m_.pos);
+    frame_ = Unit_frame::of(m_.pos, [this](std::size_t i) { return on_face(i); });
     for (Vec3& p : m_.pos) p = frame_.to_unit(p);
     start_ = m_.pos;
     fopt_.guard = st.flip_guard;
@@ -451,9 +451,10 @@ class Smoother {
   double surface_diagonal() const {
     Box3 box;
     for (std::size_t i = 0; i < verts_.size(); ++i)
-      if (halfedge(verts_[i], tmesh_) != GT::null_halfedge()) box.add(m_.pos[i]);  // on a face
+      if (on_face(i)) box.add(m_.pos[i]);
     return box.diagonal();
   }
+  bool on_face(std::size_t i) const { return halfedge(verts_[i], tmesh_) != GT::null_halfedge(); }
 
   /// The input surface for the projections, and each mover's place on it.
   void keep_input_surface() {
@@ -553,13 +554,15 @@ class Smoother {
       // overflow or underflow (the same run to the bit at other scales:
       // every conversion is by a power of two)
       const bool curvature = st_.method == Method::curvature_density;
-      const double diagonal = bbox_diagonal(m_.pos);
+      const double diagonal = surface_diagonal();
       const std::pair<double, double> bounds =
           st_.density_bounds ? bounds_in_frame(*st_.density_bounds, frame_, curvature ? 1 : 2)
           : curvature        ? default_curvature_bounds(diagonal)
                              : default_feature_size_bounds(diagonal);
+      std::vector<std::uint8_t> on(verts_.size());
+      for (std::size_t i = 0; i < on.size(); ++i) on[i] = on_face(i);
       density_ = curvature ? curvature_densities(m_.pos, m_.tri, bounds, frame_, false)
-                           : feature_size_densities(m_.pos, bounds, frame_, registered_feature_size(), false);
+                           : feature_size_densities(m_.pos, on, bounds, frame_, registered_feature_size(), false);
       normalise_densities(density_);
     }
     fig_ = figures();  // sigma and the sweep's figures with the new weights

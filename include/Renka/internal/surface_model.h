@@ -165,8 +165,9 @@ class Surface_model {
   };
 
   void make_balls() {
-    double magnitude = 0;
-    for (const Vec3& p : pos_) magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    double magnitude = 0;  // of the triangles' corners: an isolated vertex is never measured
+    for (const auto& t : tri_)
+      for (Index v : t) magnitude = std::max({magnitude, std::abs(pos_[v].x), std::abs(pos_[v].y), std::abs(pos_[v].z)});
     // a point that closest_on() computes lies within some units of 2^-53 of
     // the coordinates' magnitude from its triangle: 1e-9 of it is far more
     slack_ = 1e-9 * magnitude;

@@ -92,6 +92,21 @@ double bbox_diagonal(const std::vector<Vec3>& pos, const Triangles& tri) {
   return box.diagonal();
 }
 
+/// By vertex of `n`: whether it is a corner of one of the triangles `tri`.
+template <typename Triangles>
+std::vector<std::uint8_t> corner_flags(std::size_t n, const Triangles& tri) {
+  std::vector<std::uint8_t> on(n, 0);
+  for (const auto& t : tri)
+    for (const auto v : t) on[v] = 1;
+  return on;
+}
+
+/// The diagonal of the triangles' corners, or of all of `pos` when there is no triangle.
+template <typename Triangles>
+double surface_diagonal(const std::vector<Vec3>& pos, const Triangles& tri) {
+  return tri.empty() ? bbox_diagonal(pos) : bbox_diagonal(pos, tri);
+}
+
 /// The frame a run computes in: user coordinates translated to the centre of
 /// their bounding box and scaled by a power of two to an extent in [1, 2)
 /// (below 1 only for an extent below 2^-1022), so
@@ -103,11 +118,21 @@ struct Unit_frame {
   /// The frame of the bounding box of `points` (any finite coordinates).
   template <typename Range>
   static Unit_frame of(const Range& points) {
+    return of(points, [](std::size_t) { return true; });
+  }
+  /// The frame of the bounding box of the points i of `points` that
+  /// `counts(i)` tells: the surface's, not that of isolated vertices, which
+  /// nothing measures (one 1e16 widths off rounded a unit sphere's
+  /// coordinates to 2 in the frame of all the points).
+  template <typename Range, typename Counts>
+  static Unit_frame of(const Range& points, const Counts& counts) {
     Vec3 lo(HUGE_VAL, HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
-    for (const Vec3& p : points) {
-      lo = {std::fmin(lo.x, p.x), std::fmin(lo.y, p.y), std::fmin(lo.z, p.z)};
-      hi = {std::fmax(hi.x, p.x), std::fmax(hi.y, p.y), std::fmax(hi.z, p.z)};
-    }
+    std::size_t i = 0;
+    for (const Vec3& p : points)
+      if (counts(i++)) {
+        lo = {std::fmin(lo.x, p.x), std::fmin(lo.y, p.y), std::fmin(lo.z, p.z)};
+        hi = {std::fmax(hi.x, p.x), std::fmax(hi.y, p.y), std::fmax(hi.z, p.z)};
+      }
     Unit_frame f;
     if (!(lo.x <= hi.x)) return f;  // no points
     // halves first: neither the centre nor the extent overflows
@@ -117,6 +142,14 @@ struct Unit_frame {
     // doubles: the largest power of two, which leaves the extent below 1
     if (half > 0 && std::isfinite(half)) f.scale = std::ldexp(1.0, std::min(-std::ilogb(half) - 1, 1023));
     return f;
+  }
+  /// The frame of the corners of the triangles `tri` of `pos`, or of all
+  /// of `pos` when there is no triangle.
+  template <typename Triangles>
+  static Unit_frame of_surface(const std::vector<Vec3>& pos, const Triangles& tri) {
+    if (tri.empty()) return of(pos);
+    const std::vector<std::uint8_t> on = corner_flags(pos.size(), tri);
+    return of(pos, [&](std::size_t i) { return on[i] != 0; });
   }
   Vec3 to_unit(const Vec3& p) const { return (p - centre) * scale; }
   Vec3 to_user(const Vec3& q) const { return Vec3(q.x / scale, q.y / scale, q.z / scale) + centre; }
