@@ -176,14 +176,37 @@ TEST(Properties, SmallestAngleRaisedOnBadMeshes) {
 
 // --- shape (defaults: features kept, vertices on the input surface) --------------
 
+// a rigid motion and a scale: nothing in the shape-keeping rules may depend on
+// the frame or the unit
+Mesh rotated_and_scaled(const Mesh& in, double scale) {
+  const double a = 0.7, b = -1.1, c = 0.4;  // Euler angles
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
+  const double r[3][3] = {{ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc},
+                          {sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc},
+                          {-sb, cb * sc, cb * cc}};
+  Mesh out = in;
+  for (V v : out.vertices()) {
+    const auto& p = in.point(v);
+    const double x[3] = {p.x(), p.y(), p.z()};
+    double y[3];
+    for (int i = 0; i < 3; ++i) y[i] = scale * (r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2]) + 3.0 * scale;
+    out.point(v) = K::Point_3(y[0], y[1], y[2]);
+  }
+  return out;
+}
+
 TEST(Shape, CoarsePolyhedraAreLeftAlone) {
-  for (const char* name : {"tetrahedron.off", "octahedron.off", "cube.off", "icosahedron.off"}) {
-    const Mesh in = load_cgal_mesh(name);
-    if (in.is_empty()) continue;
-    Mesh out = in;
-    Renka::smooth_mesh(out);
-    EXPECT_LE(Renka::hausdorff_percent(in, out), 1e-4) << name;  // rounding only
-    EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9) << name;
+  // star.off (six pyramids on a cube) has no flat edge, and its spikes' tips
+  // slid 1% of the diagonal when it was not taken for a CAD part; rotated too
+  for (const char* name : {"tetrahedron.off", "octahedron.off", "cube.off", "icosahedron.off", "star.off"}) {
+    const Mesh given = load_cgal_mesh(name);
+    if (given.is_empty()) continue;
+    for (const Mesh& in : {given, rotated_and_scaled(given, 1.0)}) {
+      Mesh out = in;
+      Renka::smooth_mesh(out);
+      EXPECT_LE(Renka::hausdorff_percent(in, out), 1e-4) << name;  // rounding only
+      EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min - 1e-9) << name;
+    }
   }
 }
 
@@ -360,25 +383,6 @@ TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {
     EXPECT_GT(sharp, 0u) << name;
     EXPECT_EQ(held, sharp) << name;
   }
-}
-
-// a rigid motion and a scale: nothing in the shape-keeping rules may depend on
-// the frame or the unit
-Mesh rotated_and_scaled(const Mesh& in, double scale) {
-  const double a = 0.7, b = -1.1, c = 0.4;  // Euler angles
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
-  const double r[3][3] = {{ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc},
-                          {sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc},
-                          {-sb, cb * sc, cb * cc}};
-  Mesh out = in;
-  for (V v : out.vertices()) {
-    const auto& p = in.point(v);
-    const double x[3] = {p.x(), p.y(), p.z()};
-    double y[3];
-    for (int i = 0; i < 3; ++i) y[i] = scale * (r[i][0] * x[0] + r[i][1] * x[1] + r[i][2] * x[2]) + 3.0 * scale;
-    out.point(v) = K::Point_3(y[0], y[1], y[2]);
-  }
-  return out;
 }
 
 TEST(Shape, RotatedAndScaledCadPartsKeepShapeAndFeatures) {

@@ -367,22 +367,29 @@ class Smoother {
 
   /// A CAD part, made of planar faces: at least `cad_flat_fraction` of the
   /// interior edges bend by under half a degree (CGAL's scans have 2-7%, its CAD
-  /// parts 16-78%). Its moves and flips keep every edge on its side of the sharp
-  /// angle (Sharp_side), and its feature graph is not pruned. Only with the
-  /// input kept (projection) and the sharp edges found by the run.
+  /// parts 16-78%), or a polyhedron most of whose edges are sharp (star.off,
+  /// six pyramids on a cube: no flat edge, and a scan's rule, which takes a
+  /// sharp edge for a feature only between flat ones, let its tips slide 1% of
+  /// the diagonal down the spikes). Its moves and flips keep every edge on its
+  /// side of the sharp angle (Sharp_side), and its feature graph is not
+  /// pruned. Only with the input kept (projection) and the sharp edges found
+  /// by the run.
   bool looks_like_cad_part(const Edge_cos_map& bends) const {
     if (!st_.projects() || st_.feature_detection != Feature_detection::sharp_edges) return false;
     const double cos_half = std::cos(0.5 * 3.14159265358979323846 / 180.0);
-    std::size_t interior = 0, flat = 0;
+    std::size_t interior = 0, flat = 0, sharp = 0;
     for (edge_descriptor e : edges(tmesh_)) {
       const double c = get(bends, e);
       if (c > 1.5) continue;
       ++interior;
       flat += c >= cos_half;
+      sharp += c < cos_sharp();
     }
-    return interior > 0 && double(flat) >= cad_flat_fraction * double(interior);
+    return interior > 0 && (double(flat) >= cad_flat_fraction * double(interior) ||
+                            double(sharp) >= cad_sharp_fraction * double(interior));
   }
   static constexpr double cad_flat_fraction = 0.12;
+  static constexpr double cad_sharp_fraction = 0.5;
 
   /// Some interior edge of the input bends by at least `degrees`. The sharp
   /// side rule guards the edges of a CAD part that bend by about the sharp
