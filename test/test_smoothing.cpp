@@ -399,6 +399,16 @@ TEST(Shape, RotatedAndScaledCadPartsKeepShapeAndFeatures) {
     }
 }
 
+TEST(Shape, LowSharpAngleLeavesAScanAScan) {
+  // a polyhedron is a mesh most of whose edges bend by over 60 degrees,
+  // whatever sharp_angle says: at 20 degrees bull.off was taken for one, its
+  // edges all features (5928 corners), and its areas stayed as uneven as given
+  const Mesh in = load_cgal_mesh("bull.off");
+  Mesh out = in;
+  Renka::smooth_mesh(out, Renka::parameters::sharp_angle(20.0));
+  EXPECT_LT(Renka::mesh_quality(out).sigma, 0.5 * Renka::mesh_quality(in).sigma);
+}
+
 TEST(Shape, ScansGetNoInventedCorners) {
   // the sharp edges (60 degrees) of CGAL's scans are noise: a few hundred of
   // them, in loose fragments, which must not freeze the triangles around them
@@ -506,6 +516,7 @@ TEST(Properties, FarIsolatedVertexChangesNothingElse) {
   // past the doubles in the frame of a tiny sphere must not matter either.
   // The figures, the densities and the result are those without it, to the bit.
   for (const auto& [scale, offset] : {std::pair{1.0, 1e3}, {1.0, 1e17}, {1.0, 1e300}, {1e-300, 1e10}}) {
+    SCOPED_TRACE("scale " + std::to_string(scale) + ", offset " + std::to_string(offset));
     Mesh in = Renka_test::random_sphere(422, 5);
     for (const V v : in.vertices()) {
       const K::Point_3 p = in.point(v);
@@ -534,12 +545,28 @@ TEST(Properties, FarIsolatedVertexChangesNothingElse) {
     }
     for (const Method meth : {Method::hybrid, Method::feature_size_density}) {
       Mesh a = in, b = with;
-      Renka::smooth_mesh(a, Renka::parameters::method(meth));
-      Renka::smooth_mesh(b, Renka::parameters::method(meth));
+      // with the checks after every iteration (they read the positions of the movers' surface only)
+      Renka::smooth_mesh(a, Renka::parameters::method(meth).check_validity(true));
+      Renka::smooth_mesh(b, Renka::parameters::method(meth).check_validity(true));
       EXPECT_EQ(b.point(far), with.point(far)) << what;
       for (const V v : a.vertices()) ASSERT_EQ(a.point(v), b.point(v)) << what << ", vertex " << v;
     }
   }
+}
+
+TEST(Properties, FarIsolatedVertexKeepsTheSpaceOrder) {
+  // from 65 536 vertices the run numbers them along a Morton curve over the
+  // surface's box: an isolated vertex far off put the whole surface in one
+  // cell of the box of all points (the file's order, a third slower on a
+  // random sphere); the same run as without it, to the bit
+  const Mesh in = Renka_test::random_sphere(70000, 3);
+  Mesh with = in;
+  with.add_vertex(K::Point_3(1e9, 0, 0));
+  Mesh a = in, b = with;
+  const auto np = Renka::parameters::method(Method::uniform_area).number_of_iterations(2).lift_iterations(0);
+  Renka::smooth_mesh(a, np);
+  Renka::smooth_mesh(b, np);
+  for (const V v : a.vertices()) ASSERT_EQ(a.point(v), b.point(v)) << "vertex " << v;
 }
 
 TEST(Properties, PreserveVolumeKeepsTheVolume) {

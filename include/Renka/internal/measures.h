@@ -152,7 +152,7 @@ inline double sin_smallest_angle_below(const Vec3& a, const Vec3& b, const Vec3&
   const double b2 = bound * bound, t = b2 * p2 * (1 + 1e-9);
   const bool in_range = t > 1e-290 && t < 1e290 && shortest > 0;
   if (b2 > 1e-300 && in_range && x2 > t) return 2.0;
-  // floor <= bound, so floor^2 p2 is in range too
+  // floor <= bound, so floor^2 p2 does not overflow; where it underflows the test only gets stricter
   if (floor > 0 && floor * floor > 1e-300 && in_range && x2 < floor * floor * p2 * (1 - 1e-9)) return -1.0;
   const double product = std::sqrt(p2);
   if (!(product > 0) || !(shortest > 0)) return 0.0;

@@ -86,15 +86,19 @@ inline std::uint64_t spread_bits_3(std::uint64_t x) {
 /// The points' indices along a Morton (Z-order) curve over their bounding box,
 /// 21 bits per axis, ties by index: neighbours in space become neighbours in
 /// memory. Deterministic, and the same after a translation or a uniform scale.
-inline std::vector<Index> morton_order(const std::vector<Vec3>& pos) {
-  Vec3 lo = pos.empty() ? Vec3() : pos[0], hi = lo;
-  for (const Vec3& p : pos) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
+/// With `counts`, the grid spans the points i for which counts(i) holds (the
+/// surface's vertices: one isolated vertex far off put them all in one cell),
+/// the others in its nearest cells.
+template <typename Counts>
+std::vector<Index> morton_order(const std::vector<Vec3>& pos, const Counts& counts) {
+  Box3 box;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (counts(i)) box.add(pos[i]);
+  if (box.empty()) box.add(Vec3());
+  const Vec3 lo = box.lo, hi = box.hi;
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   const double scale = extent > 0 ? double((1 << 21) - 1) / extent : 0.0;
-  auto cell = [scale](double t) { return spread_bits_3(std::uint64_t(t * scale)); };
+  auto cell = [scale, extent](double t) { return spread_bits_3(std::uint64_t(std::clamp(t, 0.0, extent) * scale)); };
   std::vector<std::pair<std::uint64_t, Index>> key(pos.size());
   for (std::size_t i = 0; i < pos.size(); ++i) {
     const Vec3 d = pos[i] - lo;
@@ -104,6 +108,9 @@ inline std::vector<Index> morton_order(const std::vector<Vec3>& pos) {
   std::vector<Index> order(pos.size());
   for (std::size_t i = 0; i < pos.size(); ++i) order[i] = key[i].second;
   return order;
+}
+inline std::vector<Index> morton_order(const std::vector<Vec3>& pos) {
+  return morton_order(pos, [](std::size_t) { return true; });
 }
 
 /// Fills the rings of `m` (`ring_begin`, `ring`, `outer` with `with_outer`,

@@ -304,7 +304,7 @@ class Smoother {
   /// Renumbers verts_ and m_.pos along the Morton curve; input_number_ keeps
   /// each vertex's place in the mesh's order, for messages.
   void order_in_space() {
-    const std::vector<Index> order = morton_order(m_.pos);
+    const std::vector<Index> order = morton_order(m_.pos, [this](std::size_t i) { return on_face(i); });
     std::vector<vertex_descriptor> verts(order.size());
     std::vector<Vec3> pos(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
@@ -367,7 +367,7 @@ class Smoother {
 
   /// A CAD part, made of planar faces: at least `cad_flat_fraction` of the
   /// interior edges bend by under half a degree (CGAL's scans have 2-7%, its CAD
-  /// parts 16-78%), or a polyhedron most of whose edges are sharp (star.off,
+  /// parts 16-78%), or a polyhedron most of whose edges bend by over 60 degrees (star.off,
   /// six pyramids on a cube: no flat edge, and a scan's rule, which takes a
   /// sharp edge for a feature only between flat ones, let its tips slide 1% of
   /// the diagonal down the spikes). Its moves and flips keep every edge on its
@@ -377,13 +377,15 @@ class Smoother {
   bool looks_like_cad_part(const Edge_cos_map& bends) const {
     if (!st_.projects() || st_.feature_detection != Feature_detection::sharp_edges) return false;
     const double cos_half = std::cos(0.5 * 3.14159265358979323846 / 180.0);
+    // sharp by the default angle, not the caller's: a sharp_angle of 20 took bull.off for a polyhedron
+    const double cos_cad_sharp = std::cos(60.0 * 3.14159265358979323846 / 180.0);
     std::size_t interior = 0, flat = 0, sharp = 0;
     for (edge_descriptor e : edges(tmesh_)) {
       const double c = get(bends, e);
       if (c > 1.5) continue;
       ++interior;
       flat += c >= cos_half;
-      sharp += c < cos_sharp();
+      sharp += c < cos_cad_sharp;
     }
     return interior > 0 && (double(flat) >= cad_flat_fraction * double(interior) ||
                             double(sharp) >= cad_sharp_fraction * double(interior));
@@ -752,8 +754,10 @@ class Smoother {
     if (!(region_->has_isolated_vertex() ? valid_structure(tmesh_) : CGAL::is_valid_polygon_mesh(tmesh_)))
       throw std::logic_error("Renka::smooth_mesh: invalid halfedge structure after iteration " +
                              std::to_string(iteration));
-    for (const Vec3& p : m_.pos)
-      if (!is_finite(p))
+    // a vertex on no face is never moved, and far off a tiny surface it
+    // lies beyond the doubles in the unit frame
+    for (std::size_t i = 0; i < m_.pos.size(); ++i)
+      if (on_face(i) && !is_finite(m_.pos[i]))
         throw std::logic_error("Renka::smooth_mesh: non-finite position after iteration " + std::to_string(iteration));
   }
 
