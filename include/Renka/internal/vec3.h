@@ -108,7 +108,8 @@ double surface_diagonal(const std::vector<Vec3>& pos, const Triangles& tri) {
 }
 
 /// The frame a run computes in: user coordinates translated to the centre of
-/// their bounding box and scaled by a power of two to an extent in [1, 2)
+/// the bounding box of the surface's vertices (of_surface; a Smoother: those
+/// on a face) and scaled by a power of two to an extent in [1, 2)
 /// (below 1 only for an extent below 2^-1022), so
 /// that the same mesh at any scale gives the same result to rounding and no
 /// squared area overflows or underflows. Scaling by a power of two is exact.
