@@ -4,6 +4,7 @@
 
 #include <Renka/internal/delaunay_flips.h>
 #include <Renka/internal/features.h>
+#include <Renka/internal/lift.h>
 #include <Renka/internal/surface_model.h>
 #include <Renka/internal/predicates.h>
 #include <Renka/internal/relocation.h>
@@ -283,6 +284,66 @@ TEST(Relocation, LaplacianIsProjectedCentroid) {
   EXPECT_NEAR(d.x, c.x - s.p0.x, 1e-14);
   EXPECT_NEAR(d.y, c.y - s.p0.y, 1e-14);
   EXPECT_NEAR(d.z, 0.0, 1e-14);
+}
+
+// --- the worst-triangle stage's checks ----------------------------------------
+
+// The bends of the star with its centre at v, as two passes define them: no
+// triangle flat at v, none turned by more than cos_turn, no consecutive pair
+// bent more than at p0 or than cos_bend.
+bool bends_kept_by_definition(const Star& s, const Vec3& v, double cos_turn, double cos_bend) {
+  std::vector<Vec3> n(s.ring.n);
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Vec3 a = cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v);
+    if (!(norm(a) > 0)) return false;
+    n[k] = (1.0 / norm(a)) * a;
+    if (s.tri[k].twice_area > 0 && dot(n[k], s.tri[k].unit_normal) < cos_turn) return false;
+  }
+  for (int k = 0; k < s.ring.n; ++k) {
+    const int j = s.ring.next(k);
+    if (dot(n[j], n[k]) < std::min(cos_bend, dot(s.tri[j].unit_normal, s.tri[k].unit_normal))) return false;
+  }
+  return true;
+}
+
+TEST(Lift, OnePassChecksAreTheirDefinitions) {
+  // keeps_orientation_and_bends is keeps_orientation and the bends' two-pass
+  // definition, and star_min_sine the smallest sine of the star's triangles
+  // (to the bit, or at most the floor where the smallest is), on random
+  // stars, flat to folded, and trial centres from near p0 to far off
+  Rng rng(23);
+  const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
+  std::size_t kept = 0, refused = 0, stopped = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Test_star t = random_star(rng, 3 + trial % 10, trial % 4 == 0 ? 0.0 : rng.uniform(0.0, 1.0));
+    Measured_star m(t.p0, t.ring);
+    if (!m.ok) continue;
+    gather_outer_sides(m.star, m.scratch.data());
+    const double reach = std::pow(10.0, rng.uniform(-4, 0));
+    const Vec3 v = t.p0 + reach * Vec3(rng.normal(), rng.normal(), 0.3 * rng.normal());
+    for (const double cos_bend : {-1.0, 0.0, 0.88}) {
+      const bool fused = keeps_orientation_and_bends(m.star, v, cos_turn, cos_bend);
+      ASSERT_EQ(fused, keeps_orientation(m.star, v) && bends_kept_by_definition(m.star, v, cos_turn, cos_bend))
+          << "trial " << trial;
+      ++(fused ? kept : refused);
+    }
+    double smallest = 1.0;
+    for (int k = 0; k < m.star.ring.n; ++k)
+      smallest = std::min(smallest, sin_smallest_angle(v, m.star.ring(k), m.star.ring(m.star.ring.next(k))));
+    int first = trial % m.star.ring.n;
+    ASSERT_EQ(star_min_sine(m.star, v, -1.0, first), smallest) << "trial " << trial;
+    const double floor = smallest * (1 + 1e-3 * rng.normal());
+    const double q = star_min_sine(m.star, v, floor, first);
+    if (q <= floor) {
+      ++stopped;
+      ASSERT_LE(smallest, floor * (1 + 1e-9)) << "trial " << trial;
+    } else {
+      ASSERT_EQ(q, smallest) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(kept, std::size_t(5000));
+  EXPECT_GT(refused, std::size_t(5000));
+  EXPECT_GT(stopped, std::size_t(2000));
 }
 
 // --- categorization -------------------------------------------------------

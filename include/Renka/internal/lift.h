@@ -26,32 +26,41 @@ namespace internal {
 /// (the dihedral angles with the triangles outside the star change by no more).
 constexpr double lift_max_turn_degrees = 30.0;
 
-/// The star with its centre at v bends no more than it did at p0, or than
+/// The star with its centre at v neither folds nor flattens
+/// (keeps_orientation) and bends no more than it did at p0, or than
 /// `cos_bend` (cosine of the angle between consecutive triangles' normals),
 /// and no triangle's normal turns by more than `cos_turn`. Sliding a vertex
 /// along a feature line of a CAD part rotates the long triangles that span a
-/// cylinder; without this they fold against their neighbours.
-inline bool keeps_bends(const Star& s, const Vec3& v, double cos_turn, double cos_bend) {
-  Vec3 prev_new, prev_old;
-  for (int k = 0; k <= s.ring.n; ++k) {
-    const int j = k == s.ring.n ? 0 : k;
-    const Vec3 a = cross(s.ring(j) - v, s.ring(s.ring.next(j)) - v);
+/// cylinder; without this they fold against their neighbours. One pass, each
+/// triangle's new normal made once; the outer sides must have been gathered
+/// (gather_outer_sides).
+inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos_turn, double cos_bend) {
+  Vec3 first_new, prev_new, prev_old;
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Star_entry& e = s.tri[k];
+    const Vec3 a = cross(e.outer_a - v, e.outer_b - v);
+    const Vec3& ref = e.twice_area > 0 ? e.unit_normal : s.normal;
+    if (!(dot(ref, a) > 0)) return false;
+    if (dot(ref, s.normal) > 0 && !(dot(a, s.normal) > 0)) return false;
     const double la = norm(a);
     if (!(la > 0)) return false;
     const Vec3 n = (1.0 / la) * a;
-    if (s.tri[j].twice_area > 0 && dot(n, s.tri[j].unit_normal) < cos_turn) return false;
-    if (k > 0 && dot(n, prev_new) < std::min(cos_bend, dot(s.tri[j].unit_normal, prev_old))) return false;
+    if (e.twice_area > 0 && dot(n, e.unit_normal) < cos_turn) return false;
+    if (k > 0 && dot(n, prev_new) < std::min(cos_bend, dot(e.unit_normal, prev_old))) return false;
+    if (k == 0) first_new = n;
     prev_new = n;
-    prev_old = s.tri[j].unit_normal;
+    prev_old = e.unit_normal;
   }
-  return true;
+  // the bend between the last triangle and the first
+  return !(dot(first_new, prev_new) < std::min(cos_bend, dot(s.tri[0].unit_normal, prev_old)));
 }
 
-/// The star with its centre at v neither folds (keeps_orientation) nor bends
-/// (keeps_bends), keeps its sides of the sharp angle, and stays on the input.
+/// The star with its centre at v neither folds nor bends
+/// (keeps_orientation_and_bends), keeps its sides of the sharp angle, and
+/// stays on the input.
 inline bool star_allowed(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
   static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
-  if (!keeps_orientation(s, v) || !keeps_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0) ||
+  if (!keeps_orientation_and_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0) ||
       (ctx.model && !keeps_sides(s, v, ctx.sharp)))
     return false;
   return !(ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx));
@@ -70,6 +79,7 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   Star_category sc;
   if (!movable_star(m, i, ctx, scratch, s, sc, out)) return out;
   if (sc.category == Vertex_category::corner) return out;
+  gather_outer_sides(s, scratch);
   Vec3 dirs[8];
   int ndirs = 0;
   if (sc.category == Vertex_category::crease) {

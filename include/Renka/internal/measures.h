@@ -143,20 +143,30 @@ inline double cos_smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
 /// only needs the values below the min so far (star_min_sine) gets the same min.
 /// Likewise, where the sine is certainly below `floor` (by the same margin),
 /// -1: a caller that stops at a sine of at most `floor` stops there too.
-inline double sin_smallest_angle_below(const Vec3& a, const Vec3& b, const Vec3& c, double bound,
-                                       double floor = -1) {
-  const double l0 = norm2(b - a), l1 = norm2(c - b), l2 = norm2(a - c);
+/// `l1` is |c - b|^2, given (sin_smallest_angle_below computes it): the
+/// compass search measures each outer side of a star some hundreds of times.
+inline double sin_smallest_angle_below_side(const Vec3& a, const Vec3& b, const Vec3& c, double l1, double bound,
+                                            double floor) {
+  const Vec3 ab = b - a, ac = c - a;
+  const double l0 = norm2(ab), l2 = norm2(ac);  // |a - c|^2 to the bit
   const double shortest = std::min({l0, l1, l2});
   const double p2 = std::max(l0 * l1, std::max(l1 * l2, l2 * l0));  // the two longer sides, squared
-  const double x2 = norm2(cross(b - a, c - a));                     // twice the area, squared
+  const double x2 = norm2(cross(ab, ac));                           // twice the area, squared
   const double b2 = bound * bound, t = b2 * p2 * (1 + 1e-9);
   const bool in_range = t > 1e-290 && t < 1e290 && shortest > 0;
   if (b2 > 1e-300 && in_range && x2 > t) return 2.0;
   // floor <= bound, so floor^2 p2 does not overflow; where it underflows the test only gets stricter
-  if (floor > 0 && floor * floor > 1e-300 && in_range && x2 < floor * floor * p2 * (1 - 1e-9)) return -1.0;
+  const double f2 = floor * floor;
+  if (floor > 0 && f2 > 1e-300 && in_range && x2 < f2 * p2 * (1 - 1e-9)) return -1.0;
   const double product = std::sqrt(p2);
   if (!(product > 0) || !(shortest > 0)) return 0.0;
   return std::sqrt(x2) / product;
+}
+
+/// sin_smallest_angle_below_side with |c - b|^2 computed here.
+inline double sin_smallest_angle_below(const Vec3& a, const Vec3& b, const Vec3& c, double bound,
+                                       double floor = -1) {
+  return sin_smallest_angle_below_side(a, b, c, norm2(c - b), bound, floor);
 }
 
 /// Sine of the smallest angle of triangle (a, b, c).

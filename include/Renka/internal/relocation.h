@@ -180,6 +180,10 @@ struct Star_entry {
   // stays_on_input: the distance of the triangle's centroid at v0 from the
   // input, measured at the first trial that needs it (negative: not yet)
   mutable double input_distance = -1;
+  // the compass search's copies (gather_outer_sides): the triangle's corners
+  // k and k + 1 of the ring and the squared side between them
+  Vec3 outer_a, outer_b;
+  double outer_side2 = 0;
 };
 
 /// A measured star: centre, ring, the normal of eq. (1) and its triangles.
@@ -441,17 +445,31 @@ inline bool keeps_sides(const Star& s, const Vec3& v, const Sharp_side& sharp) {
   return true;
 }
 
+/// Copies each triangle's outer corners and squared outer side into
+/// `scratch` (the star's entries), for star_min_sine: the compass search
+/// measures the same outer sides some two hundred times a star.
+inline void gather_outer_sides(const Star& s, Star_entry* scratch) {
+  for (int k = 0; k < s.ring.n; ++k) {
+    scratch[k].outer_a = s.ring(k);
+    scratch[k].outer_b = s.ring(s.ring.next(k));
+    scratch[k].outer_side2 = norm2(scratch[k].outer_b - scratch[k].outer_a);
+  }
+}
+
 /// The smallest angle's sine over the star with its centre at v; once it is
 /// at most `floor`, some value at most `floor` (the caller needs to know no
 /// more: most trials of the compass search stop at their first triangle, whose
 /// square roots and division are then left out). The scan starts at triangle
 /// `first` and leaves there the triangle that stopped it, which is likely to
 /// stop the next trial nearby too.
+/// The outer sides of the star must have been gathered (gather_outer_sides).
 inline double star_min_sine(const Star& s, const Vec3& v, double floor, int& first) {
   double q = 1.0;
   const int n = s.ring.n;
   for (int j = 0, k = first; j < n; ++j, k = k + 1 == n ? 0 : k + 1) {
-    q = std::min(q, sin_smallest_angle_below(v, s.ring(k), s.ring(s.ring.next(k)), q, std::min(floor, q)));
+    const Star_entry& e = s.tri[k];
+    // q > floor until the loop stops: floor is at most the bound
+    q = std::min(q, sin_smallest_angle_below_side(v, e.outer_a, e.outer_b, e.outer_side2, q, floor));
     if (q <= floor) {
       first = k;
       break;
