@@ -221,6 +221,23 @@ inline std::string target_of(const std::string& path) {
   return (d == "/" ? d : d + "/") + base;
 }
 
+/// Refuses a file the run could not put in place at the end: one that exists
+/// and is write-protected (as the shell's `>` and cp refuse it, though a
+/// rename could replace it), or a name longer than its folder takes (the
+/// rename would fail after the other file was in place). `target` is
+/// target_of(path).
+inline void check_writable(const std::string& path, const std::string& target) {
+  const std::size_t slash = target.find_last_of('/');
+  const std::string dir = target.substr(0, slash + 1), base = target.substr(slash + 1);
+  errno = 0;
+  const long most = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  if (most > 0 && base.size() > std::size_t(most))
+    throw Write_error("cannot write " + path + ": its name is longer than " + std::to_string(most) + " bytes");
+  struct stat st {};
+  if (::stat(target.c_str(), &st) == 0 && ::access(target.c_str(), W_OK) != 0)
+    throw Write_error("cannot write " + path + ": " + std::strerror(errno) + " (it exists and is write-protected)");
+}
+
 /// A stream buffer writing to a file descriptor, keeping the first error.
 class Fd_buffer : public std::streambuf {
  public:
@@ -268,6 +285,7 @@ class Atomic_file {
     struct stat st {};
     if (::stat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
       throw Write_error("cannot write " + path + ": it exists and is not a regular file");
+    check_writable(path, target_);
     mode_ = ::stat(target_.c_str(), &st) == 0 ? (st.st_mode & 07777) : default_mode();
     const std::string dir = target_.substr(0, target_.find_last_of('/') + 1);
     const std::string ext = lower_extension(target_);

@@ -19,9 +19,11 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <set>
 #include <unordered_map>
 #include <vector>
 
@@ -285,7 +287,14 @@ inline Soup parse_obj(std::string_view text) {
     const std::string_view key = in.tokens[0];
     if (in.truncated) throw Bad_input("a line of more than 32 values" + in.where());
     if (key == "v") {
-      if (in.tokens.size() < 4) throw Bad_input("vertex " + std::to_string(s.points.size()) + " has fewer than 3 coordinates" + in.where());
+      const std::size_t values = in.tokens.size() - 1;
+      if (values < 3) throw Bad_input("vertex " + std::to_string(s.points.size()) + " has fewer than 3 coordinates" + in.where());
+      // x y z, then a weight w, a colour r g b, or both: numbers all (two
+      // vertices on one line would otherwise make one, silently)
+      if (values != 3 && values != 4 && values != 6 && values != 7)
+        throw Bad_input("vertex " + std::to_string(s.points.size()) + " has " + std::to_string(values) +
+                        " values (3, 4, 6 or 7: x y z [w] [r g b])" + in.where());
+      for (std::size_t k = 4; k < in.tokens.size(); ++k) number(in.tokens[k], in);
       s.points.push_back({number(in.tokens[1], in), number(in.tokens[2], in), number(in.tokens[3], in)});
     } else if (key == "f" || key == "fo") {
       const std::size_t f = faces.size();
@@ -422,6 +431,26 @@ class Ply_body {
     return true;
   }
   std::string where() const { return ascii() ? " (line " + std::to_string(line_) + ")" : ""; }
+  /// ASCII: an element's instance is one line (blank lines between them are
+  /// passed over): its values may not run on into the next line, nor leave
+  /// values on it (a line of two values and one of four would otherwise make
+  /// two points of three, silently).
+  void begin_instance() {
+    if (!ascii()) return;
+    while (pos_ < body_.size() && (is_space(body_[pos_]) || body_[pos_] == '\n')) {
+      if (body_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    in_instance_ = true;
+  }
+  void end_instance(const std::string& element, std::size_t i) {
+    if (!ascii()) return;
+    in_instance_ = false;
+    while (pos_ < body_.size() && is_space(body_[pos_])) ++pos_;
+    if (pos_ < body_.size() && body_[pos_] != '\n' && body_[pos_] != '\0')
+      throw Bad_input("the PLY line of " + shown(element) + " " + std::to_string(i) +
+                      " holds more values than its properties" + where());
+  }
 
  private:
 #if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__)
@@ -438,7 +467,10 @@ class Ply_body {
   }
   std::string_view token() {
     while (pos_ < body_.size() && (is_space(body_[pos_]) || body_[pos_] == '\n')) {
-      if (body_[pos_] == '\n') ++line_;
+      if (body_[pos_] == '\n') {
+        if (in_instance_) throw Bad_input("a PLY line ends before the values of its element's properties" + where());
+        ++line_;
+      }
       ++pos_;
     }
     const std::size_t b = pos_;
@@ -449,6 +481,7 @@ class Ply_body {
   std::string_view body_;
   int format_;  // 0 ascii, 1 binary little endian, 2 binary big endian
   std::size_t line_, pos_ = 0;
+  bool in_instance_ = false;  // ASCII: between begin_instance() and end_instance()
 };
 
 /// The fewest bytes an instance of `e` takes.
@@ -487,6 +520,7 @@ inline Soup parse_ply(std::string_view text) {
   Lines head(text.substr(0, header_end), 0);
   int format = -1;
   std::vector<Ply_element> elements;
+  std::vector<std::set<std::string>> property_names;  // by element (a header may list many)
   head.next();  // "ply"
   if (head.tokens.size() != 1 || head.tokens[0] != "ply") throw Bad_input("the first line is not 'ply'");
   const std::size_t body_bytes = text.size() - body_begin;
@@ -505,6 +539,7 @@ inline Soup parse_ply(std::string_view text) {
           std::any_of(elements.begin(), elements.end(), [&](const Ply_element& e) { return e.name == t[1]; }))
         throw Bad_input("the PLY header declares a second '" + std::string(t[1]) + "' element" + head.where());
       elements.push_back({std::string(t[1]), count(t[2], "element count", body_bytes, 0, head), {}});
+      property_names.emplace_back();
     } else if (t[0] == "property") {
       if (elements.empty()) throw Bad_input("a PLY property comes before any element" + head.where());
       Ply_property p;
@@ -521,10 +556,9 @@ inline Soup parse_ply(std::string_view text) {
         throw Bad_input("a PLY property line needs a type and a name" + head.where());
       }
       // a second property of one name in an element: which one is meant would be a guess
-      for (const Ply_property& q : elements.back().properties)
-        if (q.name == p.name)
-          throw Bad_input("the PLY element '" + shown(elements.back().name) + "' has a second property '" +
-                          shown(p.name) + "'" + head.where());
+      if (!property_names.back().insert(p.name).second)
+        throw Bad_input("the PLY element '" + shown(elements.back().name) + "' has a second property '" +
+                        shown(p.name) + "'" + head.where());
       elements.back().properties.push_back(p);
     } else {
       throw Bad_input("'" + shown(t[0]) + "' is not a PLY header keyword" + head.where());
@@ -551,7 +585,10 @@ inline Soup parse_ply(std::string_view text) {
       const auto& p = e.properties[k];
       for (int c = 0; c < 3 && vertex; ++c)
         if (!p.list && p.name == std::string(1, char('x' + c))) xyz[c] = int(k);
-      if (face && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) indices = int(k);
+      if (face && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+        if (indices >= 0) throw Bad_input("the PLY face element has both vertex_indices and vertex_index");
+        indices = int(k);
+      }
     }
     if (vertex)
       for (int c = 0; c < 3; ++c)
@@ -565,6 +602,7 @@ inline Soup parse_ply(std::string_view text) {
     if (face) s.triangles.reserve(e.count);
     for (std::size_t i = 0; i < e.count; ++i) {
       std::array<double, 3> point{};
+      body.begin_instance();
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const auto& p = e.properties[k];
         if (!p.list) {
@@ -589,6 +627,7 @@ inline Soup parse_ply(std::string_view text) {
           throw Bad_input("a PLY list of " + std::to_string((long long)n) + " items cannot fit in the file" + body.where());
         for (long long j = 0; j < (long long)n; ++j) body.value(p.type);
       }
+      body.end_instance(e.name, i);
       if (vertex) s.points.push_back(point);
     }
     have_vertices = have_vertices || vertex;
@@ -601,6 +640,32 @@ inline Soup parse_ply(std::string_view text) {
 }
 
 namespace detail {
+
+/// A key of the readers' hash maps, mixed with a seed drawn once a process:
+/// what the maps hold, and so the mesh read, does not depend on the seed, but
+/// no file can be made to put its keys in one bucket (1.6 MB of STL points
+/// made for the fixed hash before took 14 s to read, and TS vertex ids that
+/// are multiples of a table's size 23 s for 5 MB).
+inline std::uint64_t mixed(std::uint64_t x) {
+  static const std::uint64_t seed = [] {
+    std::uint64_t v = std::uint64_t(reinterpret_cast<std::uintptr_t>(&v));  // if no random device answers
+    try {
+      std::random_device rd;
+      v ^= std::uint64_t(rd()) << 32 ^ std::uint64_t(rd());
+    } catch (const std::exception&) {
+    }
+    return v;
+  }();
+  x ^= seed;  // the finaliser of splitmix64 (S. Vigna): each bit of x moves every bit of the result
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+/// Hashes an integer vertex id (TS) by mixed().
+struct Id_hash {
+  std::size_t operator()(long long k) const { return std::size_t(mixed(std::uint64_t(k))); }
+};
 
 /// Merges points given by value (STL) into indexed vertices; -0 and +0 are one.
 class Point_merger {
@@ -619,9 +684,7 @@ class Point_merger {
  private:
   using Key = std::array<std::uint64_t, 3>;
   struct Hash {
-    std::size_t operator()(const Key& k) const {
-      return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ (k[1] + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full ^ k[2]);
-    }
+    std::size_t operator()(const Key& k) const { return std::size_t(mixed(mixed(mixed(k[0]) ^ k[1]) ^ k[2])); }
   };
   std::unordered_map<Key, std::size_t, Hash> map_;
 };
@@ -716,11 +779,31 @@ inline Soup parse_stl(std::string_view text) {
     }
     return s;
   }
-  if (ascii_start) return parse_ascii_stl(text);
-  if (text.size() >= 84)
-    throw Bad_input("binary STL: the header announces " + std::to_string(n) + " triangles, " +
-                    std::to_string(84 + 50 * std::size_t(n)) + " bytes, but the file has " + std::to_string(text.size()));
+  const std::string binary_fault = "the header announces " + std::to_string(n) + " triangles, " +
+                                   std::to_string(84 + 50 * std::size_t(n)) + " bytes, but the file has " +
+                                   std::to_string(text.size());
+  if (ascii_start) {
+    try {
+      return parse_ascii_stl(text);
+    } catch (const Bad_input& e) {
+      // a binary file whose 80-byte header starts with "solid", as many
+      // exporters write it, cut short or padded: say both
+      if (text.size() >= 84 && text.find('\0') != std::string_view::npos)
+        throw Bad_input(std::string("neither ASCII STL (") + e.what() + ") nor binary STL (" + binary_fault + ")");
+      throw;
+    }
+  }
+  if (text.size() >= 84) throw Bad_input("binary STL: " + binary_fault);
   throw Bad_input("neither ASCII STL (no 'solid') nor binary STL (shorter than 84 bytes)");
+}
+
+/// Whether a word that is none of TSurf's vertex and face records looks like
+/// one misspelt: one of them in another case, or one with letters after it
+/// (trgl, TRGLE, VRTX2).
+inline bool looks_like_ts_record(std::string_view key) {
+  for (std::string_view r : {"vrtx", "pvrtx", "atom", "patom", "trgl"})
+    if (key.size() >= r.size() && detail::is_keyword(key.substr(0, r.size()), r)) return true;
+  return false;
 }
 
 /// GOCAD TSurf (.ts): VRTX / PVRTX id x y z, ATOM / PATOM id id-of-vertex,
@@ -732,7 +815,7 @@ inline Soup parse_ts(std::string_view text) {
   if (!in.next() || in.tokens[0] != "GOCAD" || in.tokens.size() < 2 || in.tokens[1] != "TSurf")
     throw Bad_input("the file does not start with 'GOCAD TSurf'");
   Soup s;
-  std::unordered_map<long long, std::size_t> id;
+  std::unordered_map<long long, std::size_t, Id_hash> id;
   bool in_header = false, ended = false;  // ended: the last line read is END
   while (in.next()) {
     const std::string_view key = in.tokens[0];
@@ -765,6 +848,9 @@ inline Soup parse_ts(std::string_view text) {
         t[std::size_t(j)] = it->second;
       }
       s.triangles.push_back(t);
+    } else if (looks_like_ts_record(key)) {
+      // the other lines are read over: a misspelt record would leave a hole or a lost vertex
+      throw Bad_input("'" + shown(key) + "' is not a TSurf keyword (VRTX, PVRTX, ATOM, PATOM, TRGL)" + in.where());
     }
   }
   if (!ended) throw Bad_input("the file does not end with END (cut short?)");

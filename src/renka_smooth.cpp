@@ -85,8 +85,9 @@ std::string usage_text() {
          "  --quiet               print nothing on success\n"
          "  --version             print the version\n"
          "an option's value may also follow '=': --iterations=5\n"
-         "exit status: 0 success, 1 usage error, 2 bad input, 3 an output cannot be written\n"
-         "(with 1, 2 or 3 nothing is written: OUTPUT and the report go through temporaries)\n";
+         "exit status: 0 success, 1 usage error, 2 bad input, 3 an output cannot be written,\n"
+         "4 the result failed its check (a fault of renka-smooth: please report it)\n"
+         "(with 1 to 4 nothing is written: OUTPUT and the report go through temporaries)\n";
 }
 
 struct Usage_error : std::runtime_error {
@@ -141,8 +142,16 @@ Options parse(int argc, char** argv) {
       positional.insert(positional.end(), args.begin() + i + 1, args.end());
       break;
     }
-    if (a == "--help" || a == "-h") { std::cout << usage_text(); std::exit(0); }
-    else if (a == "--version") { std::cout << "renka-smooth " << RENKA_VERSION << "\n"; std::exit(0); }
+    if (a == "--help" || a == "-h" || a == "--version") {
+      if (a == "--version") std::cout << "renka-smooth " << RENKA_VERSION << "\n";
+      else std::cout << usage_text();
+      std::cout.flush();
+      if (!std::cout) {  // a full disk or a closed pipe
+        std::cerr << "renka-smooth: cannot write to standard output\n";
+        std::exit(3);
+      }
+      std::exit(0);
+    }
     else if (a == "--method") {
       o.method_name = value();
       auto it = methods.find(o.method_name);
@@ -174,7 +183,10 @@ Options parse(int argc, char** argv) {
       if (!(o.s.sharp_angle >= 0 && o.s.sharp_angle <= 180)) throw Usage_error("--sharp-angle needs 0 <= DEG <= 180");
       o.s.feature_detection = Renka::Feature_detection::sharp_edges;
     }
-    else if (a == "--features") o.features = value();
+    else if (a == "--features") {
+      o.features = value();
+      if (o.features.empty()) throw Usage_error("--features needs a file name");
+    }
     else if (a == "--preserve-volume") o.s.preserve_volume = true;
     else if (a == "--seed-settings") o.seed_settings = true;
     else if (a == "--report") {
@@ -256,12 +268,14 @@ void check_paths(const Options& o) {
   char buf[PATH_MAX + 1];
   const std::string input = ::realpath(o.input.c_str(), buf) ? std::string(buf) : o.input;
   const std::string output = renka_cli::target_of(o.output);
+  renka_cli::check_writable(o.output, output);  // now, not after the run
   if (!o.in_place && output == input)
     throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
   const std::string features = o.features.empty() ? std::string() : ::realpath(o.features.c_str(), buf) ? std::string(buf) : o.features;
   if (!features.empty() && output == features) throw Usage_error("OUTPUT is the --features file; refusing to overwrite it");
   if (o.report.empty() || o.report == "-") return;
   const std::string report = renka_cli::target_of(o.report);
+  renka_cli::check_writable(o.report, report);
   if (report == input) throw Usage_error("--report names the INPUT file; refusing to overwrite it");
   if (report == output) throw Usage_error("--report names the OUTPUT file");
   if (!features.empty() && report == features) throw Usage_error("--report names the --features file; refusing to overwrite it");
@@ -348,16 +362,24 @@ int main(int argc, char** argv) {
   if (progress) std::fprintf(stderr, "\n");
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
-  const Renka::Mesh_quality after = [&] {
-    const Renka::internal::Stopwatch watch(tool.quality);
-    return renka_cli::result_quality(mesh, st, density);
-  }();
-  const double h = [&] {
+  Renka::Mesh_quality after;
+  double h = 0;
+  try {  // a fault of the library's result ends the run here, before anything is written
+    {
+      const Renka::internal::Stopwatch watch(tool.quality);
+      after = renka_cli::result_quality(mesh, st, density);
+    }
     const Renka::internal::Stopwatch watch(tool.hausdorff);
-    return with_h ? Renka::internal::hausdorff_percent_of(std::move(original_points), std::move(original_triangles),
-                                                          mesh, o.s.number_of_threads)
-                  : 0.0;
-  }();
+    if (with_h)
+      h = Renka::internal::hausdorff_percent_of(std::move(original_points), std::move(original_triangles), mesh,
+                                                o.s.number_of_threads);
+  } catch (const Renka::Invalid_input& e) {
+    std::cerr << "renka-smooth: the result of the run is not a valid mesh, nothing is written: " << e.what() << "\n";
+    return 4;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "renka-smooth: the figures of the result do not fit in memory; nothing is written\n";
+    return 2;
+  }
 
   auto cat_out = mesh.add_property_map<renka_cli::Mesh::Vertex_index, std::uint8_t>("v:category", 0).first;
   for (auto v : mesh.vertices()) cat_out[v] = std::uint8_t(category[v]);

@@ -149,6 +149,58 @@ printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 3 4 5\n
 "$tool" "$work/twin.off" "$work/twin.stl" --iterations 0 2> "$work/err"
 check "STL of a triangle on its double exits 3" "[ $? -eq 3 ] && [ ! -e '$work/twin.stl' ] && grep -q 'no valid mesh' '$work/err'"
 
+# a target the run could not put in place is refused before the run, and no
+# other file is replaced: a name longer than the folder takes, a write-protected
+# file (checked as another user where this runs as root, whom no mode stops)
+echo precious > "$work/kept.off"
+"$tool" "$data/sphere162.off" "$work/kept.off" --report "$work/$(printf 'r%.0s' $(seq 300)).json" 2> "$work/err"
+check "an over-long report name exits 3, OUTPUT untouched" "[ $? -eq 3 ] && grep -qx precious '$work/kept.off' && grep -q 'longer than' '$work/err'"
+if [ "$(id -u)" -eq 0 ] && command -v setpriv > /dev/null; then
+  shared=$(mktemp -d) && chmod 777 "$shared" && cp "$data/sphere162.off" "$shared/in.off" && chmod 644 "$shared/in.off"
+  echo precious > "$shared/locked.off" && chmod 444 "$shared/locked.off"
+  setpriv --reuid=65534 --regid=65534 --clear-groups "$tool" "$shared/in.off" "$shared/locked.off" --quiet 2> "$work/err"
+  check "a write-protected OUTPUT exits 3 and is kept" "[ $? -eq 3 ] && grep -qx precious '$shared/locked.off' && grep -q 'write-protected' '$work/err'"
+  rm -rf "$shared"
+else
+  echo precious > "$work/locked.off" && chmod 444 "$work/locked.off"
+  "$tool" "$data/sphere162.off" "$work/locked.off" --quiet 2> "$work/err"
+  check "a write-protected OUTPUT exits 3 and is kept" "[ $? -eq 3 ] && grep -qx precious '$work/locked.off'"
+fi
+"$tool" "$data/sphere162.off" "$work/f.off" --features '' 2> /dev/null
+check "an empty --features exits 1" "[ $? -eq 1 ] && [ ! -e '$work/f.off' ]"
+if [ -w /dev/full ]; then
+  "$tool" --help > /dev/full 2> /dev/null
+  check "--help to a full disk exits 3" "[ $? -eq 3 ]"
+fi
+# no step, however large, takes a vertex beyond the doubles: a sphere near 1e300
+# with the seed's settings (no safety, no projection) and no step cap
+awk 'NR > 2 && NF == 3 { printf "%.17g %.17g %.17g\n", $1 * 1e300, $2 * 1e300, $3 * 1e300; next } { print }' \
+  "$data/sphere162.off" > "$work/far.off"
+"$tool" "$work/far.off" "$work/far_out.off" --seed-settings --method sodt --max-step 1e308 --iterations 5 --quiet
+check "a step cap of 1e308 near 1e300 exits 0 with finite coordinates" "[ $? -eq 0 ] && ! grep -qiE 'inf|nan' '$work/far_out.off'"
+
+# files made to defeat a reader's hash table or header check read in linear
+# time (a bound of a minute on what takes a tenth of a second: a hang check):
+# TS vertex ids all multiples of a hash table's size, a PLY header of 200 000 properties
+python3 - "$work" <<'PY'
+import sys
+w, p, n = sys.argv[1], 85229, 224
+lines = ["GOCAD TSurf 1", "TFACE"] + ["VRTX %d %d %d 0" % ((j * n + i) * p, i, j) for j in range(n) for i in range(n)]
+for j in range(n - 1):
+    for i in range(n - 1):
+        a = j * n + i
+        lines += ["TRGL %d %d %d" % (a * p, (a + 1) * p, (a + n + 1) * p), "TRGL %d %d %d" % (a * p, (a + n + 1) * p, (a + n) * p)]
+open(w + "/ids.ts", "w").write("\n".join(lines + ["END"]) + "\n")
+h = "ply\nformat ascii 1.0\nelement junk 0\n" + "".join("property char p%d\n" % i for i in range(200000))
+h += "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+h += "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+open(w + "/props.ply", "w").write(h)
+PY
+timeout 60 "$tool" "$work/ids.ts" "$work/ids.off" --iterations 0 --quiet
+check "TS ids that collide in a plain hash table read" "[ $? -eq 0 ] && [ -s '$work/ids.off' ]"
+timeout 60 "$tool" "$work/props.ply" "$work/props.off" --iterations 0 --quiet
+check "a PLY header of 200 000 properties reads" "[ $? -eq 0 ] && [ -s '$work/props.off' ]"
+
 # bad input: exit 2, one line naming the file, no output
 for f in "$data"/bad/*; do
   rm -f "$work/bad.off"

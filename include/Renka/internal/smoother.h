@@ -597,6 +597,7 @@ class Smoother {
     ctx.cos_bend = fopt_.cos_bend_bound;
     ctx.sharp = fopt_.sharp;
     ctx.step_cap_global = st_.max_step * (st_.local_step_cap ? input_mean_diameter_ : fig_.mean_diameter);
+    ctx.coordinate_bound = frame_.coordinate_bound();
     ctx.local_cap = st_.local_step_cap;
     ctx.preserve_volume = st_.preserve_volume;
     ctx.safety = st_.use_safety_constraints;
