@@ -7,7 +7,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh/IO/PLY.h>
-#include <CGAL/boost/graph/IO/GOCAD.h>
 #include <CGAL/boost/graph/IO/OBJ.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/IO/STL.h>
@@ -178,7 +177,9 @@ inline void mesh_from_soup(renka_io::Soup& soup, Mesh& mesh) {
 
 /// Reads `path` into `mesh` with the tool's own readers (src/mesh_readers.h);
 /// throws Bad_input naming the fault.
-inline void read_mesh(const std::string& path, Mesh& mesh) {
+/// With `ts_coordinate_system`, a TS file's coordinate system block goes
+/// there (Soup::ts_coordinate_system), for write_mesh.
+inline void read_mesh(const std::string& path, Mesh& mesh, std::string* ts_coordinate_system = nullptr) {
   const std::string ext = lower_extension(path);
   if (!supported_extension(ext))
     throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
@@ -187,7 +188,8 @@ inline void read_mesh(const std::string& path, Mesh& mesh) {
     const std::string bytes = renka_io::read_bytes(path);
     soup = renka_io::parse(ext, bytes);
   }
-  mesh_from_soup(soup, mesh);
+  if (ts_coordinate_system) *ts_coordinate_system = std::move(soup.ts_coordinate_system);
+  mesh_from_soup(soup, mesh);  // which empties the soup
 }
 
 /// The temporaries being written, for the signal handler to remove (fixed
@@ -443,11 +445,37 @@ inline void check_single_precision(const Mesh& mesh) {
   }
 }
 
+/// GOCAD TSurf: the vertices numbered from 1 in the mesh's order, and the
+/// coordinate system block read from a TS input when there was one (else
+/// none: GOCAD's default, z upwards, which CGAL's writer states whatever the
+/// input said, and so turned a depth into an elevation).
+inline bool write_ts(std::ostream& os, const Mesh& mesh, const std::string& coordinate_system) {
+  os << "GOCAD TSurf 1\nHEADER {\nname: renka-smooth\n}\n";
+  if (!coordinate_system.empty()) os << coordinate_system << "\n";
+  os << "TFACE\n";
+  std::vector<std::size_t> number(mesh.num_vertices(), 0);  // by index, removed ones included
+  std::size_t next = 0;
+  for (auto v : mesh.vertices()) {
+    number[std::size_t(v)] = ++next;
+    const auto& p = mesh.point(v);
+    os << "VRTX " << next << ' ' << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  for (auto f : mesh.faces()) {
+    os << "TRGL";
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) os << ' ' << number[std::size_t(v)];
+    os << '\n';
+  }
+  os << "END\n";
+  return bool(os);
+}
+
 /// Writes `mesh` to `file` in the format of its extension (ASCII with 17
 /// digits; PLY and STL binary, as CGAL writes them by default). With
 /// `with_properties` (PLY only) the mesh's simple vertex properties are
-/// written too, in ASCII. Throws Write_error.
-inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& mesh, bool with_properties = false) {
+/// written too, in ASCII. `ts_coordinate_system`: see write_ts. Throws
+/// Write_error.
+inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& mesh, bool with_properties = false,
+                       const std::string& ts_coordinate_system = std::string()) {
   std::ostream& os = file.stream();
   os.precision(17);
   const auto np = CGAL::parameters::stream_precision(17);
@@ -468,7 +496,7 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
     } else if (ext == "obj") {
       ok = CGAL::IO::write_OBJ(os, mesh, np);
     } else if (ext == "ts") {
-      ok = CGAL::IO::write_GOCAD(os, mesh, np);
+      ok = write_ts(os, mesh, ts_coordinate_system);
     }
   } catch (const Write_error&) {
     throw;

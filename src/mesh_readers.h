@@ -42,6 +42,9 @@ struct Bad_input : std::runtime_error {
 struct Soup {
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<std::size_t, 3>> triangles;
+  // TS: the GOCAD_ORIGINAL_COORDINATE_SYSTEM block (its lines, the words of
+  // each one space apart), for a TS written back: empty when there is none
+  std::string ts_coordinate_system;
 };
 
 /// The most a pipe (a FIFO, a process substitution) may deliver.
@@ -807,8 +810,10 @@ inline bool looks_like_ts_record(std::string_view key) {
 }
 
 /// GOCAD TSurf (.ts): VRTX / PVRTX id x y z, ATOM / PATOM id id-of-vertex,
-/// TRGL a b c by vertex id; ids are any distinct integers. Other lines
-/// (HEADER blocks, properties, TFACE, END) are read over.
+/// TRGL a b c by vertex id; ids are any distinct integers. The coordinate
+/// system block is kept (Soup::ts_coordinate_system: its z may count depth,
+/// downwards); other lines (HEADER blocks, properties, TFACE, END) are read
+/// over.
 inline Soup parse_ts(std::string_view text) {
   using namespace detail;
   Lines in(text, 0);
@@ -826,6 +831,17 @@ inline Soup parse_ts(std::string_view text) {
     }
     if (key.substr(0, 7) == "HEADER{" || (key == "HEADER" && in.tokens.size() > 1 && in.tokens[1].substr(0, 1) == "{")) {
       in_header = in.tokens.back().find('}') == std::string_view::npos;
+    } else if (key == "GOCAD_ORIGINAL_COORDINATE_SYSTEM") {
+      if (!s.ts_coordinate_system.empty()) throw Bad_input("a second coordinate system block" + in.where());
+      std::string block = "GOCAD_ORIGINAL_COORDINATE_SYSTEM";
+      for (;;) {
+        if (!in.next()) throw Bad_input("the file ends inside its coordinate system block");
+        block += '\n';
+        for (std::size_t k = 0; k < in.tokens.size(); ++k) (block += k ? " " : "") += in.tokens[k];
+        if (in.tokens[0] == "END_ORIGINAL_COORDINATE_SYSTEM") break;
+        if (block.size() > 65536) throw Bad_input("a coordinate system block of more than 64 KB" + in.where());
+      }
+      s.ts_coordinate_system = block;
     } else if (key == "VRTX" || key == "PVRTX") {
       if (in.tokens.size() < 5) throw Bad_input("a " + std::string(key) + " line needs an id and 3 coordinates" + in.where());
       const long long k = integer(in.tokens[1], "vertex id", in);

@@ -310,10 +310,11 @@ int main(int argc, char** argv) {
     return 3;
   }
   renka_cli::Mesh mesh;
+  std::string ts_coordinate_system;  // of a TS input, for a TS output
   Tool_seconds tool;
   try {
     const Renka::internal::Stopwatch watch(tool.read);
-    renka_cli::read_mesh(o.input, mesh);
+    renka_cli::read_mesh(o.input, mesh, &ts_coordinate_system);
   } catch (const renka_cli::Bad_input& e) {
     std::cerr << "renka-smooth: " << o.input << ": " << e.what() << "\n";
     return 2;
@@ -393,7 +394,7 @@ int main(int argc, char** argv) {
     renka_cli::Atomic_file out(o.output, 0);
     {
       const Renka::internal::Stopwatch watch(tool.write);
-      renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density);
+      renka_cli::write_mesh(out, renka_cli::lower_extension(o.output), mesh, o.write_density, ts_coordinate_system);
     }
     std::unique_ptr<renka_cli::Atomic_file> report;
     if (!o.report.empty() && o.report != "-") {

@@ -201,6 +201,13 @@ check "TS ids that collide in a plain hash table read" "[ $? -eq 0 ] && [ -s '$w
 timeout 60 "$tool" "$work/props.ply" "$work/props.off" --iterations 0 --quiet
 check "a PLY header of 200 000 properties reads" "[ $? -eq 0 ] && [ -s '$work/props.off' ]"
 
+# a TS file's coordinate system comes back in a TS output (its z may count depth)
+printf 'GOCAD TSurf 1\nHEADER {\nname: d\n}\nGOCAD_ORIGINAL_COORDINATE_SYSTEM\nNAME Default\nAXIS_NAME "X" "Y" "Z"\nAXIS_UNIT "ft" "ft" "ft"\nZPOSITIVE Depth\nEND_ORIGINAL_COORDINATE_SYSTEM\nTFACE\nVRTX 1 0 0 0\nVRTX 2 1 0 0\nVRTX 3 0 1 0\nVRTX 4 0 0 1\nTRGL 1 3 2\nTRGL 1 2 4\nTRGL 1 4 3\nTRGL 2 3 4\nEND\n' > "$work/depth.ts"
+"$tool" "$work/depth.ts" "$work/depth_out.ts" --iterations 0 --quiet
+check "a TS output keeps the input's coordinate system" "[ $? -eq 0 ] && grep -qx 'ZPOSITIVE Depth' '$work/depth_out.ts' && grep -qx 'AXIS_UNIT \"ft\" \"ft\" \"ft\"' '$work/depth_out.ts' && [ \$(grep -c '^TRGL' '$work/depth_out.ts') -eq 4 ]"
+"$tool" "$work/depth_out.ts" "$work/depth_again.off" --iterations 0 --quiet
+check "the TS written reads back" "[ $? -eq 0 ] && [ \"\$(sed -n 2p '$work/depth_again.off')\" = '4 4 0' ]"
+
 # bad input: exit 2, one line naming the file, no output
 for f in "$data"/bad/*; do
   rm -f "$work/bad.off"
