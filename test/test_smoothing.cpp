@@ -1451,6 +1451,33 @@ TEST(Density, FeatureSizeIsTheSameEveryTime) {
   for (auto v : a.vertices()) ASSERT_EQ(a.point(v), b.point(v));
 }
 
+TEST(Density, AQuadraticTriangulationIsRefusedBeforeItIsBuilt) {
+  // points on two skew lines: their Delaunay triangulation has some n^2 / 4
+  // cells (20 000 points: 100 million, 11 GB); refused against a budget of
+  // 100 MB from a sample's triangulation, where a sphere of as many points
+  // (some seven cells a point) passes
+  using Renka::internal::Pole_triangulation;
+  using Renka::internal::Vec3;
+  const std::size_t n = 20000;
+  std::vector<Vec3> lines, sphere;
+  Renka_test::Rng rng(5);
+  for (std::size_t i = 0; i < n / 2; ++i) {
+    lines.push_back(Vec3(double(i) / n, 0, 0));
+    lines.push_back(Vec3(0, double(i) / n, 1));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 p(rng.normal(), rng.normal(), rng.normal());
+    sphere.push_back((1.0 / norm(p)) * p);
+  }
+  try {
+    Renka::internal::check_pole_triangulation_size(Pole_triangulation::input(lines), 1e8);
+    FAIL() << "the skew lines were not refused";
+  } catch (const Renka::Invalid_input& e) {
+    EXPECT_NE(std::string(e.what()).find("curvature density"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(Renka::internal::check_pole_triangulation_size(Pole_triangulation::input(sphere), 1e8));
+}
+
 TEST(Density, SpheresOfSeveralRadii) {
   for (double R : {0.5, 1.0, 3.0}) {
     // the densities are computed on the meshes being smoothed: a random sphere

@@ -24,8 +24,15 @@
 #include <iterator>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
+
+#if defined(__has_include)
+#if __has_include(<unistd.h>)
+#include <unistd.h>  // sysconf, for physical_memory_bytes
+#endif
+#endif
 
 namespace Renka {
 namespace internal {
@@ -52,6 +59,48 @@ struct Pole_triangulation {
   /// Spatially sorted insertion.
   static void build(DT& dt, const Input& pts) { dt.insert(pts.begin(), pts.end()); }
 };
+
+/// About the bytes a cell of the pole triangulation takes (its handles, the
+/// cached circumcentre, the container's share): 1.76 GB held the 16 million
+/// cells of two skew lines of 4000 points each.
+constexpr double pole_cell_bytes = 110;
+
+/// The machine's memory in bytes, or 0 where the system does not say.
+inline double physical_memory_bytes() {
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+#else
+  return 0.0;
+#endif
+}
+
+/// Refuses (Invalid_input) points whose Delaunay triangulation would take
+/// more than `budget` bytes: points near a few lines make one that grows with
+/// the square of their number (two skew lines of 16 000 points: tens of GB,
+/// which no error would have stopped before the system ended the program).
+/// The triangulation of `sample` points spread over the input tells: a
+/// surface's has some seven cells a point at any size; one of more than 30
+/// is taken to grow with the square. Nothing else depends on it: the
+/// densities are those of the whole triangulation, built after it.
+inline void check_pole_triangulation_size(const Pole_triangulation::Input& pts, double budget,
+                                          std::size_t sample = 2048) {
+  const std::size_t n = pts.size();
+  if (!(budget > 0) || n < 8 * sample) return;
+  Pole_triangulation::Input few;
+  few.reserve(sample);
+  for (std::size_t k = 0; k < sample; ++k) few.push_back(pts[k * (n / sample)]);
+  Pole_triangulation::DT dt;
+  Pole_triangulation::build(dt, few);
+  const double per_point = double(dt.number_of_finite_cells()) / double(sample);
+  if (per_point <= 30) return;
+  const double bytes = per_point * double(n) * (double(n) / double(sample)) * pole_cell_bytes;
+  if (bytes > budget)
+    throw Invalid_input("the feature-size density's Delaunay triangulation of these " + std::to_string(n) +
+                        " vertices would take some " + std::to_string(int(bytes / 1e9)) + " GB, more than the " +
+                        std::to_string(int(budget / 1e9)) + " GB there are (vertices near a few lines make one " +
+                        "that grows with the square of their number): use the curvature density");
+}
 
 /// What the passes over the Voronoi vertices gather per input point.
 struct Pole_search {
@@ -144,6 +193,7 @@ inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
   std::vector<double> lfs(n, inf);
   if (n == 0) return lfs;
   const Pole_triangulation::Input pts = Pole_triangulation::input(pos);
+  check_pole_triangulation_size(pts, physical_memory_bytes());
   DT dt;
   Pole_triangulation::build(dt, pts);
   if (dt.dimension() < 3) return lfs;
