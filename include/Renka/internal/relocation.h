@@ -521,8 +521,10 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
     Vec3 v = s.p0 + t * d;
     if (ctx.model) v = project(ctx, i, v, out.home);
     const bool check_surface = ctx.model && ctx.curved[i];
+    // projected, v lies on the input, in the frame's box
     const double most = ctx.coordinate_bound;
-    if (std::fabs(v.x) <= most && std::fabs(v.y) <= most && std::fabs(v.z) <= most &&
+    if (((ctx.model && out.home != no_index) ||
+         (std::fabs(v.x) <= most && std::fabs(v.y) <= most && std::fabs(v.z) <= most)) &&
         (!ctx.safety || keeps_orientation(s, v)) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
         (!ctx.model || !ctx.safety || keeps_sides(s, v, ctx.sharp))) {
