@@ -17,6 +17,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -178,8 +179,7 @@ TEST(Properties, SmallestAngleRaisedOnBadMeshes) {
 
 // a rigid motion and a scale: nothing in the shape-keeping rules may depend on
 // the frame or the unit
-Mesh rotated_and_scaled(const Mesh& in, double scale) {
-  const double a = 0.7, b = -1.1, c = 0.4;  // Euler angles
+Mesh rotated_and_scaled(const Mesh& in, double scale, double a = 0.7, double b = -1.1, double c = 0.4) {  // Euler angles
   const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c), sc = std::sin(c);
   const double r[3][3] = {{ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc},
                           {sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc},
@@ -396,6 +396,26 @@ TEST(Shape, RotatedAndScaledCadPartsKeepShapeAndFeatures) {
       EXPECT_LE(Renka::feature_distance_percent(in, out), 0.5) << what;
       EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << what;
       EXPECT_LE(fraction_under_30(out), fraction_under_30(in)) << what;
+    }
+}
+
+TEST(Shape, EdgesAtTheSharpAngleAreFeaturesWhateverTheRotation) {
+  // a hexagonal prism (test/data/hex_prism.off, its faces triangulated from
+  // jittered grids): its side edges bend by 60 degrees, the sharp angle, and
+  // were features or not with the rounding of a rotation (12 to 20 corners,
+  // 103 to 121 crease vertices, corners sliding 0.35% of the diagonal)
+  Mesh prism;
+  renka_cli::read_mesh(std::string(RENKA_SOURCE_DIR) + "/test/data/hex_prism.off", prism);
+  for (const auto& [a, b, c] : {std::array<double, 3>{0, 0, 0}, {0.7, -1.1, 0.4}, {2.1, 0.3, -0.9}, {-1.3, 1.4, 2.2}})
+    for (double scale : {1.0, 1e-3}) {
+      const Mesh in = rotated_and_scaled(prism, scale, a, b, c);
+      Mesh out = in;
+      const Renka::Smoothing_report r = Renka::smooth_mesh(out);
+      const std::string what = "rotation " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) +
+                               ", scale " + std::to_string(scale);
+      EXPECT_EQ(r.corners, 12u) << what;
+      EXPECT_EQ(r.creases, 126u) << what;
+      EXPECT_LE(Renka::hausdorff_percent(in, out), 0.01) << what;
     }
 }
 

@@ -152,8 +152,10 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{sharp_angle}
 ///     \cgalParamDescription{with `Feature_detection::sharp_edges`, the angle in degrees between
-///       the normals of an edge's faces above which it is a feature edge; a feature line turning by
-///       more than it at a vertex makes that vertex a corner.}
+///       the normals of an edge's faces from which on it is a feature edge; a feature line turning by
+///       as much at a vertex makes that vertex a corner. An edge or a turn within 0.001 degree below
+///       it counts as at it, so that the 60-degree edges of a hexagonal prism are features whatever
+///       the rounding of a rotation.}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{`60`}
 ///   \cgalParamNEnd

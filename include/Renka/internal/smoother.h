@@ -378,7 +378,7 @@ class Smoother {
     if (!st_.projects() || st_.feature_detection != Feature_detection::sharp_edges) return false;
     const double cos_half = std::cos(0.5 * 3.14159265358979323846 / 180.0);
     // sharp by the default angle, not the caller's: a sharp_angle of 20 took bull.off for a polyhedron
-    const double cos_cad_sharp = std::cos(60.0 * 3.14159265358979323846 / 180.0);
+    const double cos_cad_sharp = std::cos((60.0 - sharp_tolerance_degrees) * 3.14159265358979323846 / 180.0);
     std::size_t interior = 0, flat = 0, sharp = 0;
     for (edge_descriptor e : edges(tmesh_)) {
       const double c = get(bends, e);
@@ -407,7 +407,18 @@ class Smoother {
   /// Within this of the sharp angle an edge of a CAD part may only move away from it (Sharp_side).
   static constexpr double sharp_margin_degrees = 1.0;
 
-  double cos_sharp() const { return std::cos(st_.sharp_angle * 3.14159265358979323846 / 180.0); }
+  /// The cosine of the sharp angle, less sharp_tolerance_degrees: an edge
+  /// (or a feature line's turn) at the angle itself is sharp whatever the
+  /// rounding, as the 60-degree side edges of a hexagonal prism, which were
+  /// sharp or not with the rotation of the part (12 to 20 corners found).
+  double cos_sharp() const {
+    // 0 (every bend) and 180 (none) as they are
+    const double a = st_.sharp_angle >= 180 ? 180.0 : std::max(0.0, st_.sharp_angle - sharp_tolerance_degrees);
+    return std::cos(a * 3.14159265358979323846 / 180.0);
+  }
+  /// Far above the rounding of a bend (some 1e-14 degrees), far below any
+  /// angle a design gives.
+  static constexpr double sharp_tolerance_degrees = 1e-3;
 
   /// An edge whose faces' normals differ by less than this is flat (degrees).
   static constexpr double flat_degrees = 5.0;
