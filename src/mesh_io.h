@@ -231,7 +231,6 @@ inline std::string target_of(const std::string& path) {
 inline void check_writable(const std::string& path, const std::string& target) {
   const std::size_t slash = target.find_last_of('/');
   const std::string dir = target.substr(0, slash + 1), base = target.substr(slash + 1);
-  errno = 0;
   const long most = ::pathconf(dir.c_str(), _PC_NAME_MAX);
   if (most > 0 && base.size() > std::size_t(most))
     throw Write_error("cannot write " + path + ": its name is longer than " + std::to_string(most) + " bytes");

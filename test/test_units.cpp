@@ -286,6 +286,31 @@ TEST(Relocation, LaplacianIsProjectedCentroid) {
   EXPECT_NEAR(d.z, 0.0, 1e-14);
 }
 
+TEST(Frame, CoordinateBoundComesBackFinite) {
+  // the bound a move may not pass: 2^20 for an ordinary surface, and where the
+  // surface nears the largest doubles, below what comes back as infinite in
+  // user units, though above the surface's own points
+  const Unit_frame unit = Unit_frame::of(std::vector<Vec3>{Vec3(-1, -2, 0), Vec3(3, 1, 0.5)});
+  EXPECT_EQ(unit.coordinate_bound().x, std::ldexp(1.0, 20));
+  EXPECT_EQ(unit.coordinate_bound().z, std::ldexp(1.0, 20));
+  for (const double big : {1e300, 1e307, 1.7e308, -1.0}) {
+    // the last: a box off the origin, from 1e308 to 1.7e308
+    const std::vector<Vec3> box = big > 0 ? std::vector<Vec3>{Vec3(-big, -big, -big), Vec3(big, big, 0.5 * big)}
+                                          : std::vector<Vec3>{Vec3(1e308, 1e308, 1e308), Vec3(1.7e308, 1.7e308, 1.7e308)};
+    const Unit_frame f = Unit_frame::of(box);
+    const Vec3 b = f.coordinate_bound();
+    for (const Vec3& p : box) {
+      const Vec3 q = f.to_unit(p);
+      EXPECT_TRUE(std::fabs(q.x) <= b.x && std::fabs(q.y) <= b.y && std::fabs(q.z) <= b.z) << big;
+    }
+    for (const double sx : {-1.0, 1.0})
+      for (const double sz : {-1.0, 1.0}) {
+        const Vec3 u = f.to_user(Vec3(sx * b.x, b.y, sz * b.z));
+        EXPECT_TRUE(std::isfinite(u.x) && std::isfinite(u.y) && std::isfinite(u.z)) << big;
+      }
+  }
+}
+
 // --- the worst-triangle stage's checks ----------------------------------------
 
 // The bends of the star with its centre at v, as two passes define them: no

@@ -282,7 +282,7 @@ struct Sweep_context {
   double max_step = 0.05;
   double cos_bend = 0.88;  // the worst-triangle stage: cosine of the largest new bend (flip_dihedral_bound)
   double step_cap_global = 0;  // max_step times the mean diameter used for capping
-  double coordinate_bound = HUGE_VAL;  // no move goes beyond it (Unit_frame::coordinate_bound)
+  Vec3 coordinate_bound{HUGE_VAL, HUGE_VAL, HUGE_VAL};  // no move goes beyond it (Unit_frame::coordinate_bound)
   bool local_cap = true;
   bool preserve_volume = false;
   bool safety = true;
@@ -522,9 +522,9 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
     if (ctx.model) v = project(ctx, i, v, out.home);
     const bool check_surface = ctx.model && ctx.curved[i];
     // projected, v lies on the input, in the frame's box
-    const double most = ctx.coordinate_bound;
+    const Vec3& most = ctx.coordinate_bound;
     if (((ctx.model && out.home != no_index) ||
-         (std::fabs(v.x) <= most && std::fabs(v.y) <= most && std::fabs(v.z) <= most)) &&
+         (std::fabs(v.x) <= most.x && std::fabs(v.y) <= most.y && std::fabs(v.z) <= most.z)) &&
         (!ctx.safety || keeps_orientation(s, v)) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
         (!ctx.model || !ctx.safety || keeps_sides(s, v, ctx.sharp))) {

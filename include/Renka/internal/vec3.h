@@ -153,16 +153,16 @@ struct Unit_frame {
     const std::vector<std::uint8_t> on = corner_flags(pos.size(), tri);
     return of(pos, [&](std::size_t i) { return on[i] != 0; });
   }
-  /// The largest coordinate in the frame that a vertex may move to: 2^20
-  /// (a million times the surface's size), and less where a point beyond
-  /// would not come back to user units as finite doubles (a surface near
-  /// 1e300, say). Beyond it the squared lengths that the run measures
+  /// By axis, the largest coordinate in the frame that a vertex may move to:
+  /// 2^20 (a million times the surface's size), and less where a point
+  /// beyond would not come back to user units as finite doubles (a surface
+  /// near 1e308, say). Beyond 2^20 the squared lengths that the run measures
   /// overflow too.
-  double coordinate_bound() const {
-    double room = HUGE_VAL;
-    for (const double c : {centre.x, centre.y, centre.z})
-      room = std::fmin(room, (std::numeric_limits<double>::max() - std::fabs(c)) * 0.5);
-    return std::fmin(std::ldexp(1.0, 20), room * scale);
+  Vec3 coordinate_bound() const {
+    auto along = [&](double c) {  // a margin of 1% for the rounding of to_user
+      return std::fmin(std::ldexp(1.0, 20), (std::numeric_limits<double>::max() - std::fabs(c)) * 0.99 * scale);
+    };
+    return Vec3(along(centre.x), along(centre.y), along(centre.z));
   }
   Vec3 to_unit(const Vec3& p) const { return (p - centre) * scale; }
   Vec3 to_user(const Vec3& q) const { return Vec3(q.x / scale, q.y / scale, q.z / scale) + centre; }
