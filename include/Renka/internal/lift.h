@@ -39,9 +39,7 @@ inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos
   for (int k = 0; k < s.ring.n; ++k) {
     const Star_entry& e = s.tri[k];
     const Vec3 a = cross(e.outer_a - v, e.outer_b - v);
-    const Vec3& ref = e.twice_area > 0 ? e.unit_normal : s.normal;
-    if (!(dot(ref, a) > 0)) return false;
-    if (dot(ref, s.normal) > 0 && !(dot(a, s.normal) > 0)) return false;
+    if (!keeps_orientation_of(s, k, a)) return false;
     const double la = norm(a);
     if (!(la > 0)) return false;
     const Vec3 n = (1.0 / la) * a;

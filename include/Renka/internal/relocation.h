@@ -385,16 +385,19 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
   return is_finite(d);
 }
 
-/// No triangle of the star folds or flattens with the centre at v: a triangle
-/// flat before must come out facing along the normal, and one that faced
-/// along the normal must not turn away from it.
+/// Triangle k of the star, whose area vector with the centre moved is
+/// `after`, neither folds nor flattens: flat before, it must come out facing
+/// along the normal, and facing along it, it must not turn away.
+inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after) {
+  const Vec3& ref = s.tri[k].twice_area > 0 ? s.tri[k].unit_normal : s.normal;
+  if (!(dot(ref, after) > 0)) return false;
+  return !(dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0));
+}
+
+/// No triangle of the star folds or flattens with the centre at v.
 inline bool keeps_orientation(const Star& s, const Vec3& v) {
-  for (int k = 0; k < s.ring.n; ++k) {
-    const Vec3 after = cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v);
-    const Vec3& ref = s.tri[k].twice_area > 0 ? s.tri[k].unit_normal : s.normal;
-    if (!(dot(ref, after) > 0)) return false;
-    if (dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0)) return false;
-  }
+  for (int k = 0; k < s.ring.n; ++k)
+    if (!keeps_orientation_of(s, k, cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v))) return false;
   return true;
 }
 
