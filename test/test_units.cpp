@@ -590,6 +590,38 @@ TEST(SurfaceModel, DistanceAroundLooksPastAFootInsideTheTriangle) {
   EXPECT_EQ(model.face_at_segment(0), model.face_at(0));
 }
 
+TEST(SurfaceModel, TrianglesByVertexAreInTheComparisonSortsOrder) {
+  // by_vertex sorts the triangles by (smallest vertex, corners) in linear
+  // time: a model so built must project every point as one built from the
+  // triangles that std::sort put in that order, to the triangle and the bit
+  const Mesh sphere = Renka_test::random_sphere(500, 21);
+  std::vector<Vec3> pos;
+  for (auto v : sphere.vertices()) pos.emplace_back(sphere.point(v).x(), sphere.point(v).y(), sphere.point(v).z());
+  std::vector<std::array<Index, 3>> tri;
+  for (auto f : sphere.faces()) {
+    std::array<Index, 3> t{};
+    int k = 0;
+    for (auto v : vertices_around_face(sphere.halfedge(f), sphere)) t[k++] = Index(v.idx());
+    tri.push_back(t);
+  }
+  Rng rng(8);
+  for (std::size_t k = tri.size(); k > 1; --k) std::swap(tri[k - 1], tri[std::size_t(rng.uniform() * double(k)) % k]);
+  tri.push_back(tri[3]);  // a triangle twice: equal keys
+  std::vector<std::array<Index, 3>> sorted = tri;
+  auto key = [](const std::array<Index, 3>& t) { return std::make_tuple(std::min({t[0], t[1], t[2]}), t[0], t[1], t[2]); };
+  std::sort(sorted.begin(), sorted.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  const Surface_model by_vertex(pos, tri, {}, true), presorted(pos, sorted, {}, false);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Index start = Index(rng.uniform() * double(sorted.size())) % Index(sorted.size());
+    const Vec3 p = pos[sorted[start][0]] + Vec3(0.2 * rng.normal(), 0.2 * rng.normal(), 0.2 * rng.normal());
+    Index f1 = start, f2 = start;
+    const Vec3 q1 = by_vertex.project_to_surface(p, f1), q2 = presorted.project_to_surface(p, f2);
+    ASSERT_EQ(f1, f2) << "trial " << trial;
+    ASSERT_TRUE(q1.x == q2.x && q1.y == q2.y && q1.z == q2.z) << "trial " << trial;
+  }
+  for (Index v = 0; v < Index(pos.size()); ++v) EXPECT_EQ(by_vertex.face_at(v), presorted.face_at(v));
+}
+
 TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
   // the walk passes over triangles whose ball lies farther than the nearest
   // point so far; it must end on the same triangle and the same point, to the

@@ -251,14 +251,13 @@ void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arr
   else fill_rings(m, ct.opp.size(), threads, degree, walk);
 }
 
-/// Whether Lawson may flip the edge ab of the quad with apexes c (beside a,b
-/// in triangle abc) and d: the exact Delaunay test, and with the dihedral
-/// guard no fold, no turn of the pair, no smaller angle and no side carried
-/// across the sharp angle. `beyond[k]` is the apex across side k of the quad
-/// (bc, ca, ad, db), or null on the border.
-inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3* const beyond[4],
-                        const Flip_options& opt) {
-  if (!should_flip(a, b, c, d)) return false;
+/// Whether the guard lets Lawson flip the edge ab of the quad with apexes c
+/// (beside a,b in triangle abc) and d: with the dihedral guard no fold, no
+/// turn of the pair, no smaller angle and no side carried across the sharp
+/// angle. `beyond[k]` is the apex across side k of the quad (bc, ca, ad, db),
+/// or null on the border.
+inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3* const beyond[4],
+                         const Flip_options& opt) {
   if (opt.guard != Flip_guard::dihedral) return true;
   if (fold_height(a, b, c, d) > opt.fold_bound) return false;
   // the new pair must face the way the old pair faced (no fold-over on a
@@ -296,6 +295,12 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
     }
   }
   return true;
+}
+
+/// Whether Lawson flips the edge ab of that quad: the exact Delaunay test, then the guard.
+inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3* const beyond[4],
+                        const Flip_options& opt) {
+  return should_flip(a, b, c, d) && flip_allowed(a, b, c, d, beyond, opt);
 }
 
 /// Triangles per block of lawson_flips' parallel pass: fixed, so that the
@@ -342,12 +347,15 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
     const Index A = ct.vertex(nc), B = ct.vertex(pc);
     if (opt.guard == Flip_guard::seed && !movable(A) && !movable(B)) return false;
+    const Vec3 &a = pos[A], &b = pos[B], &cc = pos[ct.vertex(c)], &dd = pos[ct.vertex(d)];
+    // the Delaunay test first: most quads fail it, and only the guard reads the apexes beyond
+    if (!should_flip(a, b, cc, dd)) return false;
     const Vec3* beyond[4] = {nullptr, nullptr, nullptr, nullptr};
     if (opt.sharp.active()) {  // only the sharp-side rule reads them
       const Index across[4] = {ct.across(nc), ct.across(pc), ct.across(nd), ct.across(pd)};
       for (int k = 0; k < 4; ++k) beyond[k] = across[k] == no_index ? nullptr : &pos[across[k]];
     }
-    return flip_wanted(pos[A], pos[B], pos[ct.vertex(c)], pos[ct.vertex(d)], beyond, opt);
+    return flip_allowed(a, b, cc, dd, beyond, opt);
   };
   // by corner: whether its angle is certainly acute; an edge whose two
   // opposite angles are is locally Delaunay, and flip_wanted() would say no

@@ -445,11 +445,20 @@ class Smoother {
   /// By edge: the cosine of the angle between its faces' normals, or 2 on the
   /// border or next to a face of zero area (no bend to measure): one pass for
   /// every test of the set-up that reads bends.
+  /// On threads_ threads for a mesh with array properties (each edge writes its own entry).
   Edge_cos_map edge_bends() const {
     Edge_cos_map c = get(CGAL::dynamic_edge_property_t<double>(), tmesh_);
-    for (edge_descriptor e : edges(tmesh_)) {
+    auto bend = [&](edge_descriptor e) {
       Vec3 n1, n2;
       put(c, e, face_normals(e, n1, n2) ? dot(n1, n2) / (norm(n1) * norm(n2)) : 2.0);
+    };
+    if (has_array_properties<TriangleMesh>::value && threads_ > 1) {
+      const std::vector<edge_descriptor> all(edges(tmesh_).begin(), edges(tmesh_).end());
+      for_blocks(threads_, all.size(), std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t k = lo; k < hi; ++k) bend(all[k]);
+      });
+    } else {
+      for (edge_descriptor e : edges(tmesh_)) bend(e);
     }
     return c;
   }
@@ -501,9 +510,11 @@ class Smoother {
     for (Vec3& n : vertex_normal) n = norm(n) > 0 ? (1.0 / norm(n)) * n : Vec3();
     std::vector<double> bend(nv, 0.0);
     for (const auto& t : m_.tri) {
-      const Vec3 a = area_vector(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
+      const Vec3 &p0 = m_.pos[t[0]], &p1 = m_.pos[t[1]], &p2 = m_.pos[t[2]];
+      const Vec3 a = area_vector(p0, p1, p2);
       const double la = norm(a);
-      const double longest = measure_triangle(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]).longest;
+      // measure_triangle's longest side, without its angles
+      const double longest = std::sqrt(std::max({norm2(p1 - p0), norm2(p2 - p1), norm2(p0 - p2)}));
       for (Index v : t) {
         const double turn = la > 0 ? norm((1.0 / la) * a - vertex_normal[v]) : 2.0;
         bend[v] = std::max(bend[v], turn * longest);

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <tuple>
 #include <vector>
 
 namespace Renka {
@@ -91,8 +90,7 @@ class Surface_model {
   Surface_model(std::vector<Vec3> pos, std::vector<std::array<Index, 3>> tri,
                 std::vector<std::array<Index, 2>> segments, bool by_vertex = false)
       : pos_(std::move(pos)), tri_(std::move(tri)), seg_(std::move(segments)) {
-    auto key = [](const std::array<Index, 3>& t) { return std::make_tuple(std::min({t[0], t[1], t[2]}), t[0], t[1], t[2]); };
-    if (by_vertex) std::sort(tri_.begin(), tri_.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    if (by_vertex) sort_by_smallest_vertex();
     incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
     incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
     make_balls();
@@ -163,6 +161,22 @@ class Surface_model {
   struct Never_far {
     bool operator()(Index, const Vec3&, double) const { return false; }
   };
+
+  /// Sorts the triangles by (smallest vertex, first, second, third vertex):
+  /// a counting sort by the smallest vertex, then each vertex's few
+  /// triangles by the rest (the order of std::sort by that key, in linear time).
+  void sort_by_smallest_vertex() {
+    auto low = [](const std::array<Index, 3>& t) { return std::min({t[0], t[1], t[2]}); };
+    std::vector<Index> start(pos_.size() + 1, 0);
+    for (const auto& t : tri_) ++start[low(t) + 1];
+    for (std::size_t v = 0; v < pos_.size(); ++v) start[v + 1] += start[v];
+    std::vector<std::array<Index, 3>> sorted(tri_.size());
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for (const auto& t : tri_) sorted[fill[low(t)]++] = t;
+    for (std::size_t v = 0; v < pos_.size(); ++v)
+      std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1]);  // the smallest vertex is v in all
+    tri_ = std::move(sorted);
+  }
 
   void make_balls() {
     double magnitude = 0;  // of the triangles' corners: an isolated vertex is never measured
