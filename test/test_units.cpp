@@ -590,20 +590,29 @@ TEST(SurfaceModel, DistanceAroundLooksPastAFootInsideTheTriangle) {
   EXPECT_EQ(model.face_at_segment(0), model.face_at(0));
 }
 
-TEST(SurfaceModel, TrianglesByVertexAreInTheComparisonSortsOrder) {
-  // by_vertex sorts the triangles by (smallest vertex, corners) in linear
-  // time: a model so built must project every point as one built from the
-  // triangles that std::sort put in that order, to the triangle and the bit
-  const Mesh sphere = Renka_test::random_sphere(500, 21);
-  std::vector<Vec3> pos;
+namespace {
+
+/// A random sphere of n vertices as flat arrays: positions and triangles.
+void sphere_arrays(std::size_t n, std::uint64_t seed, std::vector<Vec3>& pos, std::vector<std::array<Index, 3>>& tri) {
+  const Mesh sphere = Renka_test::random_sphere(n, seed);
   for (auto v : sphere.vertices()) pos.emplace_back(sphere.point(v).x(), sphere.point(v).y(), sphere.point(v).z());
-  std::vector<std::array<Index, 3>> tri;
   for (auto f : sphere.faces()) {
     std::array<Index, 3> t{};
     int k = 0;
     for (auto v : vertices_around_face(sphere.halfedge(f), sphere)) t[k++] = Index(v.idx());
     tri.push_back(t);
   }
+}
+
+}  // namespace
+
+TEST(SurfaceModel, TrianglesByVertexAreInTheComparisonSortsOrder) {
+  // by_vertex sorts the triangles by (smallest vertex, corners) in linear
+  // time: a model so built must project every point as one built from the
+  // triangles that std::sort put in that order, to the triangle and the bit
+  std::vector<Vec3> pos;
+  std::vector<std::array<Index, 3>> tri;
+  sphere_arrays(500, 21, pos, tri);
   Rng rng(8);
   for (std::size_t k = tri.size(); k > 1; --k) std::swap(tri[k - 1], tri[std::size_t(rng.uniform() * double(k)) % k]);
   tri.push_back(tri[3]);  // a triangle twice: equal keys
@@ -627,16 +636,9 @@ TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
   // point so far; it must end on the same triangle and the same point, to the
   // bit, as the walk that measures every triangle of the fans (reference
   // below), at any scale and offset of the coordinates
-  const Mesh sphere = Renka_test::random_sphere(400, 12);
   std::vector<Vec3> unit;
-  for (auto v : sphere.vertices()) unit.emplace_back(sphere.point(v).x(), sphere.point(v).y(), sphere.point(v).z());
   std::vector<std::array<Index, 3>> tri;
-  for (auto f : sphere.faces()) {
-    std::array<Index, 3> t{};
-    int k = 0;
-    for (auto v : vertices_around_face(sphere.halfedge(f), sphere)) t[k++] = Index(v.idx());
-    tri.push_back(t);
-  }
+  sphere_arrays(400, 12, unit, tri);
   std::vector<std::vector<Index>> fan(unit.size());
   for (std::size_t t = 0; t < tri.size(); ++t)
     for (Index v : tri[t]) fan[v].push_back(Index(t));
