@@ -4,6 +4,7 @@
 #ifndef RENKA_INTERNAL_REGION_H
 #define RENKA_INTERNAL_REGION_H
 
+#include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 #include <Renka/types.h>
 
@@ -12,6 +13,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -38,14 +40,16 @@ class Region {
   /// the feature edges, and `is_constrained(v)` (unless empty) the vertices that stay. `index(v)` is the vertex index of v, `verts[i]`
   /// the vertex of index i, `pos[i]` its position; a feature line turning at a
   /// vertex by an angle whose cosine is below `cos_corner` makes it a corner.
+  /// The roles are found on `threads` threads for a mesh with array
+  /// properties (each vertex writes its own).
   template <typename IsFeature, typename VertexIndex>
   Region(TriangleMesh& tmesh, const std::vector<face_descriptor>& faces, bool whole, const IsFeature& is_feature,
          const VertexIndex& index, const std::vector<vertex_descriptor>& verts, const std::vector<Vec3>& pos,
-         double cos_corner, const std::function<bool(vertex_descriptor)>& is_constrained)
+         double cos_corner, const std::function<bool(vertex_descriptor)>& is_constrained, int threads = 1)
       : tmesh_(tmesh), status_(get(CGAL::dynamic_halfedge_property_t<std::uint8_t>(), tmesh)) {
     mark_faces(faces, whole);
     mark_features(is_feature, index);
-    mark_roles(index, verts);
+    mark_roles(index, verts, has_array_properties<TriangleMesh>::value ? threads : 1);
     for (std::size_t i = 0; i < verts.size(); ++i)
       if (role_[i] == Vertex_category::crease && turns_sharply(pos, i, cos_corner)) {
         role_[i] = Vertex_category::corner;
@@ -113,32 +117,36 @@ class Region {
   }
 
   template <typename VertexIndex>
-  void mark_roles(const VertexIndex& index, const std::vector<vertex_descriptor>& verts) {
+  void mark_roles(const VertexIndex& index, const std::vector<vertex_descriptor>& verts, int threads) {
     const std::size_t nv = verts.size();
     role_.assign(nv, Vertex_category::smooth);
     crease_ends_.assign(nv, {no_index, no_index});
     std::vector<std::uint32_t> in_degree(nv, 0);  // halfedges pointing at each vertex
     for (halfedge_descriptor h : halfedges(tmesh_)) ++in_degree[index(target(h, tmesh_))];
-    for (std::size_t i = 0; i < nv; ++i) {
-      if (halfedge(verts[i], tmesh_) == GT::null_halfedge()) {  // an isolated vertex
-        has_isolated_ = true;
-        role_[i] = Vertex_category::fixed;
-        continue;
+    std::atomic<bool> isolated{false};
+    for_blocks(threads, nv, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i < hi; ++i) {
+        if (halfedge(verts[i], tmesh_) == GT::null_halfedge()) {  // an isolated vertex
+          isolated.store(true, std::memory_order_relaxed);
+          role_[i] = Vertex_category::fixed;
+          continue;
+        }
+        std::size_t degree = 0, features = 0;
+        bool outer = false;
+        for (halfedge_descriptor h : CGAL::halfedges_around_target(verts[i], tmesh_)) {
+          ++degree;
+          outer = outer || get(status_, h) == outside;
+          if (get(status_, h) == constrained && features++ < 2)
+            crease_ends_[i][features - 1] = Index(index(source(h, tmesh_)));
+        }
+        // several umbrellas (a non-manifold vertex: the walk misses halfedges) or a degenerate star: stay
+        if (outer || degree != in_degree[i] || degree < 3) role_[i] = Vertex_category::fixed;
+        else if (features == 2) role_[i] = Vertex_category::crease;
+        else if (features > 0) role_[i] = Vertex_category::corner;
+        if (role_[i] != Vertex_category::crease) crease_ends_[i] = {no_index, no_index};
       }
-      std::size_t degree = 0, features = 0;
-      bool outer = false;
-      for (halfedge_descriptor h : CGAL::halfedges_around_target(verts[i], tmesh_)) {
-        ++degree;
-        outer = outer || get(status_, h) == outside;
-        if (get(status_, h) == constrained && features++ < 2)
-          crease_ends_[i][features - 1] = Index(index(source(h, tmesh_)));
-      }
-      // several umbrellas (a non-manifold vertex: the walk misses halfedges) or a degenerate star: stay
-      if (outer || degree != in_degree[i] || degree < 3) role_[i] = Vertex_category::fixed;
-      else if (features == 2) role_[i] = Vertex_category::crease;
-      else if (features > 0) role_[i] = Vertex_category::corner;
-      if (role_[i] != Vertex_category::crease) crease_ends_[i] = {no_index, no_index};
-    }
+    });
+    has_isolated_ = isolated.load();
   }
 
   TriangleMesh& tmesh_;

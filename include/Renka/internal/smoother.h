@@ -24,6 +24,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -207,7 +208,7 @@ class Smoother {
     }
     auto is_feature = [&](edge_descriptor e) { return get(features, e) != 0; };
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
-                    cos_sharp(), vertex_is_constrained);
+                    cos_sharp(), vertex_is_constrained, threads_);
     rebuild_rings();
     movable_.assign(verts_.size(), 0);
     for (Index i : region_->movers()) movable_[i] = 1;
@@ -499,35 +500,56 @@ class Smoother {
   /// (surface_tolerance() diagonals), and the movers near which the input
   /// bends enough for that to matter: the turn of a triangle's normal from its
   /// vertices' normals times its longest side bounds four times the sagitta of
-  /// a chord, over the vertex's star and its neighbours' stars.
+  /// a chord, over the vertex's star and its neighbours' stars. The vertex
+  /// normals are summed in triangle order; the rest runs on threads_ threads
+  /// (a largest bend is the same in any order).
   void mark_curved() {
-    const std::size_t nv = verts_.size();
+    const std::size_t nv = verts_.size(), nt = m_.tri.size();
     std::vector<Vec3> vertex_normal(nv);
     for (const auto& t : m_.tri) {
       const Vec3 a = area_vector(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
       for (Index v : t) vertex_normal[v] += a;
     }
-    for (Vec3& n : vertex_normal) n = norm(n) > 0 ? (1.0 / norm(n)) * n : Vec3();
-    std::vector<double> bend(nv, 0.0);
-    for (const auto& t : m_.tri) {
-      const Vec3 &p0 = m_.pos[t[0]], &p1 = m_.pos[t[1]], &p2 = m_.pos[t[2]];
-      const Vec3 a = area_vector(p0, p1, p2);
-      const double la = norm(a);
-      // measure_triangle's longest side, without its angles
-      const double longest = std::sqrt(std::max({norm2(p1 - p0), norm2(p2 - p1), norm2(p0 - p2)}));
-      for (Index v : t) {
-        const double turn = la > 0 ? norm((1.0 / la) * a - vertex_normal[v]) : 2.0;
-        bend[v] = std::max(bend[v], turn * longest);
+    for_blocks(threads_, nv, std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t v = lo; v < hi; ++v) {
+        Vec3& n = vertex_normal[v];
+        n = norm(n) > 0 ? (1.0 / norm(n)) * n : Vec3();
       }
-    }
+    });
+    std::vector<std::atomic<double>> bend(nv);
+    for_blocks(threads_, nv, std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t v = lo; v < hi; ++v) bend[v].store(0.0, std::memory_order_relaxed);
+    });
+    auto raise = [](std::atomic<double>& b, double x) {
+      double now = b.load(std::memory_order_relaxed);
+      while (x > now && !b.compare_exchange_weak(now, x, std::memory_order_relaxed)) {
+      }
+    };
+    for_blocks(threads_, nt, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t k = lo; k < hi; ++k) {
+        const auto& t = m_.tri[k];
+        const Vec3 &p0 = m_.pos[t[0]], &p1 = m_.pos[t[1]], &p2 = m_.pos[t[2]];
+        const Vec3 a = area_vector(p0, p1, p2);
+        const double la = norm(a);
+        // measure_triangle's longest side, without its angles
+        const double longest = std::sqrt(std::max({norm2(p1 - p0), norm2(p2 - p1), norm2(p0 - p2)}));
+        for (Index v : t) raise(bend[v], (la > 0 ? norm((1.0 / la) * a - vertex_normal[v]) : 2.0) * longest);
+      }
+    });
     curved_.assign(nv, 0);
     tolerance_.assign(nv, 0.0);
-    for (Index i : region_->movers()) {
-      tolerance_[i] = surface_tolerance() * input_diagonal_;
-      bool c = bend[i] > 4 * tolerance_[i];
-      for (Index k = m_.ring_begin[i]; k < m_.ring_begin[i + 1] && !c; ++k) c = bend[m_.ring[k]] > 4 * tolerance_[i];
-      curved_[i] = c ? 1 : 0;
-    }
+    const std::vector<Index>& movers = region_->movers();
+    const double tolerance = surface_tolerance() * input_diagonal_;
+    for_blocks(threads_, movers.size(), std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t k = lo; k < hi; ++k) {
+        const Index i = movers[k];
+        tolerance_[i] = tolerance;
+        auto over = [&](Index v) { return bend[v].load(std::memory_order_relaxed) > 4 * tolerance; };
+        bool c = over(i);
+        for (Index e = m_.ring_begin[i]; e < m_.ring_begin[i + 1] && !c; ++e) c = over(m_.ring[e]);
+        curved_[i] = c ? 1 : 0;
+      }
+    });
   }
 
   const double* density() const { return density_.empty() ? nullptr : density_.data(); }
