@@ -60,8 +60,27 @@ void read_feature_edges(const std::string& path, const Mesh& mesh, EdgeMap& cons
                     ", not a list of edges");
   std::ifstream in(path);
   if (!in) throw Bad_input("cannot read the features file " + path);
+  // bounded, since a pipe can be endless: a line of a pair and its comment
+  // within max_line bytes, and at most a few lines per edge of the mesh
+  constexpr std::size_t max_line = std::size_t(1) << 16;
+  const std::size_t max_lines = 4 * std::size_t(mesh.number_of_edges()) + (std::size_t(1) << 20);
+  std::streambuf& buf = *in.rdbuf();
   std::string line;
-  for (std::size_t n = 1; std::getline(in, line); ++n) {
+  auto next_line = [&](std::size_t n) {
+    line.clear();
+    for (int c = buf.sbumpc(); c != std::char_traits<char>::eof(); c = buf.sbumpc()) {
+      if (c == '\n') return true;
+      if (line.size() == max_line)
+        throw Bad_input(path + " line " + std::to_string(n) + ": longer than " + std::to_string(max_line) +
+                        " bytes, not a pair of vertex indices");
+      line.push_back(char(c));
+    }
+    return !line.empty();
+  };
+  for (std::size_t n = 1; next_line(n); ++n) {
+    if (n > max_lines)
+      throw Bad_input("the features file " + path + " has more than " + std::to_string(max_lines) +
+                      " lines, more than the mesh has edges");
     line = line.substr(0, line.find('#'));
     std::istringstream ls(line);
     long long a = 0, b = 0;
@@ -223,20 +242,38 @@ inline std::string target_of(const std::string& path) {
   return (d == "/" ? d : d + "/") + base;
 }
 
+/// The name of a temporary before its extension (mkstemps fills the X's).
+inline const std::string& temporary_prefix() {
+  static const std::string prefix = ".renka-XXXXXX";
+  return prefix;
+}
+
 /// Refuses a file the run could not put in place at the end: one that exists
 /// and is write-protected (as the shell's `>` and cp refuse it, though a
-/// rename could replace it), or a name longer than its folder takes (the
-/// rename would fail after the other file was in place). `target` is
-/// target_of(path).
+/// rename could replace it) or is no regular file (a folder, a device, a
+/// pipe), or a name longer than its folder takes, or an extension too long
+/// for the temporary (the rename, or the temporary, would fail after the
+/// run, or after the other file was in place). `target` is target_of(path).
+
 inline void check_writable(const std::string& path, const std::string& target) {
   const std::size_t slash = target.find_last_of('/');
   const std::string dir = target.substr(0, slash + 1), base = target.substr(slash + 1);
   const long most = ::pathconf(dir.c_str(), _PC_NAME_MAX);
   if (most > 0 && base.size() > std::size_t(most))
     throw Write_error("cannot write " + path + ": its name is longer than " + std::to_string(most) + " bytes");
+  // the temporary written first (Atomic_file) keeps the extension
+  const std::string ext = lower_extension(target);
+  if (most > 0 && temporary_prefix().size() + 1 + ext.size() > std::size_t(most))
+    throw Write_error("cannot write " + path + ": its extension is too long for the temporary file written first");
   struct stat st {};
-  if (::stat(target.c_str(), &st) == 0 && ::access(target.c_str(), W_OK) != 0)
-    throw Write_error("cannot write " + path + ": " + std::strerror(errno) + " (it exists and is write-protected)");
+  if (::stat(target.c_str(), &st) == 0) {
+    // renamed into place, the file would replace a folder's entry, a device or a pipe
+    if (!S_ISREG(st.st_mode))
+      throw Write_error("cannot write " + path + ": it exists and is " +
+                        (S_ISDIR(st.st_mode) ? "a folder" : "not a regular file (a device, a pipe or a socket)"));
+    if (::access(target.c_str(), W_OK) != 0)
+      throw Write_error("cannot write " + path + ": " + std::strerror(errno) + " (it exists and is write-protected)");
+  }
 }
 
 /// A stream buffer writing to a file descriptor, keeping the first error.
@@ -290,7 +327,7 @@ class Atomic_file {
     mode_ = ::stat(target_.c_str(), &st) == 0 ? (st.st_mode & 07777) : default_mode();
     const std::string dir = target_.substr(0, target_.find_last_of('/') + 1);
     const std::string ext = lower_extension(target_);
-    std::string name = dir + ".renka-XXXXXX" + (ext.empty() ? "" : "." + ext);
+    std::string name = dir + temporary_prefix() + (ext.empty() ? "" : "." + ext);
     if (name.size() > PATH_MAX) throw Write_error("cannot write " + path + ": the folder's path is too long");
     std::vector<char> buf(name.begin(), name.end());
     buf.push_back(0);

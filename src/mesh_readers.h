@@ -65,22 +65,39 @@ inline std::string read_bytes(const std::string& path) {
   const bool regular = S_ISREG(st.st_mode);
   if (!regular && !S_ISFIFO(st.st_mode)) throw Bad_input("is a device or socket, not a mesh file");
   // read straight into the string: a regular file at its size, more in
-  // blocks (a pipe, a file that grows)
+  // blocks (a pipe, a file that grows), each block its own string, joined
+  // once at the end, so that growing the text never holds two copies of it
+  // (a doubling string held 4 GB for a pipe of 2 GiB)
   const std::size_t limit = regular ? std::size_t(st.st_size) + (1 << 20) : max_pipe_bytes;
-  constexpr std::size_t block = std::size_t(1) << 16;
-  std::string bytes(regular ? std::size_t(st.st_size) : block, '\0');
-  std::size_t used = 0;
+  constexpr std::size_t block = std::size_t(1) << 20;
+  std::vector<std::string> blocks;
+  blocks.emplace_back(regular ? std::size_t(st.st_size) : block, '\0');
+  std::size_t used = 0, in_last = 0;  // bytes in all, and in the last block
   for (;;) {
-    if (used == bytes.size()) bytes.resize(used + block);
-    const ssize_t n = ::read(fd, &bytes[used], bytes.size() - used);
+    std::string& b = blocks.back();
+    if (in_last == b.size()) {
+      blocks.emplace_back(block, '\0');
+      in_last = 0;
+      continue;
+    }
+    const ssize_t n = ::read(fd, &b[in_last], b.size() - in_last);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw Bad_input(std::string("cannot read the file (") + std::strerror(errno) + ")");
     if (n == 0) break;
     used += std::size_t(n);
+    in_last += std::size_t(n);
     if (used > limit) throw Bad_input(regular ? "the file grows while it is read" : "the pipe delivers more than 2 GiB");
   }
-  bytes.resize(used);
-  if (bytes.empty()) throw Bad_input("the file is empty");
+  if (in_last == 0 && blocks.size() > 1) blocks.pop_back();  // the one that found the end (the others are full)
+  else blocks.back().resize(in_last);
+  if (used == 0) throw Bad_input("the file is empty");
+  if (blocks.size() == 1) return std::move(blocks.front());
+  std::string bytes;
+  bytes.reserve(used);
+  for (std::string& b : blocks) {
+    bytes += b;
+    std::string().swap(b);
+  }
   return bytes;
 }
 

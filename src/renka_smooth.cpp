@@ -23,6 +23,27 @@
 
 namespace {
 
+/// While it lives, a write to a closed pipe or past the file size limit
+/// (ulimit -f) fails with EPIPE or EFBIG, which the writers report (exit 3
+/// with the reason), rather than ending the process by SIGPIPE or SIGXFSZ
+/// with no word.
+class Write_signals_ignored {
+ public:
+  Write_signals_ignored() : pipe_(std::signal(SIGPIPE, SIG_IGN)), size_(std::signal(SIGXFSZ, SIG_IGN)) {}
+  ~Write_signals_ignored() {
+    std::signal(SIGPIPE, pipe_);
+    std::signal(SIGXFSZ, size_);
+  }
+  /// SIGPIPE stays ignored after this guard (the summary after the commit).
+  void keep_pipe_ignored() { pipe_ = SIG_IGN; }
+  Write_signals_ignored(const Write_signals_ignored&) = delete;
+  Write_signals_ignored& operator=(const Write_signals_ignored&) = delete;
+
+ private:
+  void (*pipe_)(int);
+  void (*size_)(int);
+};
+
 // the defaults are the library's (Renka::internal::Settings), printed from there
 std::string usage_text() {
   const Renka::internal::Settings d;
@@ -143,6 +164,7 @@ Options parse(int argc, char** argv) {
       break;
     }
     if (a == "--help" || a == "-h" || a == "--version") {
+      const Write_signals_ignored quiet_failure;
       if (a == "--version") std::cout << "renka-smooth " << RENKA_VERSION << "\n";
       else std::cout << usage_text();
       std::cout.flush();
@@ -391,6 +413,7 @@ int main(int argc, char** argv) {
   }
   try {
     // both files through temporaries; renamed only when both are written
+    Write_signals_ignored quiet_failure;
     renka_cli::Atomic_file out(o.output, 0);
     {
       const Renka::internal::Stopwatch watch(tool.write);
@@ -415,7 +438,7 @@ int main(int argc, char** argv) {
       const Signals_held held;
       out.commit();
       if (report) report->commit();
-      std::signal(SIGPIPE, SIG_IGN);
+      quiet_failure.keep_pipe_ignored();
     }
   } catch (const renka_cli::Write_error& e) {
     std::cerr << "renka-smooth: " << e.what() << "\n";

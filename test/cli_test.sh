@@ -168,6 +168,20 @@ else
 fi
 "$tool" "$data/sphere162.off" "$work/f.off" --features '' 2> /dev/null
 check "an empty --features exits 1" "[ $? -eq 1 ] && [ ! -e '$work/f.off' ]"
+# before the run too: an OUTPUT that is a folder, a report whose extension
+# leaves no room for the temporary's name
+mkdir "$work/folder.off"
+"$tool" "$data/sphere162.off" "$work/folder.off" --quiet 2> "$work/err"
+check "an OUTPUT that is a folder exits 3 before the run" "[ $? -eq 3 ] && grep -q 'is a folder' '$work/err' && [ -d '$work/folder.off' ]"
+"$tool" "$data/sphere162.off" "$work/kept.off" --report "$work/r.$(printf 'j%.0s' $(seq 245))" 2> "$work/err"
+check "a report extension too long for the temporary exits 3, OUTPUT untouched" "[ $? -eq 3 ] && grep -qx precious '$work/kept.off' && grep -q 'extension is too long' '$work/err'"
+# a closed standard output, a file size limit: exit 3 with the reason, not a signal
+(sleep 1; "$tool" "$data/sphere162.off" "$work/sp.off" --report - 2> "$work/err") | true
+check "--report - to a closed pipe exits 3, nothing written" "[ \${PIPESTATUS[0]} -eq 3 ] && [ ! -e '$work/sp.off' ] && grep -q 'standard output' '$work/err'"
+(sleep 1; "$tool" --help 2> "$work/err") | true
+check "--help to a closed pipe exits 3" "[ \${PIPESTATUS[0]} -eq 3 ]"
+(ulimit -f 4; "$tool" "$data/sphere162.off" "$work/limited.off" --quiet 2> "$work/err")
+check "an OUTPUT past ulimit -f exits 3, nothing left" "[ $? -eq 3 ] && [ ! -e '$work/limited.off' ] && grep -q 'too large' '$work/err' && [ -z \"\$(ls -A '$work' | grep '^\.renka-')\" ]"
 if [ -w /dev/full ]; then
   "$tool" --help > /dev/full 2> /dev/null
   check "--help to a full disk exits 3" "[ $? -eq 3 ]"
@@ -258,6 +272,11 @@ check "the same mesh as OFF exits 0" "[ $? -eq 0 ] && [ -s '$work/x.off' ]"
 check "--features /dev/zero exits 2" "[ $? -eq 2 ] && [ ! -e '$work/f.off' ] && grep -q 'device' '$work/err'"
 "$tool" "$data/sphere162.off" "$work/f.off" --features "$work" 2> "$work/err"
 check "--features DIRECTORY exits 2" "[ $? -eq 2 ] && [ ! -e '$work/f.off' ] && grep -q 'directory' '$work/err'"
+# a pipe with one endless line, or endless lines: refused within bounds
+timeout 60 "$tool" "$data/sphere162.off" "$work/f.off" --features <(yes 1 | tr -d '\n') 2> "$work/err"
+check "--features from an endless line exits 2" "[ $? -eq 2 ] && [ ! -e '$work/f.off' ] && grep -q 'longer than' '$work/err'"
+timeout 60 "$tool" "$data/sphere162.off" "$work/f.off" --features <(yes '# a comment') 2> "$work/err"
+check "--features from endless lines exits 2" "[ $? -eq 2 ] && [ ! -e '$work/f.off' ] && grep -q 'more than' '$work/err'"
 printf '# no edges\n' > "$work/feat.txt"
 "$tool" "$data/sphere162.off" "$work/f.off" --features "$work/feat.txt" --report "$work/feat.txt" 2>/dev/null
 check "--report FEATURES exits 1" "[ $? -eq 1 ] && [ ! -e '$work/f.off' ] && grep -q 'no edges' '$work/feat.txt'"

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -1496,6 +1497,46 @@ TEST(Density, AQuadraticTriangulationIsRefusedBeforeItIsBuilt) {
     EXPECT_NE(std::string(e.what()).find("curvature density"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(Renka::internal::check_pole_triangulation_size(Pole_triangulation::input(sphere), 1e8));
+}
+
+TEST(Density, AQuadraticTriangulationIsRefusedWhateverTheOrderAndSize) {
+  // the sample of the check above is taken at fixed places of the input: a
+  // file that puts a sphere's points there, and the skew lines everywhere
+  // else, passed it (and below 16 384 points there is no sample at all); the
+  // triangulation's own growth is bounded too (max_pole_cells), in any order
+  using Renka::internal::Vec3;
+  for (const std::size_t lines_n : {std::size_t(4000), std::size_t(16000)}) {
+    std::vector<Vec3> pos;
+    for (std::size_t i = 0; i < lines_n; ++i) {
+      pos.push_back(Vec3(double(i) / lines_n, 0, 0));
+      pos.push_back(Vec3(0, double(i) / lines_n, 1));
+    }
+    // 2048 sphere points at the indices the sampled check reads, when there are enough points for it
+    const std::size_t n = pos.size() + 2048, stride = n / 2048;
+    Renka_test::Rng rng(9);
+    std::vector<Vec3> all;
+    std::size_t next_line = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i % stride == 0 && i / stride < 2048) {
+        const Vec3 p(rng.normal(), rng.normal(), rng.normal());
+        all.push_back(Vec3(3, 3, 3) + (0.2 / norm(p)) * p);  // apart: the lines still see each other
+      } else {
+        all.push_back(pos[next_line++]);
+      }
+    }
+    while (next_line < pos.size()) all.push_back(pos[next_line++]);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      Renka::internal::local_feature_size(all);
+      FAIL() << "skew lines of " << lines_n << " points were not refused";
+    } catch (const Renka::Invalid_input& e) {
+      EXPECT_NE(std::string(e.what()).find("curvature density"), std::string::npos) << e.what();
+    }
+    std::printf("[ figures  ] skew lines of %zu points each and a sphere: refused after %.2f s\n", lines_n,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  EXPECT_EQ(Renka::internal::max_pole_cells(1000, 0), std::size_t(32 * 1000 + (1 << 20)));
+  EXPECT_EQ(Renka::internal::max_pole_cells(1000, 110.0 * 5000), std::size_t(5000));
 }
 
 TEST(Density, SpheresOfSeveralRadii) {

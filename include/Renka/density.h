@@ -12,11 +12,14 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/exceptions.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -56,14 +59,50 @@ struct Pole_triangulation {
     for (std::size_t i = 0; i < pos.size(); ++i) pts.emplace_back(K::Point_3(pos[i].x, pos[i].y, pos[i].z), i);
     return pts;
   }
-  /// Spatially sorted insertion.
-  static void build(DT& dt, const Input& pts) { dt.insert(pts.begin(), pts.end()); }
+  /// Spatially sorted insertion, as CGAL's insert() of a range of points with
+  /// their info makes it (the same sort, seeded; the same hints: the same
+  /// triangulation), but refusing (Invalid_input) once the triangulation
+  /// holds more than `max_cells` cells.
+  static void build(DT& dt, const Input& pts, std::size_t max_cells = std::numeric_limits<std::size_t>::max()) {
+    std::vector<K::Point_3> points;
+    points.reserve(pts.size());
+    for (const auto& p : pts) points.push_back(p.first);
+    std::vector<std::size_t> order(pts.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    using Traits = CGAL::Spatial_sort_traits_adapter_3<K, CGAL::Pointer_property_map<K::Point_3>::type>;
+    CGAL::spatial_sort<CGAL::Sequential_tag>(order.begin(), order.end(),
+                                             Traits(CGAL::make_property_map(points), dt.geom_traits()));
+    DT::Vertex_handle hint;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      hint = dt.insert(points[order[k]], hint);
+      if (hint != DT::Vertex_handle()) hint->info() = pts[order[k]].second;
+      if (k % 1024 == 1023 && dt.number_of_cells() > max_cells)
+        throw Invalid_input("the feature-size density's Delaunay triangulation of these " + std::to_string(pts.size()) +
+                            " vertices grew past " + std::to_string(max_cells) + " cells after " +
+                            std::to_string(k + 1) + " of them (vertices near a few lines make one that grows " +
+                            "with the square of their number): use the curvature density");
+    }
+  }
 };
+
 
 /// About the bytes a cell of the pole triangulation takes (its handles, the
 /// cached circumcentre, the container's share): 1.76 GB held the 16 million
 /// cells of two skew lines of 4000 points each.
 constexpr double pole_cell_bytes = 110;
+
+/// The most cells local_feature_size() lets the triangulation of `n` points
+/// have: 32 a point (a surface's has some seven; at most 10.1 over the
+/// libcgal-demo meshes) and a million more, and no more than `budget` bytes
+/// hold (0: no such bound). Past it the points lie near a few lines, whose
+/// triangulation grows with the square of their number (10 000 such vertices
+/// took a minute and 1.5 GB to triangulate, and a run does so every
+/// iteration), whatever their order in the file.
+inline std::size_t max_pole_cells(std::size_t n, double budget) {
+  const double cells = std::min(32.0 * double(n) + double(1 << 20),
+                                budget > 0 ? budget / pole_cell_bytes : std::numeric_limits<double>::infinity());
+  return std::size_t(cells);
+}
 
 /// The machine's memory in bytes, or 0 where the system does not say.
 inline double physical_memory_bytes() {
@@ -193,9 +232,10 @@ inline std::vector<double> local_feature_size(const std::vector<Vec3>& pos) {
   std::vector<double> lfs(n, inf);
   if (n == 0) return lfs;
   const Pole_triangulation::Input pts = Pole_triangulation::input(pos);
-  check_pole_triangulation_size(pts, physical_memory_bytes());
+  const double budget = physical_memory_bytes();
+  check_pole_triangulation_size(pts, budget);
   DT dt;
-  Pole_triangulation::build(dt, pts);
+  Pole_triangulation::build(dt, pts, max_pole_cells(n, budget));
   if (dt.dimension() < 3) return lfs;
   Pole_search ps(n);
   positive_poles(dt, pos, ps);
