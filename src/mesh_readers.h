@@ -206,8 +206,10 @@ std::size_t count(std::string_view t, const char* what, std::size_t bytes, std::
 }
 
 inline void not_a_triangle(std::size_t face, long long corners) {
-  throw Bad_input("face " + std::to_string(face) + " has " + std::to_string(corners) +
-                  " vertices (only triangle meshes are accepted)");
+  // fewer than 3: most often a vertex read as a face, the header's vertex count short
+  throw Bad_input("face " + std::to_string(face) + " has " + std::to_string(corners) + " vertices " +
+                  (corners < 3 ? std::string("(a face has at least 3: does the header count fewer vertices than the file lists?)")
+                               : std::string("(only triangle meshes are accepted)")));
 }
 
 inline std::size_t vertex_index(long long v, std::size_t face, std::size_t vertices) {
@@ -839,6 +841,7 @@ inline Soup parse_ts(std::string_view text) {
   Soup s;
   std::unordered_map<long long, std::size_t, Id_hash> id;
   bool in_header = false, ended = false;  // ended: the last line read is END
+  std::string header_at;                  // where the last HEADER block opened
   while (in.next()) {
     const std::string_view key = in.tokens[0];
     ended = key == "END" && !in_header;
@@ -848,6 +851,7 @@ inline Soup parse_ts(std::string_view text) {
     }
     if (key.substr(0, 7) == "HEADER{" || (key == "HEADER" && in.tokens.size() > 1 && in.tokens[1].substr(0, 1) == "{")) {
       in_header = in.tokens.back().find('}') == std::string_view::npos;
+      header_at = in.where();
     } else if (key == "GOCAD_ORIGINAL_COORDINATE_SYSTEM") {
       if (!s.ts_coordinate_system.empty()) throw Bad_input("a second coordinate system block" + in.where());
       std::string block = "GOCAD_ORIGINAL_COORDINATE_SYSTEM";
@@ -886,6 +890,7 @@ inline Soup parse_ts(std::string_view text) {
       throw Bad_input("'" + shown(key) + "' is not a TSurf keyword (VRTX, PVRTX, ATOM, PATOM, TRGL)" + in.where());
     }
   }
+  if (in_header) throw Bad_input("the HEADER block" + header_at + " is never closed (no '}')");
   if (!ended) throw Bad_input("the file does not end with END (cut short?)");
   return s;
 }
