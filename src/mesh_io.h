@@ -254,7 +254,6 @@ inline const std::string& temporary_prefix() {
 /// pipe), or a name longer than its folder takes, or an extension too long
 /// for the temporary (the rename, or the temporary, would fail after the
 /// run, or after the other file was in place). `target` is target_of(path).
-
 inline void check_writable(const std::string& path, const std::string& target) {
   const std::size_t slash = target.find_last_of('/');
   const std::string dir = target.substr(0, slash + 1), base = target.substr(slash + 1);

@@ -85,7 +85,6 @@ struct Pole_triangulation {
   }
 };
 
-
 /// About the bytes a cell of the pole triangulation takes (its handles, the
 /// cached circumcentre, the container's share): 1.76 GB held the 16 million
 /// cells of two skew lines of 4000 points each.
