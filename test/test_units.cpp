@@ -1457,6 +1457,34 @@ TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
+// The run's large arrays: written on the threads, of any size on either side
+// of the huge-page threshold, and given back across it by a vector's reallocation.
+TEST(Threads, LargeArraysKeepTheirValuesAcrossTheHugePageThreshold) {
+  using Renka::internal::Threaded_vector;
+  using Renka::internal::Index;
+  using Alloc = Renka::internal::Unwritten_allocator<Index>;
+  const std::size_t big = 3 * Alloc::huge_from / sizeof(Index) + 12345;  // past it, not a multiple of 2 MiB
+  Threaded_vector<Index> v;
+  Renka::internal::assign_on_threads(v, big, Index(7), 2);
+  ASSERT_EQ(v.size(), big);
+  EXPECT_EQ(std::count(v.begin(), v.end(), Index(7)), std::ptrdiff_t(big));
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % Alloc::huge_page, 0u);  // the huge-page path taken
+#endif
+  for (std::size_t k = 0; k < big; k += 4099) v[k] = Index(k);
+  v.push_back(Index(1));  // a reallocation from one large array to another
+  v.resize(10);
+  v.shrink_to_fit();  // and from a large one to a small one
+  ASSERT_EQ(v.size(), 10u);
+  EXPECT_EQ(v[0], Index(0));
+  EXPECT_EQ(v[1], Index(7));
+  Threaded_vector<Index> small;
+  Renka::internal::assign_on_threads(small, 1000, Index(3), 1);
+  small.resize(big, Index(5));  // small to large, the new elements written
+  EXPECT_EQ(small[999], Index(3));
+  EXPECT_EQ(small[big - 1], Index(5));
+}
+
 TEST(Sweep, LevelsMoveAsTheOrderDoes) {
   // the worst-triangle stage's sweep in levels on 2 and 3 threads makes the
   // moves of the sequential sweep in its order, to the bit: a random sphere's
