@@ -1238,7 +1238,7 @@ TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
       build_connectivity(m, vi, verts, All(), from_mesh);
       rings_from_corners(ct, [](std::size_t) { return true; }, from_table);
       for (std::size_t i = 0; i < pos.size(); ++i) {
-        auto cycle = [i](const Mesh_arrays& a, const std::vector<Index>& what) {
+        auto cycle = [i](const Mesh_arrays& a, const Renka::internal::Threaded_vector<Index>& what) {
           std::vector<Index> r(a.ring.begin() + a.ring_begin[i], a.ring.begin() + a.ring_begin[i + 1]);
           std::vector<Index> w(what.begin() + a.ring_begin[i], what.begin() + a.ring_begin[i + 1]);
           const auto k = std::min_element(r.begin(), r.end()) - r.begin();

@@ -61,15 +61,15 @@ void require_triangle(Halfedge h, const TriangleMesh& tmesh) {
 
 struct Mesh_arrays {
   std::vector<Vec3> pos;                  // by vertex index
-  std::vector<Index> ring_begin;          // CSR offsets, size n + 1
-  std::vector<Index> ring;                // cyclic 1-rings, outward (CCW) order
-  std::vector<Index> outer;               // with `with_outer`, by ring entry k: the apex across (v_k, v_k+1), or no_index
+  Threaded_vector<Index> ring_begin;      // CSR offsets, size n + 1
+  Threaded_vector<Index> ring;            // cyclic 1-rings, outward (CCW) order
+  Threaded_vector<Index> outer;           // with `with_outer`, by ring entry k: the apex across (v_k, v_k+1), or no_index
   std::vector<std::array<Index, 3>> tri;  // triangles of the mesh
   std::size_t max_ring = 0;               // largest 1-ring
   bool with_outer = false;                // build `outer` too
   // refill_rings writes the new rings here, then swaps them in (kept, so that
   // a refill after each Lawson pass allocates nothing)
-  std::vector<Index> spare_begin, spare_ring, spare_outer;
+  Threaded_vector<Index> spare_begin, spare_ring, spare_outer;
 };
 
 /// Spreads the low 21 bits of x to every third bit (for morton_order).
@@ -170,8 +170,8 @@ template <typename Degree, typename Walk>
 void refill_rings(Mesh_arrays& m, const std::vector<std::uint8_t>& touched, int threads, const Degree& degree,
                   const Walk& walk) {
   const std::size_t nv = m.pos.size();
-  const std::vector<Index>& old_begin = m.ring_begin;
-  std::vector<Index>& begin = m.spare_begin;
+  const Threaded_vector<Index>& old_begin = m.ring_begin;
+  Threaded_vector<Index>& begin = m.spare_begin;
   begin.resize(nv + 1);
   begin[0] = 0;
   m.max_ring = 0;
