@@ -5,6 +5,7 @@
 #ifndef RENKA_INTERNAL_SURFACE_MODEL_H
 #define RENKA_INTERNAL_SURFACE_MODEL_H
 
+#include <Renka/internal/threads.h>
 #include <Renka/internal/vec3.h>
 
 #include <algorithm>
@@ -67,15 +68,14 @@ inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& 
 
 /// CSR lists of the elements (triangles, segments) at each of `nv` vertices:
 /// element indices of vertex v are of[begin[v] .. begin[v + 1]).
-template <std::size_t N>
-void incident_elements(const std::vector<std::array<Index, N>>& elems, std::size_t nv, std::vector<Index>& begin,
-                       std::vector<Index>& of) {
+template <typename Elements, typename Indices>
+void incident_elements(const Elements& elems, std::size_t nv, Indices& begin, Indices& of) {
   begin.assign(nv + 1, 0);
   for (const auto& e : elems)
     for (Index v : e) ++begin[v + 1];
   for (std::size_t i = 0; i < nv; ++i) begin[i + 1] += begin[i];
   of.resize(begin.back());
-  std::vector<Index> fill(begin.begin(), begin.end() - 1);
+  Indices fill(begin.begin(), begin.end() - 1);
   for (std::size_t k = 0; k < elems.size(); ++k)
     for (Index v : elems[k]) of[fill[v]++] = Index(k);
 }
@@ -87,10 +87,11 @@ class Surface_model {
   /// stored by their smallest vertex, so that a walk reads triangles near in
   /// space near in memory when the vertices are numbered so (the run numbers
   /// large meshes along a Morton curve), whatever the face order.
-  Surface_model(std::vector<Vec3> pos, std::vector<std::array<Index, 3>> tri,
-                std::vector<std::array<Index, 2>> segments, bool by_vertex = false)
-      : pos_(std::move(pos)), tri_(std::move(tri)), seg_(std::move(segments)) {
-    if (by_vertex) sort_by_smallest_vertex();
+  Surface_model(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
+                const std::vector<std::array<Index, 2>>& segments, bool by_vertex = false)
+      : pos_(pos.begin(), pos.end()), seg_(segments.begin(), segments.end()) {
+    if (by_vertex) sort_by_smallest_vertex(tri);
+    else tri_.assign(tri.begin(), tri.end());
     incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
     incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
     make_balls();
@@ -165,17 +166,16 @@ class Surface_model {
   /// Sorts the triangles by (smallest vertex, first, second, third vertex):
   /// a counting sort by the smallest vertex, then each vertex's few
   /// triangles by the rest (the order of std::sort by that key, in linear time).
-  void sort_by_smallest_vertex() {
+  void sort_by_smallest_vertex(const std::vector<std::array<Index, 3>>& tri) {
     auto low = [](const std::array<Index, 3>& t) { return std::min({t[0], t[1], t[2]}); };
-    std::vector<Index> start(pos_.size() + 1, 0);
-    for (const auto& t : tri_) ++start[low(t) + 1];
+    Big_vector<Index> start(pos_.size() + 1, 0);
+    for (const auto& t : tri) ++start[low(t) + 1];
     for (std::size_t v = 0; v < pos_.size(); ++v) start[v + 1] += start[v];
-    std::vector<std::array<Index, 3>> sorted(tri_.size());
-    std::vector<Index> fill(start.begin(), start.end() - 1);
-    for (const auto& t : tri_) sorted[fill[low(t)]++] = t;
+    tri_.resize(tri.size());
+    Big_vector<Index> fill(start.begin(), start.end() - 1);
+    for (const auto& t : tri) tri_[fill[low(t)]++] = t;
     for (std::size_t v = 0; v < pos_.size(); ++v)
-      std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1]);  // the smallest vertex is v in all
-    tri_ = std::move(sorted);
+      std::sort(tri_.begin() + start[v], tri_.begin() + start[v + 1]);  // the smallest vertex is v in all
   }
 
   void make_balls() {
@@ -219,8 +219,8 @@ class Surface_model {
   /// of p, so that it need not be measured (the walk ends the same).
   /// `at_home` is closest(home).
   template <std::size_t N, typename Closest, typename Far>
-  static Vec3 walk(const Vec3& p, const Vec3& at_home, Index& home, const std::vector<std::array<Index, N>>& elems,
-                   const std::vector<Index>& begin, const std::vector<Index>& of, const Closest& closest,
+  static Vec3 walk(const Vec3& p, const Vec3& at_home, Index& home, const Big_vector<std::array<Index, N>>& elems,
+                   const Big_vector<Index>& begin, const Big_vector<Index>& of, const Closest& closest,
                    const Far& far) {
     Vec3 best = at_home;
     double best_d = norm2(best - p), reach = std::sqrt(best_d);
@@ -254,11 +254,11 @@ class Surface_model {
     return best;
   }
 
-  std::vector<Vec3> pos_;
-  std::vector<std::array<Index, 3>> tri_;
-  std::vector<std::array<Index, 2>> seg_;
-  std::vector<Index> tri_begin_, tri_of_, seg_begin_, seg_of_;
-  std::vector<Ball> ball_;  // by triangle
+  Big_vector<Vec3> pos_;
+  Big_vector<std::array<Index, 3>> tri_;
+  Big_vector<std::array<Index, 2>> seg_;
+  Big_vector<Index> tri_begin_, tri_of_, seg_begin_, seg_of_;
+  Big_vector<Ball> ball_;  // by triangle
   double slack_ = 0;        // how far a computed closest point may lie off its triangle
 };
 

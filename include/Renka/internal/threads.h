@@ -88,20 +88,21 @@ void for_blocks(int threads, std::size_t n, std::size_t grain, const F& f) {
   f(std::size_t(0), n);
 }
 
-/// An allocator whose value-initialisation (resize(n)) leaves trivial
-/// elements unwritten, so that assign_on_threads() writes them first, and
-/// which, on Linux, asks for huge pages for an array of 4 MiB or more: the
-/// system then clears and maps 2 MiB a fault instead of 4 KiB (in the virtual
-/// machines here 100 MB took 0.25 s at the first write, 0.01-0.02 s in huge pages).
-template <typename T>
-struct Unwritten_allocator : std::allocator<T> {
+/// An allocator which, on Linux, asks for huge pages for an array of 4 MiB
+/// or more: the system then clears and maps 2 MiB a fault instead of 4 KiB
+/// (in the virtual machines here 100 MB took 0.25 s at the first write,
+/// 0.01-0.02 s in huge pages). For the run's large arrays. With `Unwritten`,
+/// value-initialisation (resize(n)) leaves the elements unwritten, so that
+/// assign_on_threads() writes them first.
+template <typename T, bool Unwritten = false>
+struct Huge_page_allocator : std::allocator<T> {
   using value_type = T;
-  Unwritten_allocator() = default;
+  Huge_page_allocator() = default;
   template <typename U>
-  Unwritten_allocator(const Unwritten_allocator<U>&) noexcept {}
+  Huge_page_allocator(const Huge_page_allocator<U, Unwritten>&) noexcept {}
   template <typename U>
   struct rebind {
-    using other = Unwritten_allocator<U>;
+    using other = Huge_page_allocator<U, Unwritten>;
   };
   static constexpr std::size_t huge_page = std::size_t(1) << 21;
   static constexpr std::size_t huge_from = std::size_t(1) << 22;
@@ -126,17 +127,21 @@ struct Unwritten_allocator : std::allocator<T> {
 #endif
     std::allocator<T>::deallocate(p, n);
   }
-  template <typename U>
-  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
-    ::new (static_cast<void*>(p)) U;
-  }
   template <typename U, typename... Args>
   void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    if constexpr (Unwritten && sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
+    else ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
-  friend bool operator==(const Unwritten_allocator&, const Unwritten_allocator&) noexcept { return true; }
-  friend bool operator!=(const Unwritten_allocator&, const Unwritten_allocator&) noexcept { return false; }
+  friend bool operator==(const Huge_page_allocator&, const Huge_page_allocator&) noexcept { return true; }
+  friend bool operator!=(const Huge_page_allocator&, const Huge_page_allocator&) noexcept { return false; }
 };
+
+/// A vector for the run's large arrays.
+template <typename T>
+using Big_vector = std::vector<T, Huge_page_allocator<T>>;
+template <typename T>
+using Unwritten_allocator = Huge_page_allocator<T, true>;
+
 /// A vector of a trivial type whose new elements assign_on_threads() writes first.
 template <typename T>
 using Threaded_vector = std::vector<T, Unwritten_allocator<T>>;
