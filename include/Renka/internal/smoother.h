@@ -505,7 +505,7 @@ class Smoother {
   /// (a largest bend is the same in any order).
   void mark_curved() {
     const std::size_t nv = verts_.size(), nt = m_.tri.size();
-    std::vector<Vec3> vertex_normal(nv);
+    Big_vector<Vec3> vertex_normal(nv);
     for (const auto& t : m_.tri) {
       const Vec3 a = area_vector(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
       for (Index v : t) vertex_normal[v] += a;
@@ -516,7 +516,7 @@ class Smoother {
         n = norm(n) > 0 ? (1.0 / norm(n)) * n : Vec3();
       }
     });
-    std::vector<std::atomic<double>> bend(nv);
+    Big_vector<std::atomic<double>> bend(nv);
     for_blocks(threads_, nv, std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t v = lo; v < hi; ++v) bend[v].store(0.0, std::memory_order_relaxed);
     });
