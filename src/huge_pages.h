@@ -14,26 +14,13 @@
 #include <cstdlib>
 #include <new>
 
-#include <sys/mman.h>
+#include <Renka/internal/threads.h>
 
 namespace renka_cli {
 
-/// Blocks of at least this many bytes are advised onto huge pages.
-constexpr std::size_t huge_page_advice_min = std::size_t(4) << 20;
-
-/// Asks the kernel to back the 2 MiB-aligned part of [p, p + n) with huge
-/// pages; only advice: where the kernel does not give them, nothing changes.
-inline void advise_huge_pages(void* p, std::size_t n) {
-#ifdef MADV_HUGEPAGE
-  const std::uintptr_t huge = std::uintptr_t(2) << 20;
-  const std::uintptr_t first = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t last = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(huge - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)n;
-#endif
-}
+/// Blocks of at least this many bytes are advised onto huge pages, as the library's large arrays.
+constexpr std::size_t huge_page_advice_min = Renka::internal::huge_page_min_bytes;
+using Renka::internal::advise_huge_pages;
 
 }  // namespace renka_cli
 

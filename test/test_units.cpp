@@ -1462,14 +1462,13 @@ TEST(NamedParameters, SeedSettingsAreTheSeedsRules) {
 TEST(Threads, LargeArraysKeepTheirValuesAcrossTheHugePageThreshold) {
   using Renka::internal::Threaded_vector;
   using Renka::internal::Index;
-  using Alloc = Renka::internal::Unwritten_allocator<Index>;
-  const std::size_t big = 3 * Alloc::huge_from / sizeof(Index) + 12345;  // past it, not a multiple of 2 MiB
+  const std::size_t big = 3 * Renka::internal::huge_page_min_bytes / sizeof(Index) + 12345;  // past it, not a multiple of 2 MiB
   Threaded_vector<Index> v;
   Renka::internal::assign_on_threads(v, big, Index(7), 2);
   ASSERT_EQ(v.size(), big);
   EXPECT_EQ(std::count(v.begin(), v.end(), Index(7)), std::ptrdiff_t(big));
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % Alloc::huge_page, 0u);  // the huge-page path taken
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % Renka::internal::huge_page_bytes, 0u);  // the huge-page path taken
 #endif
   for (std::size_t k = 0; k < big; k += 4099) v[k] = Index(k);
   v.push_back(Index(1));  // a reallocation from one large array to another

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -88,10 +89,29 @@ void for_blocks(int threads, std::size_t n, std::size_t grain, const F& f) {
   f(std::size_t(0), n);
 }
 
-/// An allocator which, on Linux, asks for huge pages for an array of 4 MiB
-/// or more: the system then clears and maps 2 MiB a fault instead of 4 KiB
-/// (in the virtual machines here 100 MB took 0.25 s at the first write,
-/// 0.01-0.02 s in huge pages). For the run's large arrays. With `Unwritten`,
+/// Arrays of at least huge_page_min_bytes are asked onto huge pages of
+/// huge_page_bytes: the system then clears and maps 2 MiB a fault instead of
+/// 4 KiB (in the virtual machines here 100 MB took 0.25 s at the first write,
+/// 0.01-0.02 s in huge pages).
+constexpr std::size_t huge_page_bytes = std::size_t(1) << 21;
+constexpr std::size_t huge_page_min_bytes = std::size_t(1) << 22;
+
+/// Asks Linux to back the huge-page-aligned part of [p, p + n) with huge
+/// pages, before its first write; only advice: where the kernel does not
+/// give them on request, nothing changes.
+inline void advise_huge_pages(void* p, std::size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const std::uintptr_t first = (reinterpret_cast<std::uintptr_t>(p) + huge_page_bytes - 1) & ~(huge_page_bytes - 1);
+  const std::uintptr_t last = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(huge_page_bytes - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)n;
+#endif
+}
+
+/// An allocator which, on Linux, puts an array of huge_page_min_bytes or
+/// more on huge pages, whole (aligned to them). For the run's large arrays. With `Unwritten`,
 /// value-initialisation (resize(n)) leaves the elements unwritten, so that
 /// assign_on_threads() writes them first.
 template <typename T, bool Unwritten = false>
@@ -104,15 +124,13 @@ struct Huge_page_allocator : std::allocator<T> {
   struct rebind {
     using other = Huge_page_allocator<U, Unwritten>;
   };
-  static constexpr std::size_t huge_page = std::size_t(1) << 21;
-  static constexpr std::size_t huge_from = std::size_t(1) << 22;
   T* allocate(std::size_t n) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (n <= std::size_t(-1) / sizeof(T) - huge_page && n * sizeof(T) >= huge_from) {
-      const std::size_t bytes = (n * sizeof(T) + huge_page - 1) / huge_page * huge_page;
-      void* p = std::aligned_alloc(huge_page, bytes);
+    if (n <= std::size_t(-1) / sizeof(T) - huge_page_bytes && n * sizeof(T) >= huge_page_min_bytes) {
+      const std::size_t bytes = (n * sizeof(T) + huge_page_bytes - 1) / huge_page_bytes * huge_page_bytes;
+      void* p = std::aligned_alloc(huge_page_bytes, bytes);
       if (!p) throw std::bad_alloc();
-      madvise(p, bytes, MADV_HUGEPAGE);  // a request: without huge pages, small ones
+      advise_huge_pages(p, bytes);
       return static_cast<T*>(p);
     }
 #endif
@@ -120,7 +138,7 @@ struct Huge_page_allocator : std::allocator<T> {
   }
   void deallocate(T* p, std::size_t n) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (n * sizeof(T) >= huge_from) {
+    if (n * sizeof(T) >= huge_page_min_bytes) {
       std::free(p);
       return;
     }
