@@ -842,6 +842,71 @@ TEST(Predicate, CertainlyAcuteAnglesAreAcute) {
   EXPECT_GT(passed, 1000);
 }
 
+TEST(Predicate, CornersCertainlyAcuteAsEachCorner) {
+  // the three corners of a triangle at once (Lawson's pass) give what
+  // certainly_acute() gives each corner from its own two sides, on triangles
+  // near a right angle, flat, with repeated corners and at extreme scales
+  Rng rng(31);
+  int acute = 0, not_acute = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double scale = std::pow(10.0, rng.uniform(-60, 60));
+    auto point = [&] { return scale * Vec3(rng.normal(), rng.normal(), rng.uniform() < 0.1 ? 0.0 : rng.normal()); };
+    Vec3 p[3] = {point(), point(), point()};
+    if (trial % 7 == 0) p[2] = p[0] + 0.5 * (p[1] - p[0]);  // on the line
+    if (trial % 11 == 0) p[1] = p[0];                       // a repeated corner
+    if (trial % 5 == 0) {                                   // near the circle over p0 p1: a right angle at p2
+      const Vec3 m = 0.5 * (p[0] + p[1]), h = 0.5 * (p[1] - p[0]);
+      const Vec3 n = cross(h, Vec3(0.3, -0.2, 1.0));
+      const double l = norm(n) > 0 ? norm(h) / norm(n) : 0.0;
+      p[2] = m + (1 + 1e-15 * rng.normal()) * l * n;
+    }
+    const std::array<bool, 3> all = corners_certainly_acute(p[0], p[1], p[2]);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &o = p[k], &x = p[(k + 1) % 3], &y = p[(k + 2) % 3];
+      ASSERT_EQ(all[std::size_t(k)], certainly_acute(x - o, y - o)) << "trial " << trial << " corner " << k;
+      (all[std::size_t(k)] ? acute : not_acute) += 1;
+    }
+  }
+  EXPECT_GT(acute, 10000);
+  EXPECT_GT(not_acute, 10000);
+}
+
+TEST(MeshArrays, MortonOrderSortsByCodeThenIndex) {
+  // the radix sort's order is std::sort's of (Morton code, index), with many
+  // ties (points repeated, and points in one cell of the 2^21 grid), and
+  // a far point outside the counted box clamped onto it
+  Rng rng(37);
+  std::vector<Vec3> pos;
+  for (int i = 0; i < 70000; ++i) {
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1), z = rng.uniform(-1, 1);
+    if (i % 10 == 3 && !pos.empty()) pos.push_back(pos[std::size_t(rng.uniform(0, double(pos.size() - 1)))]);
+    else if (i % 10 == 7) pos.push_back(1e-9 * Vec3(x, y, z));  // one cell near the centre
+    else pos.push_back(Vec3(x, y, z));
+  }
+  pos.push_back(Vec3(1e6, -1e6, 3));
+  auto counts = [&](std::size_t i) { return i + 1 < pos.size(); };
+  const std::vector<Index> order = morton_order(pos, counts);
+  // the reference: the codes as morton_order makes them, sorted with their indices
+  Box3 box;
+  for (std::size_t i = 0; i + 1 < pos.size(); ++i) box.add(pos[i]);
+  const double extent = std::max({box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z});
+  const double scale = double((1 << 21) - 1) / extent;
+  auto cell = [&](double t) { return spread_bits_3(std::uint64_t(std::clamp(t, 0.0, extent) * scale)); };
+  std::vector<std::pair<std::uint64_t, Index>> key;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const Vec3 d = pos[i] - box.lo;
+    key.push_back({cell(d.x) | cell(d.y) << 1 | cell(d.z) << 2, Index(i)});
+  }
+  std::sort(key.begin(), key.end());
+  ASSERT_EQ(order.size(), key.size());
+  std::size_t ties = 0;
+  for (std::size_t k = 0; k < key.size(); ++k) {
+    ASSERT_EQ(order[k], key[k].second) << "place " << k;
+    ties += k > 0 && key[k].first == key[k - 1].first;
+  }
+  EXPECT_GT(ties, 10000u);
+}
+
 TEST(Quality, HierarchyFindsTheNearestTriangle) {
   // small random triangles with degenerate ones among them (a repeated
   // corner, three corners on a line, one point), a fan of 2000 around one

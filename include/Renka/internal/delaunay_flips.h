@@ -365,10 +365,8 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
   const std::vector<std::array<Index, 3>>& tri = *ct.tri;
   for_blocks(threads, tri.size(), std::size_t(1) << 13, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t t = lo; t < hi; ++t) {
-      const Vec3 &p0 = pos[tri[t][0]], &p1 = pos[tri[t][1]], &p2 = pos[tri[t][2]];
-      acute[3 * t] = certainly_acute(p1 - p0, p2 - p0);
-      acute[3 * t + 1] = certainly_acute(p2 - p1, p0 - p1);
-      acute[3 * t + 2] = certainly_acute(p0 - p2, p1 - p2);
+      const std::array<bool, 3> a = corners_certainly_acute(pos[tri[t][0]], pos[tri[t][1]], pos[tri[t][2]]);
+      for (int k = 0; k < 3; ++k) acute[3 * t + std::size_t(k)] = a[std::size_t(k)];
     }
   });
   std::vector<std::uint8_t> marked(nc_all, 0);

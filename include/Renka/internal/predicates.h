@@ -9,6 +9,7 @@
 #include <CGAL/enum.h>
 #include <CGAL/number_type_config.h>
 
+#include <array>
 #include <cmath>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Mpzf.h>  // defines CGAL_HAS_MPZF where it is available
@@ -57,9 +58,18 @@ using Exact_predicate_nt = CGAL::Exact_rational;
 /// 4 * 2^-53 (|u|^2 + |v|^2), far below the margin, in a range where nothing
 /// underflows or overflows. An edge whose two opposite angles are certainly
 /// acute is locally Delaunay (cotangent_sum_sign POSITIVE).
-inline bool certainly_acute(const Vec3& u, const Vec3& v) {
-  const double su = norm2(u) + norm2(v);
-  return su > 1e-100 && su < 1e100 && dot(u, v) > 1e-14 * su;
+inline bool certainly_acute(double su, double uv) { return su > 1e-100 && su < 1e100 && uv > 1e-14 * su; }
+inline bool certainly_acute(const Vec3& u, const Vec3& v) { return certainly_acute(norm2(u) + norm2(v), dot(u, v)); }
+
+/// certainly_acute() of the corners at p0, p1 and p2 of a triangle, to the
+/// same bits, each side's difference and squared length formed once: the
+/// corner at p0 has the sides p1 - p0 = e0 and p2 - p0 = -e2, and a negation
+/// is exact.
+inline std::array<bool, 3> corners_certainly_acute(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  const Vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
+  const double l0 = norm2(e0), l1 = norm2(e1), l2 = norm2(e2);
+  return {certainly_acute(l0 + l2, -dot(e0, e2)), certainly_acute(l1 + l0, -dot(e1, e0)),
+          certainly_acute(l2 + l1, -dot(e2, e1))};
 }
 
 /// Filtered evaluation (CGAL's filtered-predicate pattern): a semi-static

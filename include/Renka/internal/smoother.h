@@ -343,19 +343,19 @@ class Smoother {
     if (constrained) {
       for (edge_descriptor e : edges(tmesh_)) put(features, e, std::uint8_t(constrained(e) ? 1 : 0));
     } else if (st_.feature_detection == Feature_detection::sharp_edges) {
-      const double cos_flat = std::cos(flat_degrees * 3.14159265358979323846 / 180.0);
+      const double cos_flat = std::cos(flat_degrees * 3.14159265358979323846 / 180.0), cos_sharp_edge = cos_sharp();
       // a face next to a feature edge has a flat edge too, or only sharp ones (CAD
       // faces are planar, or a coarse polyhedron's; a sharp edge among bent ones is
       // a scan's noise)
       auto is_sharp = [&](edge_descriptor e, double cos_limit) { return get(bends, e) < cos_limit; };
       auto has_flat_edge = [&](halfedge_descriptor g) {
         const edge_descriptor e1 = edge(next(g, tmesh_), tmesh_), e2 = edge(prev(g, tmesh_), tmesh_);
-        return !is_sharp(e1, cos_flat) || !is_sharp(e2, cos_flat) || (is_sharp(e1, cos_sharp()) && is_sharp(e2, cos_sharp()));
+        return !is_sharp(e1, cos_flat) || !is_sharp(e2, cos_flat) || (is_sharp(e1, cos_sharp_edge) && is_sharp(e2, cos_sharp_edge));
       };
       std::vector<edge_descriptor> sharp;
       std::vector<std::array<Index, 2>> ends;
       for (edge_descriptor e : edges(tmesh_))
-        if (is_sharp(e, cos_sharp()) && (cad_part_ || (has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))))) {
+        if (is_sharp(e, cos_sharp_edge) && (cad_part_ || (has_flat_edge(halfedge(e, tmesh_)) && has_flat_edge(opposite(halfedge(e, tmesh_), tmesh_))))) {
           sharp.push_back(e);
           ends.push_back({Index(index(source(e, tmesh_))), Index(index(target(e, tmesh_)))});
         }
