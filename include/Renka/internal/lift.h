@@ -112,8 +112,8 @@ Move_result lift_vertex(const Arrays& m, Index i, const Sweep_context& ctx, Star
   auto onto_input = [&](const Vec3& v, Index& home) {  // with ctx.model only
     return on_feature_line(ctx, i) ? ctx.model->project_to_feature(v, home) : ctx.model->project_to_surface(v, home);
   };
+  Vec3 at[8];  // the round's trial positions (a Vec3 starts at zero: made once, not every round)
   for (int round = 0; round < max_rounds && step > smallest_step; ++round) {
-    Vec3 at[8];
     Index home_at[8];
     double q_at[8];
     int order[8], nbetter = 0;
