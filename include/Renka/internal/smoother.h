@@ -761,12 +761,15 @@ class Smoother {
       const double tol = surface_tolerance() * input_diagonal_;
       return model_->distance_bound(mid, face) <= tol || norm(model_->project_to_surface(mid, face) - mid) <= tol;
     };
-    auto edge_exists = [this](Index c, Index d) {
-      const int known = corners_.joined(c, d);
-      return known >= 0 ? known == 1 : halfedge(verts_[c], verts_[d], tmesh_).second;
-    };
+    // the flips reach the mesh in the order made, in one tight loop at the
+    // end of the pass, or before the mesh is asked for an edge: CGAL's
+    // flip_edge reads the halfedges of a mesh stored in the input's order,
+    // scattered over memory, and made one after the other the cache misses
+    // of several flips overlap. Without numbered halfedges a flip finds its
+    // halfedge in the mesh, which must have the flips before it: at once.
     std::vector<halfedge_descriptor>* log = st_.protect_smallest_angle ? &best_.flips_since : nullptr;
-    auto on_flip = [this, log]([[maybe_unused]] Index a, [[maybe_unused]] Index b, [[maybe_unused]] Index number) {
+    std::vector<std::array<Index, 3>> pending;  // a, b, halfedge number
+    auto make_flip = [this, log]([[maybe_unused]] Index a, [[maybe_unused]] Index b, [[maybe_unused]] Index number) {
       halfedge_descriptor h;
       if constexpr (has_numbered_halfedges<TriangleMesh>::value) {
         h = halfedge_descriptor(number);
@@ -779,9 +782,24 @@ class Smoother {
       CGAL::Euler::flip_edge(h, tmesh_);
       if (log) log->push_back(h);
     };
+    auto flush = [&] {
+      for (const auto& f : pending) make_flip(f[0], f[1], f[2]);
+      pending.clear();
+    };
+    auto on_flip = [&](Index a, Index b, Index number) {
+      if constexpr (has_numbered_halfedges<TriangleMesh>::value) pending.push_back({a, b, number});
+      else make_flip(a, b, number);
+    };
+    auto edge_exists = [&](Index c, Index d) {
+      const int known = corners_.joined(c, d);
+      if (known >= 0) return known == 1;
+      flush();
+      return halfedge(verts_[c], verts_[d], tmesh_).second;
+    };
     touched_.assign(verts_.size(), 0);
     const std::size_t flips =
         lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_, &touched_);
+    flush();
     if (flips > 0) {
       // the rings of the vertices the flips touched anew, when the others
       // are the table's already (else all, each starting where the table's does)
