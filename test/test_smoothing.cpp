@@ -891,7 +891,16 @@ TEST(Constraints, FaceRangeLeavesTheRestAlone) {
   std::vector<Mesh::Face_index> upper;
   for (auto f : out.faces())
     if (out.point(out.target(out.halfedge(f))).z() > 0.2) upper.push_back(f);
-  Renka::smooth_mesh(upper, out, Renka::parameters::method(Method::hybrid));
+  const Renka::Smoothing_report rep = Renka::smooth_mesh(upper, out, Renka::parameters::method(Method::hybrid));
+  EXPECT_GT(rep.flips, 0u);
+  // a valid mesh with no two edges between the same two vertices: at the
+  // part's border Lawson's test of an existing edge asks the mesh, which the
+  // flips made so far must have reached
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(out));
+  for (V v : out.vertices()) {
+    std::set<V> around;
+    for (auto h : CGAL::halfedges_around_target(v, out)) EXPECT_TRUE(around.insert(out.source(h)).second);
+  }
   std::size_t moved = 0;
   for (V v : out.vertices()) {
     bool inside = true;
