@@ -95,6 +95,42 @@ struct Corner_table {
     }
     return -1;
   }
+  /// Flips the edge AB opposite corner c (a corner d = opp[c] across it, of
+  /// vertex D; C at c): the triangles become (C, A, D) at c's place and
+  /// (D, B, C) at d's. Each side keeps what lay across it, its `fixed` and
+  /// its halfedge number; the halfedge that ran from A to B runs from C to D,
+  /// its opposite from D to C (as CGAL::Euler::flip_edge moves them). Returns
+  /// the two triangles' first corners, t and u: their outer sides are those
+  /// opposite t, t + 2, u and u + 2.
+  std::array<Index, 2> flip(Index c) {
+    const Index d = opp[c];
+    const Index C = vertex(c), A = vertex(next(c)), B = vertex(prev(c)), D = vertex(d);
+    const bool sides = !side.empty();
+    const Index t = c - c % 3, u = d - d % 3;
+    struct Side { Index opp; std::uint8_t fixed; Index side; };
+    auto take = [&](Index k) { return Side{opp[k], fixed[k], sides ? side[k] : no_index}; };
+    const Side ad = take(next(d)), ca = take(prev(c)), bc = take(next(c)), db = take(prev(d));
+    const Index cd_side = sides ? side[c] : no_index, dc_side = sides ? side[d] : no_index;
+    (*tri)[t / 3] = {C, A, D};
+    (*tri)[u / 3] = {D, B, C};
+    auto put_side = [&](Index k, const Side& s) {
+      opp[k] = s.opp;
+      fixed[k] = s.fixed;
+      if (sides) side[k] = s.side;
+      if (is_corner(s.opp)) opp[s.opp] = k;
+    };
+    put_side(t, ad);
+    put_side(t + 2, ca);
+    put_side(u, bc);
+    put_side(u + 2, db);
+    put_side(t + 1, Side{u + 1, 0, dc_side});
+    put_side(u + 1, Side{t + 1, 0, cd_side});
+    corner_of[C] = t;
+    corner_of[A] = t + 1;
+    corner_of[D] = t + 2;
+    corner_of[B] = u + 1;
+    return {t, u};
+  }
 };
 
 /// Builds `ct` and its triangles `tri` from the faces of `tmesh` that
@@ -307,6 +343,57 @@ inline bool flip_wanted(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 /// flips do not depend on the number of threads.
 constexpr std::size_t flip_block_size = std::size_t(1) << 14;
 
+/// By corner: whether Lawson's loop tries the edge opposite corner c in its
+/// scan, c the edge's first corner (the corner d across it a larger one):
+/// when `wanted(c)`, unless the angles at c and d are both certainly acute,
+/// which makes the edge locally Delaunay (most edges of a decent mesh: the
+/// corners' test reads three points a triangle, the edges' four an edge).
+/// On `threads` threads: the marks are a function of the positions alone.
+template <typename Wanted>
+std::vector<std::uint8_t> marked_edges(const Corner_table& ct, const std::vector<Vec3>& pos, const Wanted& wanted,
+                                       int threads) {
+  const std::vector<std::array<Index, 3>>& tri = *ct.tri;
+  std::vector<std::uint8_t> acute(ct.opp.size(), 0);
+  for_blocks(threads, tri.size(), std::size_t(1) << 13, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t t = lo; t < hi; ++t) {
+      const std::array<bool, 3> a = corners_certainly_acute(pos[tri[t][0]], pos[tri[t][1]], pos[tri[t][2]]);
+      for (int k = 0; k < 3; ++k) acute[3 * t + std::size_t(k)] = a[std::size_t(k)];
+    }
+  });
+  std::vector<std::uint8_t> marked(ct.opp.size(), 0);
+  for_blocks(threads, ct.opp.size(), std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
+    for (Index c = Index(lo); c < Index(hi); ++c) {
+      const Index d = ct.opp[c];
+      marked[c] = Corner_table::is_corner(d) && d > c && !(acute[c] && acute[d]) && wanted(c);
+    }
+  });
+  return marked;
+}
+
+/// By vertex: the block of flip_block_size triangles that holds its whole
+/// star, closed in the table, else no_index: the block of its corner_of,
+/// unless one of its corners lies in another block or has an edge with no
+/// corner across. On `threads` threads (the same blocks).
+inline std::vector<Index> star_blocks(const Corner_table& ct, int threads) {
+  auto block_of = [](Index c) { return c / 3 / Index(flip_block_size); };
+  std::vector<std::atomic<std::uint8_t>> apart(ct.corner_of.size());  // zeros; stores in any order give the same
+  for_blocks(threads, ct.opp.size(), std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
+    for (Index c = Index(lo); c < Index(hi); ++c) {
+      const Index v = ct.vertex(c);
+      if (block_of(ct.corner_of[v]) != block_of(c) || !Corner_table::is_corner(ct.opp[Corner_table::next(c)]) ||
+          !Corner_table::is_corner(ct.opp[Corner_table::prev(c)]))
+        apart[v].store(1, std::memory_order_relaxed);
+    }
+  });
+  std::vector<Index> owner(ct.corner_of.size());
+  for_blocks(threads, owner.size(), std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t v = lo; v < hi; ++v)
+      owner[v] = ct.corner_of[v] == no_index || apart[v].load(std::memory_order_relaxed) ? no_index
+                                                                                        : block_of(ct.corner_of[v]);
+  });
+  return owner;
+}
+
 /// Runs Lawson's loop on `ct`. First every edge is marked when flip_wanted()
 /// and the seed's guard want it flipped (on `threads` threads: the marks are a
 /// function of the positions alone); then the marked edges are tried in
@@ -357,25 +444,8 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     }
     return flip_allowed(a, b, cc, dd, beyond, opt);
   };
-  // by corner: whether its angle is certainly acute; an edge whose two
-  // opposite angles are is locally Delaunay, and flip_wanted() would say no
-  // (most edges of a decent mesh: the corners' test reads three points a
-  // triangle, the edges' four an edge)
-  std::vector<std::uint8_t> acute(nc_all, 0);
+  const std::vector<std::uint8_t> marked = marked_edges(ct, pos, wanted, threads);
   const std::vector<std::array<Index, 3>>& tri = *ct.tri;
-  for_blocks(threads, tri.size(), std::size_t(1) << 13, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t t = lo; t < hi; ++t) {
-      const std::array<bool, 3> a = corners_certainly_acute(pos[tri[t][0]], pos[tri[t][1]], pos[tri[t][2]]);
-      for (int k = 0; k < 3; ++k) acute[3 * t + std::size_t(k)] = a[std::size_t(k)];
-    }
-  });
-  std::vector<std::uint8_t> marked(nc_all, 0);
-  for_blocks(threads, nc_all, std::size_t(1) << 14, [&](std::size_t lo, std::size_t hi) {
-    for (Index c = Index(lo); c < Index(hi); ++c) {
-      const Index d = ct.opp[c];
-      marked[c] = CT::is_corner(d) && d > c && !(acute[c] && acute[d]) && wanted(c);
-    }
-  });
   std::vector<std::uint8_t> queued(nc_all, 0);
   const std::size_t cap = 50 * ct.opp.size();  // 100 per edge
   const bool sides = !ct.side.empty();  // the table keeps the halfedges' numbers
@@ -391,30 +461,10 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
       if (CT::is_corner(ct.opp[k]) && rewritten[ct.opp[k] / 3]) return false;
     return true;
   };
-  // the parallel pass: by vertex, the block that holds its whole star (closed
-  // in the table), else no_index: the block of its corner_of, unless one of
-  // its corners lies in another block or has an edge with no corner across
+  // the parallel pass, on the blocks of flip_block_size triangles
   const std::size_t nblocks = (tri.size() + flip_block_size - 1) / flip_block_size;
   const bool blocked = threads > 1 && nblocks > 1;
-  std::vector<Index> owner;
-  if (blocked) {
-    auto block_of = [](Index c) { return c / 3 / Index(flip_block_size); };
-    std::vector<std::atomic<std::uint8_t>> apart(ct.corner_of.size());  // zeros; stores in any order give the same
-    for_blocks(threads, nc_all, std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
-      for (Index c = Index(lo); c < Index(hi); ++c) {
-        const Index v = ct.vertex(c);
-        if (block_of(ct.corner_of[v]) != block_of(c) || !CT::is_corner(ct.opp[CT::next(c)]) ||
-            !CT::is_corner(ct.opp[CT::prev(c)]))
-          apart[v].store(1, std::memory_order_relaxed);
-      }
-    });
-    owner.resize(ct.corner_of.size());
-    for_blocks(threads, owner.size(), std::size_t(1) << 15, [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t v = lo; v < hi; ++v)
-        owner[v] = ct.corner_of[v] == no_index || apart[v].load(std::memory_order_relaxed) ? no_index
-                                                                                          : block_of(ct.corner_of[v]);
-    });
-  }
+  const std::vector<Index> owner = blocked ? star_blocks(ct, threads) : std::vector<Index>();
   // one loop's state: its queue and count and, in a block of the parallel
   // pass, the flips to make on the mesh, the vertices to mark and the
   // corners left to the sequential pass
@@ -438,9 +488,7 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
       return;
     }
     if (!(from_scan && as_marked(c)) && !wanted(c)) return;
-    const Index d = ct.opp[c];
-    const Index C = ct.vertex(c), A = ct.vertex(CT::next(c)), B = ct.vertex(CT::prev(c)), D = ct.vertex(d);
-    const Index nc = CT::next(c), pc = CT::prev(c), nd = CT::next(d), pd = CT::prev(d);
+    const Index C = ct.vertex(c), A = ct.vertex(CT::next(c)), B = ct.vertex(CT::prev(c)), D = ct.vertex(ct.opp[c]);
     if (C == D) return;  // unflippable
     // a block's C has its star closed in the table, which tells; the mesh waits for the flips
     if (w.block != no_index ? ct.joined(C, D) == 1 : edge_exists(C, D)) return;
@@ -448,33 +496,8 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
     if (w.block == no_index) on_flip(A, B, sides ? ct.side[c] : no_index);
     else w.made.push_back({A, B, sides ? ct.side[c] : no_index});
     ++w.flips;
-    // the new pair: (C, A, D) in c's triangle, (D, B, C) in d's; each side
-    // keeps what lay across it, and its halfedge; the flipped halfedge from A
-    // to B runs from C to D, its opposite from D to C
-    const Index t = c - c % 3, u = d - d % 3;
-    struct Side { Index opp; std::uint8_t fixed; Index side; };
-    auto take = [&](Index k) { return Side{ct.opp[k], ct.fixed[k], sides ? ct.side[k] : no_index}; };
-    const Side ad = take(nd), ca = take(pc), bc = take(nc), db = take(pd);
-    const Index cd_side = sides ? ct.side[c] : no_index, dc_side = sides ? ct.side[d] : no_index;
-    (*ct.tri)[t / 3] = {C, A, D};
-    (*ct.tri)[u / 3] = {D, B, C};
+    const auto [t, u] = ct.flip(c);  // the new pair: (C, A, D) and (D, B, C)
     rewritten[t / 3] = rewritten[u / 3] = 1;
-    auto put_side = [&](Index k, const Side& s) {
-      ct.opp[k] = s.opp;
-      ct.fixed[k] = s.fixed;
-      if (sides) ct.side[k] = s.side;
-      if (CT::is_corner(s.opp)) ct.opp[s.opp] = k;
-    };
-    put_side(t, ad);
-    put_side(t + 2, ca);
-    put_side(u, bc);
-    put_side(u + 2, db);
-    put_side(t + 1, Side{u + 1, 0, dc_side});
-    put_side(u + 1, Side{t + 1, 0, cd_side});
-    ct.corner_of[C] = t;
-    ct.corner_of[A] = t + 1;
-    ct.corner_of[D] = t + 2;
-    ct.corner_of[B] = u + 1;
     if (touched) {
       auto mark = [&](Index v) {
         if (w.block == no_index) (*touched)[v] = 1;
