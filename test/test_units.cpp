@@ -1031,57 +1031,6 @@ TEST(Predicate, ExactTiesDoNotFlip) {
   EXPECT_FALSE(should_flip(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 0), Vec3(1, -1.5, 0)));
 }
 
-TEST(Lawson, TableFlipIsTheMeshFlip) {
-  // edges flipped in the corner table (Corner_table::flip) and in CGAL's mesh
-  // (Euler::flip_edge on the halfedge the table keeps): the table stays one,
-  // its halfedge numbers those of the mesh, its triangles those of a table
-  // made anew from the flipped mesh
-  Mesh m = Renka_test::jittered_torus(40, 20, 0.9, 3);
-  const std::vector<Vec3> pos = positions_of(m);
-  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
-  auto vd = [](Index i) { return Mesh::Vertex_index(i); };
-  Corner_table ct;
-  std::vector<std::array<Index, 3>> tri;
-  build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, true, tri, ct);
-  ASSERT_FALSE(ct.side.empty());
-  std::size_t flips = 0;
-  for (Index c = 0; c < Index(ct.opp.size()); c += 11) {
-    const Index d = ct.opp[c];
-    if (!Corner_table::is_corner(d)) continue;
-    const Index C = ct.vertex(c), D = ct.vertex(d);
-    if (C == D || CGAL::halfedge(vd(C), vd(D), m).second) continue;  // the new edge must be new
-    const Mesh::Halfedge_index h(ct.side[c]);
-    ASSERT_EQ(CGAL::source(h, m), vd(ct.vertex(Corner_table::next(c))));
-    CGAL::Euler::flip_edge(h, m);
-    ct.flip(c);
-    ++flips;
-  }
-  EXPECT_GT(flips, 50u);
-  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
-  for (Index k = 0; k < Index(ct.opp.size()); ++k) {
-    const Index o = ct.opp[k];
-    ASSERT_TRUE(Corner_table::is_corner(o));  // a closed torus
-    EXPECT_EQ(ct.opp[o], k);
-    // the two corners see one edge, each the other way round
-    EXPECT_EQ(ct.vertex(Corner_table::next(k)), ct.vertex(Corner_table::prev(o)));
-    EXPECT_EQ(ct.vertex(Corner_table::prev(k)), ct.vertex(Corner_table::next(o)));
-    const Mesh::Halfedge_index h(ct.side[k]);
-    EXPECT_EQ(CGAL::source(h, m), vd(ct.vertex(Corner_table::next(k))));
-    EXPECT_EQ(CGAL::target(h, m), vd(ct.vertex(Corner_table::prev(k))));
-  }
-  for (Index v = 0; v < Index(pos.size()); ++v) EXPECT_EQ(ct.vertex(ct.corner_of[v]), v);
-  // the same triangles, each as a rotation starting at its smallest vertex
-  auto canonical = [](std::vector<std::array<Index, 3>> t) {
-    for (auto& x : t) std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
-    std::sort(t.begin(), t.end());
-    return t;
-  };
-  Corner_table fresh;
-  std::vector<std::array<Index, 3>> fresh_tri;
-  build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, true, fresh_tri, fresh);
-  EXPECT_EQ(canonical(tri), canonical(fresh_tri));
-}
-
 TEST(Lawson, ASecondPassFindsNothingLeftWithTheSharpSideRule) {
   // the sharp-side rule reads the triangles across a quad's sides: a flip must
   // queue the edges whose quads it changed that way too, or a second pass
@@ -1315,6 +1264,47 @@ std::size_t flips_on_mesh(Corner_table& ct, const std::vector<Vec3>& pos, const 
       threads, touched);
 }
 }  // namespace
+
+TEST(Lawson, TableFlipIsTheMeshFlip) {
+  // edges flipped in the corner table (Corner_table::flip) and in CGAL's mesh
+  // (Euler::flip_edge on the halfedge the table keeps): the table stays one,
+  // its halfedge numbers those of the mesh, its triangles the flipped mesh's faces
+  Mesh m = Renka_test::jittered_torus(40, 20, 0.9, 3);
+  const std::vector<Vec3> pos = positions_of(m);
+  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+  auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+  Corner_table ct;
+  std::vector<std::array<Index, 3>> tri;
+  build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, true, tri, ct);
+  ASSERT_FALSE(ct.side.empty());
+  std::size_t flips = 0;
+  for (Index c = 0; c < Index(ct.opp.size()); c += 11) {
+    const Index d = ct.opp[c];
+    if (!Corner_table::is_corner(d)) continue;
+    const Index C = ct.vertex(c), D = ct.vertex(d);
+    if (C == D || CGAL::halfedge(vd(C), vd(D), m).second) continue;  // the new edge must be new
+    const Mesh::Halfedge_index h(ct.side[c]);
+    ASSERT_EQ(CGAL::source(h, m), vd(ct.vertex(Corner_table::next(c))));
+    CGAL::Euler::flip_edge(h, m);
+    ct.flip(c);
+    ++flips;
+  }
+  EXPECT_GT(flips, 50u);
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  for (Index k = 0; k < Index(ct.opp.size()); ++k) {
+    const Index o = ct.opp[k];
+    ASSERT_TRUE(Corner_table::is_corner(o));  // a closed torus
+    EXPECT_EQ(ct.opp[o], k);
+    // the two corners see one edge, each the other way round
+    EXPECT_EQ(ct.vertex(Corner_table::next(k)), ct.vertex(Corner_table::prev(o)));
+    EXPECT_EQ(ct.vertex(Corner_table::prev(k)), ct.vertex(Corner_table::next(o)));
+    const Mesh::Halfedge_index h(ct.side[k]);
+    EXPECT_EQ(CGAL::source(h, m), vd(ct.vertex(Corner_table::next(k))));
+    EXPECT_EQ(CGAL::target(h, m), vd(ct.vertex(Corner_table::prev(k))));
+  }
+  for (Index v = 0; v < Index(pos.size()); ++v) EXPECT_EQ(ct.vertex(ct.corner_of[v]), v);
+  EXPECT_TRUE(table_is_mesh(tri, m));
+}
 
 TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
   // the flips run on the corner table and are made on the mesh as they go:
