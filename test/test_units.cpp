@@ -604,6 +604,50 @@ void sphere_arrays(std::size_t n, std::uint64_t seed, std::vector<Vec3>& pos, st
   }
 }
 
+/// The projection's reference, which measures every candidate (no pruning by
+/// the triangles' balls), on the triangles `tri` at `pos`.
+struct Reference_projection {
+  const std::vector<Vec3>& pos;
+  const std::vector<std::array<Index, 3>>& tri;
+  std::vector<std::vector<Index>> fan;  // by vertex: its triangles
+  Reference_projection(const std::vector<Vec3>& p, const std::vector<std::array<Index, 3>>& t)
+      : pos(p), tri(t), fan(p.size()) {
+    for (std::size_t k = 0; k < tri.size(); ++k)
+      for (Index v : tri[k]) fan[v].push_back(Index(k));
+  }
+  Vec3 closest(Index t, const Vec3& p, Foot& where) const {
+    return closest_point_on_triangle(p, pos[tri[t][0]], pos[tri[t][1]], pos[tri[t][2]], where);
+  }
+  /// Moves `home` to the strictly nearest triangle of the fan of v, but
+  /// `home` itself, that has w for a corner (any, w = no_index); `where`
+  /// becomes its nearest point's region.
+  void nearest_in_fan(const Vec3& p, Index v, Index w, Index& home, Vec3& best, double& best_d, Foot& where) const {
+    const Index from = home;
+    for (Index t : fan[v]) {
+      if (t == from || (w != no_index && tri[t][0] != w && tri[t][1] != w && tri[t][2] != w)) continue;
+      Foot at;
+      const Vec3 x = closest(t, p, at);
+      if (norm2(x - p) < best_d) {
+        best_d = norm2(x - p);
+        best = x;
+        home = t;
+        where = at;
+      }
+    }
+  }
+  /// The walk from `home` (its nearest point `best`), over the fans at the
+  /// current triangle's corners while the strictly nearest changes.
+  void walk(const Vec3& p, Index& home, Vec3& best) const {
+    double best_d = norm2(best - p);
+    Foot where;
+    for (int step = 0; step < 8; ++step) {
+      const Index from = home;
+      for (Index v : tri[from]) nearest_in_fan(p, v, no_index, home, best, best_d, where);
+      if (home == from) break;
+    }
+  }
+};
+
 }  // namespace
 
 TEST(SurfaceModel, TrianglesByVertexAreInTheComparisonSortsOrder) {
@@ -632,63 +676,129 @@ TEST(SurfaceModel, TrianglesByVertexAreInTheComparisonSortsOrder) {
 }
 
 TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
-  // the walk passes over triangles whose ball lies farther than the nearest
-  // point so far; it must end on the same triangle and the same point, to the
-  // bit, as the walk that measures every triangle of the fans (reference
-  // below), at any scale and offset of the coordinates
-  std::vector<Vec3> unit;
-  std::vector<std::array<Index, 3>> tri;
-  sphere_arrays(400, 12, unit, tri);
-  std::vector<std::vector<Index>> fan(unit.size());
-  for (std::size_t t = 0; t < tri.size(); ++t)
-    for (Index v : tri[t]) fan[v].push_back(Index(t));
-  Rng rng(5);
-  std::size_t walked = 0;
-  for (const double scale : {1e-9, 1.0, 1e7}) {
-    for (const double offset : {0.0, 3e5}) {
-      std::vector<Vec3> pos;
-      for (const Vec3& u : unit) pos.push_back(scale * (u + Vec3(offset, -offset, 0.5 * offset)));
-      const Surface_model model(pos, tri, {});
-      auto closest = [&](Index t, const Vec3& p, bool& interior) {
-        return closest_point_on_triangle(p, pos[tri[t][0]], pos[tri[t][1]], pos[tri[t][2]], interior);
-      };
-      for (int trial = 0; trial < 2000; ++trial) {
-        const Index start = Index(rng.uniform() * double(tri.size()));
-        const Vec3& a = pos[tri[start][0]];
-        // up to about two edge lengths from a corner, off the surface a little
-        const double reach = 0.4 * scale * rng.uniform();
-        const Vec3 p = a + Vec3(reach * rng.normal(), reach * rng.normal(), reach * rng.normal());
-        Index face = start;
-        const Vec3 q = model.project_to_surface(p, face);
-        // the reference: from the start, the strictly nearest triangle of the
-        // fans at the corners of the current one, while that changes
-        bool interior;
-        Index home = start;
-        Vec3 best = closest(home, p, interior);
-        if (!interior) {
-          ++walked;
+  // the projection passes over triangles whose ball lies farther than the
+  // nearest point so far; it must end on the same triangle and the same
+  // point, to the bit, as the reference below, which measures every
+  // candidate: from the start, steps to the strictly nearest triangle across
+  // the side, or around the corner, where the nearest point lies, until a
+  // foot falls inside one (at most four steps) where the surface is flat;
+  // else, from the start, the walk over the fans at the corners of the
+  // current triangle while the strictly nearest changes; at any scale and
+  // offset of the coordinates, on a coarse sphere (no triangle flat) and a
+  // fine one
+  std::size_t stepped = 0, taken = 0, walked = 0;
+  for (const std::size_t n : {400, 40000}) {
+    std::vector<Vec3> unit;
+    std::vector<std::array<Index, 3>> tri;
+    sphere_arrays(n, 12, unit, tri);
+    Rng rng(5);
+    for (const double scale : {1e-9, 1.0, 1e7}) {
+      for (const double offset : {0.0, 3e5}) {
+        std::vector<Vec3> pos;
+        for (const Vec3& u : unit) pos.push_back(scale * (u + Vec3(offset, -offset, 0.5 * offset)));
+        const Surface_model model(pos, tri, {});
+        const Reference_projection ref(pos, tri);
+        const double edge = scale * std::sqrt(8.0 / double(n));  // about the mean edge on the unit sphere
+        for (int trial = 0; trial < 2000; ++trial) {
+          const Index start = Index(rng.uniform() * double(tri.size()));
+          const Vec3& a = pos[tri[start][0]];
+          // up to about two edge lengths from a corner, off the surface a little
+          const double reach = 0.7 * edge * rng.uniform();
+          const Vec3 p = a + Vec3(reach * rng.normal(), reach * rng.normal(), reach * rng.normal());
+          Index face = start;
+          const Vec3 q = model.project_to_surface(p, face);
+          Foot where;
+          Index home = start;
+          Vec3 best = ref.closest(home, p, where);
           double best_d = norm2(best - p);
-          for (int step = 0; step < 8; ++step) {
+          const bool inside_start = where == Foot::inside;
+          for (int step = 0; step < 4 && where != Foot::inside && where != Foot::degenerate; ++step) {  // the steps
+            ++stepped;
+            const int k = int(where);  // corner k, or the side opposite corner k - 3
+            const Index v = k < 3 ? tri[home][std::size_t(k)] : tri[home][std::size_t((k - 2) % 3)];
+            const Index w = k < 3 ? no_index : tri[home][std::size_t((k - 1) % 3)];
             const Index from = home;
-            for (Index v : tri[from])
-              for (Index t : fan[v]) {
-                if (t == from) continue;
-                const Vec3 x = closest(t, p, interior);
-                if (norm2(x - p) < best_d) {
-                  best_d = norm2(x - p);
-                  best = x;
-                  home = t;
-                }
-              }
+            ref.nearest_in_fan(p, v, w, home, best, best_d, where);
             if (home == from) break;
           }
+          if (!inside_start && where == Foot::inside && model.flat(home)) {
+            ++taken;
+          } else if (!inside_start) {  // the walk, from the start
+            ++walked;
+            home = start;
+            best = ref.closest(home, p, where);
+            ref.walk(p, home, best);
+          }
+          ASSERT_EQ(face, home) << "n " << n << " scale " << scale << " offset " << offset << " trial " << trial;
+          ASSERT_TRUE(q.x == best.x && q.y == best.y && q.z == best.z) << "n " << n << " scale " << scale << " trial " << trial;
         }
-        ASSERT_EQ(face, home) << "scale " << scale << " offset " << offset << " trial " << trial;
-        ASSERT_TRUE(q.x == best.x && q.y == best.y && q.z == best.z) << "scale " << scale << " trial " << trial;
       }
     }
   }
-  EXPECT_GT(walked, std::size_t(1000));  // the walks were tried, not only feet inside the start
+  // the steps, their feet and the walks were tried, not only feet inside the start
+  EXPECT_GT(stepped, std::size_t(1000));
+  EXPECT_GT(taken, std::size_t(1000));
+  EXPECT_GT(walked, std::size_t(1000));
+}
+
+TEST(SurfaceModel, FlatWhereTheNormalsAgree) {
+  // a fine sphere is flat nearly everywhere, a coarse one nowhere, and a
+  // cube at no triangle: each has a corner at a bend of 90 degrees
+  auto flat_share = [](std::size_t n) {
+    std::vector<Vec3> pos;
+    std::vector<std::array<Index, 3>> tri;
+    sphere_arrays(n, 3, pos, tri);
+    const Surface_model model(pos, tri, {});
+    std::size_t flat = 0;
+    for (Index t = 0; t < Index(tri.size()); ++t) flat += model.flat(t);
+    return double(flat) / double(tri.size());
+  };
+  EXPECT_EQ(flat_share(400), 0.0);
+  EXPECT_GT(flat_share(100000), 0.9);
+  const std::vector<Vec3> cube = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const std::vector<std::array<Index, 3>> faces = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                                                   {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  const Surface_model box(cube, faces, {});
+  for (Index t = 0; t < Index(faces.size()); ++t) EXPECT_FALSE(box.flat(t));
+}
+
+TEST(SurfaceModel, StepsToTheFootEndWhereTheWalkEndsOnASmoothSurface) {
+  // a point a little off a fine sphere, moved within the tangent plane from
+  // a vertex by up to a tenth of an edge (a sweep's move): where the surface
+  // is flat the steps across the side or around the corner find the triangle
+  // under it, the one the walk over three fans finds, to the bit, nearly
+  // always, and never a point farther
+  std::vector<Vec3> pos;
+  std::vector<std::array<Index, 3>> tri;
+  sphere_arrays(40000, 3, pos, tri);
+  const Surface_model model(pos, tri, {});
+  const Reference_projection ref(pos, tri);
+  Rng rng(8);
+  std::size_t same = 0, trials = 0, stepped = 0;
+  for (Index v = 0; v < Index(pos.size()); ++v) {
+    if (ref.fan[v].empty()) continue;
+    const Index start = ref.fan[v][0];
+    const Vec3 n = (1.0 / norm(pos[v])) * pos[v];
+    Vec3 e1, e2;
+    normal_basis(n, e1, e2);
+    const double edge = norm(pos[tri[start][0]] - pos[tri[start][1]]);
+    const double r = 0.1 * edge * rng.uniform(), phi = 6.283185307179586 * rng.uniform();
+    const Vec3 p = pos[v] + r * std::cos(phi) * e1 + r * std::sin(phi) * e2;
+    Index face = start;
+    const Vec3 q = model.project_to_surface(p, face);
+    // the walk alone
+    Index home = start;
+    Foot at;
+    Vec3 best = ref.closest(home, p, at);
+    if (at != Foot::inside) ref.walk(p, home, best);
+    ++trials;
+    stepped += face != start && model.flat(face);
+    EXPECT_LE(norm(q - p), norm(best - p) * (1 + 1e-6) + 1e-12 * edge);  // never farther, beyond rounding
+    same += face == home && q.x == best.x && q.y == best.y && q.z == best.z;
+  }
+  EXPECT_GT(trials, std::size_t(39000));
+  EXPECT_GT(stepped, std::size_t(20000));  // the steps' feet were taken
+  EXPECT_GE(double(same), 0.99 * double(trials));
 }
 
 TEST(Features, LooseShortChainsAreDropped) {

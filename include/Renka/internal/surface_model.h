@@ -26,45 +26,55 @@ inline Vec3 closest_point_on_segment(const Vec3& p, const Vec3& a, const Vec3& b
   return a + std::clamp(dot(p - a, ab) / l, 0.0, 1.0) * ab;
 }
 
+/// Where on a triangle its point closest to a given point lies: at corner k
+/// (0, 1, 2), on the side opposite corner k, inside, or, the triangle
+/// degenerate, on one of its sides.
+enum class Foot : std::uint8_t { corner0, corner1, corner2, side0, side1, side2, inside, degenerate };
+
 /// Closest point to p on the triangle abc, by the regions of its corners,
 /// edges and face (C. Ericson, Real-Time Collision Detection, 2005, 5.1.5);
-/// a degenerate triangle falls back to its sides. `interior` tells whether
-/// the point is inside the triangle, off its sides.
-inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
-                                      bool& interior) {
-  interior = false;
+/// a degenerate triangle falls back to its sides. `where` tells which region.
+inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Foot& where) {
   // a flat triangle, or one with two corners at one point (where the regions
   // below divide by zero): the nearest point of its sides
   auto sides = [&] {
+    where = Foot::degenerate;
     const Vec3 q[3] = {closest_point_on_segment(p, a, b), closest_point_on_segment(p, b, c),
                        closest_point_on_segment(p, c, a)};
     return *std::min_element(q, q + 3, [&](const Vec3& x, const Vec3& y) { return norm2(x - p) < norm2(y - p); });
   };
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
+  if (d1 <= 0 && d2 <= 0) return where = Foot::corner0, a;
   const Vec3 bp = p - b;
   const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
+  if (d3 >= 0 && d4 <= d3) return where = Foot::corner1, b;
   const double vc = d1 * d4 - d3 * d2;
   // d1 - d3 = |ab|^2, d2 - d6 = |ac|^2 and (d4 - d3) + (d5 - d6) = |bc|^2 in arithmetic
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return d1 - d3 > 0 ? a + (d1 / (d1 - d3)) * ab : sides();
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return d1 - d3 > 0 ? (where = Foot::side2, a + (d1 / (d1 - d3)) * ab) : sides();
   const Vec3 cp = p - c;
   const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
+  if (d6 >= 0 && d5 <= d6) return where = Foot::corner2, c;
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return d2 - d6 > 0 ? a + (d2 / (d2 - d6)) * ac : sides();
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return d2 - d6 > 0 ? (where = Foot::side1, a + (d2 / (d2 - d6)) * ac) : sides();
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
     const double l = (d4 - d3) + (d5 - d6);
-    return l > 0 ? b + ((d4 - d3) / l) * (c - b) : sides();
+    return l > 0 ? (where = Foot::side0, b + ((d4 - d3) / l) * (c - b)) : sides();
   }
   const double sum = va + vb + vc;
   if (!(sum > 0)) return sides();
-  interior = true;
+  where = Foot::inside;
   return a + (vb / sum) * ab + (vc / sum) * ac;
 }
 
+/// The same point; `interior` tells whether it lies inside the triangle, off its sides.
+inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, bool& interior) {
+  Foot where;
+  const Vec3 q = closest_point_on_triangle(p, a, b, c, where);
+  interior = where == Foot::inside;
+  return q;
+}
 
 /// CSR lists of the elements (triangles, segments) at each of `nv` vertices:
 /// element indices of vertex v are of[begin[v] .. begin[v + 1]).
@@ -95,6 +105,7 @@ class Surface_model {
     incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
     incident_elements(seg_, pos_.size(), seg_begin_, seg_of_);
     make_balls();
+    mark_flat();
   }
 
   /// A triangle, and a feature segment, at vertex i of the input (else no_index).
@@ -103,12 +114,22 @@ class Surface_model {
 
   /// The point of the input surface nearest to p around triangle `face`,
   /// which becomes the triangle of that point: the foot of p on `face` when it
-  /// falls inside it, else the nearest point of the triangles around.
+  /// falls inside it; else the first foot inside a triangle that steps from
+  /// the nearest point so far reach (across the side it lies on, or around
+  /// the corner it is at), when the surface is flat around that triangle;
+  /// else the nearest point of the triangles around `face` (walk).
   Vec3 project_to_surface(const Vec3& p, Index& face) const {
-    bool interior;
-    const Vec3 q = closest_on(face, p, interior);
-    if (interior) return q;
+    Foot where;
+    const Vec3 q = closest_on(face, p, where);
+    if (where == Foot::inside) return q;
     const Far_triangle far{ball_.data(), slack_};
+    Vec3 foot = q;
+    Index at = face;
+    if (step_to_foot(p, foot, at, where, far) && flat_[at]) {
+      face = at;
+      return foot;
+    }
+    bool interior;
     return walk(p, q, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); }, far);
   }
   /// The distance from p to the input near triangle `face`: the walk's from
@@ -126,6 +147,9 @@ class Surface_model {
     return norm(walk(p, at_face, face, tri_, tri_begin_, tri_of_, [&](Index t) { return closest_on(t, p, interior); },
                      far) - p);
   }
+  /// Whether the surface is flat around triangle t (mark_flat): where the
+  /// projection takes the steps' foot without the walk.
+  bool flat(Index t) const { return flat_[t] != 0; }
   /// A triangle of the input at an end of feature segment `segment`.
   Index face_at_segment(Index segment) const { return face_at(seg_[segment][0]); }
   /// An upper bound on the distance from p to the input: its distance to `face`.
@@ -201,8 +225,88 @@ class Surface_model {
     }
   }
 
-  Vec3 closest_on(Index t, const Vec3& p, bool& interior) const {
-    return closest_point_on_triangle(p, pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]], interior);
+  /// The largest angle between the normals of the triangles at a vertex and
+  /// the first of them for which the surface counts as flat there (the
+  /// triangles at the corners of a triangle flat at all three then lie within
+  /// twice that of its normal). Where the surface bends so little, a foot
+  /// inside a triangle is the nearest point of the triangles around, as the
+  /// walk finds it, but for rounding (test
+  /// SurfaceModel.StepsToTheFootEndWhereTheWalkEndsOnASmoothSurface), and
+  /// the steps to it need no walk; at a bend, where a point can lie over two
+  /// faces, the walk decides.
+  static constexpr double flat_degrees = 2.0;
+
+  /// By triangle: whether the surface is flat at its three corners (a
+  /// triangle with no normal is flat at none of its corners).
+  void mark_flat() {
+    auto unit_normal = [&](Index t) {
+      const Vec3 n = cross(pos_[tri_[t][1]] - pos_[tri_[t][0]], pos_[tri_[t][2]] - pos_[tri_[t][0]]);
+      const double l = norm(n);
+      return l > 0 && std::isfinite(l) ? (1.0 / l) * n : Vec3();
+    };
+    const double bound = std::cos(flat_degrees * 3.14159265358979323846 / 180.0);
+    std::vector<std::uint8_t> flat_at(pos_.size(), 0);
+    for (std::size_t v = 0; v < pos_.size(); ++v) {
+      if (tri_begin_[v] == tri_begin_[v + 1]) continue;
+      const Vec3 first = unit_normal(tri_of_[tri_begin_[v]]);
+      bool flat = true;
+      for (Index j = tri_begin_[v] + 1; j < tri_begin_[v + 1] && flat; ++j)
+        flat = dot(first, unit_normal(tri_of_[j])) >= bound;
+      flat_at[v] = flat && norm2(first) > 0;
+    }
+    flat_.resize(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t) flat_[t] = flat_at[tri_[t][0]] && flat_at[tri_[t][1]] && flat_at[tri_[t][2]];
+  }
+
+  template <typename Where>
+  Vec3 closest_on(Index t, const Vec3& p, Where& where) const {
+    return closest_point_on_triangle(p, pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]], where);
+  }
+
+  /// From triangle `face`, whose point q nearest to p lies `where` on it (not
+  /// inside), steps to the strictly nearest triangle among those across that
+  /// side, or around that corner, while the foot is not inside it: true when
+  /// it comes to a foot inside a triangle (then `face` and q are that
+  /// triangle and foot), false when no step gets nearer, after a few steps or
+  /// on a degenerate triangle (then they are the nearest so far, for the
+  /// walk). A point moved a little from a vertex reaches the triangle under
+  /// it in a step or two, each measuring a triangle or a fan, where the walk
+  /// would measure the fans of three corners and then of the next triangle's.
+  template <typename Far>
+  bool step_to_foot(const Vec3& p, Vec3& q, Index& face, Foot where, const Far& far) const {
+    double best_d = norm2(q - p);
+    for (int step = 0; step < 4 && where != Foot::degenerate; ++step) {
+      const std::array<Index, 3>& t = tri_[face];
+      const int k = int(where);  // corner k, or the side opposite corner k - 3
+      const bool corner = k < 3;
+      // the fan read: the corner's, or that of a side's first end, whose
+      // triangles across the side hold its second end
+      const Index v = corner ? t[std::size_t(k)] : t[std::size_t((k - 3 + 1) % 3)];
+      const Index w = corner ? no_index : t[std::size_t((k - 3 + 2) % 3)];
+      if (tri_begin_[v + 1] - tri_begin_[v] > max_fan) return false;
+      const Index from = face;
+      const double reach = std::sqrt(best_d);
+      Foot best_where = where;
+      for (Index j = tri_begin_[v]; j < tri_begin_[v + 1]; ++j) {
+        const Index u = tri_of_[j];
+        if (u == from) continue;
+        if (!corner && tri_[u][0] != w && tri_[u][1] != w && tri_[u][2] != w) continue;
+        if (far(u, p, reach)) continue;
+        Foot at;
+        const Vec3 x = closest_on(u, p, at);
+        const double d = norm2(x - p);
+        if (d < best_d) {
+          best_d = d;
+          q = x;
+          face = u;
+          best_where = at;
+        }
+      }
+      if (face == from) return false;
+      if (best_where == Foot::inside) return true;
+      where = best_where;
+    }
+    return false;
   }
 
   /// A vertex with more elements than this is passed over by the walk (its
@@ -259,6 +363,7 @@ class Surface_model {
   Big_vector<std::array<Index, 2>> seg_;
   Big_vector<Index> tri_begin_, tri_of_, seg_begin_, seg_of_;
   Big_vector<Ball> ball_;  // by triangle
+  Big_vector<std::uint8_t> flat_;  // by triangle: mark_flat()
   double slack_ = 0;        // how far a computed closest point may lie off its triangle
 };
 
