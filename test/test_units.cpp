@@ -681,8 +681,8 @@ TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
   // point, to the bit, as the reference below, which measures every
   // candidate: from the start, steps to the strictly nearest triangle across
   // the side, or around the corner, where the nearest point lies, until a
-  // foot falls inside one (at most four steps) where the surface is flat;
-  // else, from the start, the walk over the fans at the corners of the
+  // foot falls inside one (at most four steps), when the surface is flat at
+  // the start and at that one; else, from the start, the walk over the fans at the corners of the
   // current triangle while the strictly nearest changes; at any scale and
   // offset of the coordinates, on a coarse sphere (no triangle flat) and a
   // fine one
@@ -712,7 +712,9 @@ TEST(SurfaceModel, PrunedWalkEndsWhereTheFullWalkEnds) {
           Vec3 best = ref.closest(home, p, where);
           double best_d = norm2(best - p);
           const bool inside_start = where == Foot::inside;
-          for (int step = 0; step < 4 && where != Foot::inside && where != Foot::degenerate; ++step) {  // the steps
+          // the steps, from a triangle where the surface is flat
+          for (int step = 0; model.flat(start) && step < 4 && where != Foot::inside && where != Foot::degenerate;
+               ++step) {
             ++stepped;
             const int k = int(where);  // corner k, or the side opposite corner k - 3
             const Index v = k < 3 ? tri[home][std::size_t(k)] : tri[home][std::size_t((k - 2) % 3)];

@@ -114,10 +114,11 @@ class Surface_model {
 
   /// The point of the input surface nearest to p around triangle `face`,
   /// which becomes the triangle of that point: the foot of p on `face` when it
-  /// falls inside it; else the first foot inside a triangle that steps from
-  /// the nearest point so far reach (across the side it lies on, or around
-  /// the corner it is at), when the surface is flat around that triangle;
-  /// else the nearest point of the triangles around `face` (walk).
+  /// falls inside it; else, when the surface is flat around `face`, the
+  /// first foot inside a triangle that steps from the nearest point so far
+  /// reach (across the side it lies on, or around the corner it is at), when
+  /// it is flat around that triangle too; else the nearest point of the
+  /// triangles around `face` (walk).
   Vec3 project_to_surface(const Vec3& p, Index& face) const {
     Foot where;
     const Vec3 q = closest_on(face, p, where);
@@ -125,7 +126,8 @@ class Surface_model {
     const Far_triangle far{ball_.data(), slack_};
     Vec3 foot = q;
     Index at = face;
-    if (step_to_foot(p, foot, at, where, far) && flat_[at]) {
+    // steps from a bent place seldom end at a flat one: the walk at once
+    if (flat_[face] && step_to_foot(p, foot, at, where, far) && flat_[at]) {
       face = at;
       return foot;
     }
