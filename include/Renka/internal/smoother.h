@@ -799,12 +799,16 @@ class Smoother {
     touched_.assign(verts_.size(), 0);
     const std::size_t flips =
         lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_, &touched_);
-    flush();
+    // the rings of the vertices the flips touched anew, when the others are
+    // the table's already (else all, each starting where the table's does),
+    // read from the table while the flips left reach the mesh
+    auto rings = [&] {
+      if (flips > 0)
+        rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_,
+                           rings_from_table_ ? &touched_ : nullptr);
+    };
+    both(threads_, flush, rings);
     if (flips > 0) {
-      // the rings of the vertices the flips touched anew, when the others
-      // are the table's already (else all, each starting where the table's does)
-      rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_,
-                         rings_from_table_ ? &touched_ : nullptr);
       rings_from_table_ = true;
       if (!colouring_stale_ && !colouring_holds(m_, colouring_, touched_, threads_)) colouring_stale_ = true;
     }

@@ -47,6 +47,7 @@ struct has_numbered_halfedges<CGAL::Surface_mesh<P>> : std::true_type {};
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -87,6 +88,21 @@ void for_blocks(int threads, std::size_t n, std::size_t grain, const F& f) {
   (void)threads;
   (void)grain;
   f(std::size_t(0), n);
+}
+
+/// f() and g() at once, on `threads` threads when more than one (with TBB),
+/// else one after the other: for two steps that touch disjoint data.
+template <typename F, typename G>
+void both(int threads, const F& f, const G& g) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads > 1) {
+    on_threads(threads, [&] { tbb::parallel_invoke(f, g); });
+    return;
+  }
+#endif
+  (void)threads;
+  f();
+  g();
 }
 
 /// Arrays of at least huge_page_min_bytes are asked onto huge pages of
