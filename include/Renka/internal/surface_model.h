@@ -242,7 +242,7 @@ class Surface_model {
   /// triangle with no normal is flat at none of its corners).
   void mark_flat() {
     auto unit_normal = [&](Index t) {
-      const Vec3 n = cross(pos_[tri_[t][1]] - pos_[tri_[t][0]], pos_[tri_[t][2]] - pos_[tri_[t][0]]);
+      const Vec3 n = area_vector(pos_[tri_[t][0]], pos_[tri_[t][1]], pos_[tri_[t][2]]);
       const double l = norm(n);
       return l > 0 && std::isfinite(l) ? (1.0 / l) * n : Vec3();
     };
