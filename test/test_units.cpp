@@ -1418,6 +1418,33 @@ TEST(Lawson, TableFlipIsTheMeshFlip) {
   EXPECT_TRUE(table_is_mesh(tri, m));
 }
 
+TEST(Lawson, MeshAskedForAnEdgeHasEveryFlipMade) {
+  // a Surface_mesh's flips wait for flush(), but an edge asked of the mesh
+  // (at the border of the part, where the table cannot tell) sees them: a
+  // square's diagonal 0-2 flipped becomes 1-3, every corner on the border
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  for (const auto& p : {Renka_test::Point(0, 0, 0), Renka_test::Point(1, 0, 0), Renka_test::Point(1, 1, 0),
+                        Renka_test::Point(0, 1, 0)})
+    v.push_back(m.add_vertex(p));
+  m.add_face(v[0], v[1], v[2]);
+  m.add_face(v[0], v[2], v[3]);
+  const Mesh::Halfedge_index h = CGAL::halfedge(v[0], v[2], m).first;
+  std::vector<Mesh::Halfedge_index> log;
+  Mesh_flips<Mesh> flips(m, v, &log);
+  flips.add(0, 2, Index(h));
+  EXPECT_TRUE(CGAL::halfedge(v[0], v[2], m).second);  // queued, not made yet
+  EXPECT_TRUE(flips.has_edge(1, 3));
+  EXPECT_FALSE(flips.has_edge(0, 2));
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0], h);
+  // made once: a second flush has nothing left to make
+  flips.flush();
+  EXPECT_TRUE(CGAL::halfedge(v[1], v[3], m).second);
+  EXPECT_EQ(log.size(), 1u);
+}
+
 TEST(Lawson, EveryEdgeEndsLocallyDelaunayOrUnflippable) {
   // the flips run on the corner table and are made on the mesh as they go:
   // both end the same, every edge locally Delaunay or unflippable, and the

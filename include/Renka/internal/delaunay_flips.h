@@ -9,6 +9,8 @@
 #include <Renka/internal/vec3.h>
 #include <Renka/types.h>
 
+#include <CGAL/assertions.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 #include <boost/graph/graph_traits.hpp>
@@ -20,6 +22,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -248,6 +251,66 @@ void build_corner_table(const TriangleMesh& tmesh, const VertexIndex& vindex, st
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) ct.corner_of[tri[t][k]] = Index(3 * t + k);
 }
+
+/// The flips of a Lawson pass on the corner table, made on CGAL's mesh too.
+/// A mesh that numbers its halfedges has them queued and made in one tight
+/// loop (flush(), at the end of the pass): flip_edge reads the halfedges of a
+/// mesh stored in the input's order, scattered over memory, and made one
+/// after the other the cache misses of several flips overlap. Without the
+/// numbers a flip finds its halfedge in the mesh, which must have the flips
+/// before it: at once. Either way the mesh is asked whether an edge exists
+/// (has_edge(), where the table cannot tell: at the border of the part) only
+/// with every flip made. `verts[i]` is vertex i of the table; with `log`,
+/// each flip's halfedge is recorded there, in the order made.
+template <typename TriangleMesh>
+class Mesh_flips {
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  static constexpr bool numbered = has_numbered_halfedges<TriangleMesh>::value;
+
+ public:
+  Mesh_flips(TriangleMesh& tmesh, const std::vector<vertex_descriptor>& verts,
+             std::vector<halfedge_descriptor>* log = nullptr)
+      : tmesh_(tmesh), verts_(verts), log_(log) {}
+
+  /// The flip of edge ab, `number` the table's number of the halfedge a -> b
+  /// (Corner_table::side; unread without numbers).
+  void add(Index a, Index b, Index number) {
+    if constexpr (numbered) pending_.push_back({a, b, number});
+    else make(a, b, number);
+  }
+  /// Makes the flips queued, in the order added.
+  void flush() {
+    for (const auto& f : pending_) make(f[0], f[1], f[2]);
+    pending_.clear();
+  }
+  /// Whether the mesh has the edge cd, every flip added made first.
+  bool has_edge(Index c, Index d) {
+    flush();
+    return halfedge(verts_[c], verts_[d], tmesh_).second;
+  }
+
+ private:
+  void make([[maybe_unused]] Index a, [[maybe_unused]] Index b, [[maybe_unused]] Index number) {
+    halfedge_descriptor h;
+    if constexpr (numbered) {
+      h = halfedge_descriptor(number);
+      CGAL_assertion(source(h, tmesh_) == verts_[a] && target(h, tmesh_) == verts_[b]);
+    } else {
+      bool found;
+      std::tie(h, found) = halfedge(verts_[a], verts_[b], tmesh_);
+      if (!found) throw std::logic_error("Renka::smooth_mesh: the corner table lost the mesh's edge");
+    }
+    CGAL::Euler::flip_edge(h, tmesh_);
+    if (log_) log_->push_back(h);
+  }
+
+  TriangleMesh& tmesh_;
+  const std::vector<vertex_descriptor>& verts_;
+  std::vector<halfedge_descriptor>* log_;
+  std::vector<std::array<Index, 3>> pending_;  // a, b, halfedge number
+};
 
 /// The cyclic 1-rings of the vertices `movable(i)` keeps, from `ct`, into `m`
 /// (as build_connectivity makes them from the mesh; each ring starts at

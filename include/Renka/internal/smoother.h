@@ -761,40 +761,12 @@ class Smoother {
       const double tol = surface_tolerance() * input_diagonal_;
       return model_->distance_bound(mid, face) <= tol || norm(model_->project_to_surface(mid, face) - mid) <= tol;
     };
-    // the flips reach the mesh in the order made, in one tight loop at the
-    // end of the pass, or before the mesh is asked for an edge: CGAL's
-    // flip_edge reads the halfedges of a mesh stored in the input's order,
-    // scattered over memory, and made one after the other the cache misses
-    // of several flips overlap. Without numbered halfedges a flip finds its
-    // halfedge in the mesh, which must have the flips before it: at once.
-    std::vector<halfedge_descriptor>* log = st_.protect_smallest_angle ? &best_.flips_since : nullptr;
-    std::vector<std::array<Index, 3>> pending;  // a, b, halfedge number
-    auto make_flip = [this, log]([[maybe_unused]] Index a, [[maybe_unused]] Index b, [[maybe_unused]] Index number) {
-      halfedge_descriptor h;
-      if constexpr (has_numbered_halfedges<TriangleMesh>::value) {
-        h = halfedge_descriptor(number);
-        CGAL_assertion(source(h, tmesh_) == verts_[a] && target(h, tmesh_) == verts_[b]);
-      } else {
-        bool found;
-        std::tie(h, found) = halfedge(verts_[a], verts_[b], tmesh_);
-        if (!found) throw std::logic_error("Renka::smooth_mesh: the corner table lost the mesh's edge");
-      }
-      CGAL::Euler::flip_edge(h, tmesh_);
-      if (log) log->push_back(h);
-    };
-    auto flush = [&] {
-      for (const auto& f : pending) make_flip(f[0], f[1], f[2]);
-      pending.clear();
-    };
-    auto on_flip = [&](Index a, Index b, Index number) {
-      if constexpr (has_numbered_halfedges<TriangleMesh>::value) pending.push_back({a, b, number});
-      else make_flip(a, b, number);
-    };
+    // the flips reach the mesh in the order made (Mesh_flips)
+    Mesh_flips<TriangleMesh> on_mesh(tmesh_, verts_, st_.protect_smallest_angle ? &best_.flips_since : nullptr);
+    auto on_flip = [&](Index a, Index b, Index number) { on_mesh.add(a, b, number); };
     auto edge_exists = [&](Index c, Index d) {
       const int known = corners_.joined(c, d);
-      if (known >= 0) return known == 1;
-      flush();
-      return halfedge(verts_[c], verts_[d], tmesh_).second;
+      return known >= 0 ? known == 1 : on_mesh.has_edge(c, d);
     };
     touched_.assign(verts_.size(), 0);
     const std::size_t flips =
@@ -807,7 +779,7 @@ class Smoother {
         rings_from_corners(corners_, [this](std::size_t i) { return region_->movable(i); }, m_, threads_,
                            rings_from_table_ ? &touched_ : nullptr);
     };
-    both(threads_, flush, rings);
+    both(threads_, [&] { on_mesh.flush(); }, rings);
     if (flips > 0) {
       rings_from_table_ = true;
       if (!colouring_stale_ && !colouring_holds(m_, colouring_, touched_, threads_)) colouring_stale_ = true;
