@@ -242,6 +242,15 @@ inline std::string target_of(const std::string& path) {
   return (d == "/" ? d : d + "/") + base;
 }
 
+/// Whether the paths `a` and `b` (as target_of makes them) name one file:
+/// the same target, or two names of one file (a hard link), which a rename
+/// over one of them would part, the file named replaced.
+inline bool same_file(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 /// The name of a temporary before its extension (mkstemps fills the X's).
 inline const std::string& temporary_prefix() {
   static const std::string prefix = ".renka-XXXXXX";

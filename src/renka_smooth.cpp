@@ -134,7 +134,7 @@ int parse_int(const std::string& flag, const char* s, int lo) {
   char* end = nullptr;
   const long v = std::strtol(s, &end, 10);
   if (end == s || *end != '\0' || v < lo || v > 1000000000L)
-    throw Usage_error(flag + " needs an integer >= " + std::to_string(lo) + ", got '" + s + "'");
+    throw Usage_error(flag + " needs an integer from " + std::to_string(lo) + " to 1000000000, got '" + s + "'");
   return int(v);
 }
 
@@ -285,22 +285,24 @@ void install_cleanup() {
 }
 
 /// Refuses a report that names the INPUT or the OUTPUT, and an OUTPUT that is
-/// the INPUT (unless --in-place): by the files they name once links are followed.
+/// the INPUT (unless --in-place): by the files they name once links are
+/// followed, or one file under two names (renka_cli::same_file).
 void check_paths(const Options& o) {
+  using renka_cli::same_file;
   char buf[PATH_MAX + 1];
   const std::string input = ::realpath(o.input.c_str(), buf) ? std::string(buf) : o.input;
   const std::string output = renka_cli::target_of(o.output);
   renka_cli::check_writable(o.output, output);  // now, not after the run
-  if (!o.in_place && output == input)
+  if (!o.in_place && same_file(output, input))
     throw Usage_error("OUTPUT is the INPUT file; refusing to overwrite it (--in-place allows it)");
   const std::string features = o.features.empty() ? std::string() : ::realpath(o.features.c_str(), buf) ? std::string(buf) : o.features;
-  if (!features.empty() && output == features) throw Usage_error("OUTPUT is the --features file; refusing to overwrite it");
+  if (!features.empty() && same_file(output, features)) throw Usage_error("OUTPUT is the --features file; refusing to overwrite it");
   if (o.report.empty() || o.report == "-") return;
   const std::string report = renka_cli::target_of(o.report);
   renka_cli::check_writable(o.report, report);
-  if (report == input) throw Usage_error("--report names the INPUT file; refusing to overwrite it");
-  if (report == output) throw Usage_error("--report names the OUTPUT file");
-  if (!features.empty() && report == features) throw Usage_error("--report names the --features file; refusing to overwrite it");
+  if (same_file(report, input)) throw Usage_error("--report names the INPUT file; refusing to overwrite it");
+  if (same_file(report, output)) throw Usage_error("--report names the OUTPUT file");
+  if (!features.empty() && same_file(report, features)) throw Usage_error("--report names the --features file; refusing to overwrite it");
 }
 
 /// Wall-clock seconds of the tool's steps around the library's run (each a Stopwatch's total).

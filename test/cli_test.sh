@@ -335,6 +335,14 @@ check "INPUT a device: exit 2" "[ $? -eq 2 ] && [ ! -e '$work/o2.off' ]"
 ln -s in.off "$work/link.off"
 "$tool" "$work/in.off" "$work/link.off" --quiet 2> /dev/null
 check "OUTPUT a link to the INPUT refused" "[ $? -eq 1 ] && [ -L '$work/link.off' ] && cmp -s '$work/in.off' '$data/sphere162.off'"
+ln "$work/in.off" "$work/hard.off"
+"$tool" "$work/in.off" "$work/hard.off" --quiet 2> "$work/err"
+check "OUTPUT a hard link of the INPUT refused" "[ $? -eq 1 ] && grep -q 'OUTPUT is the INPUT' '$work/err' && cmp -s '$work/hard.off' '$data/sphere162.off' && [ \$(stat -c %h '$work/in.off') -eq 2 ]"
+"$tool" "$work/hard.off" "$work/o3.off" --quiet --report "$work/in.off" 2> /dev/null
+check "--report a hard link of the INPUT refused" "[ $? -eq 1 ] && cmp -s '$work/in.off' '$data/sphere162.off' && [ ! -e '$work/o3.off' ]"
+rm "$work/hard.off"
+"$tool" "$data/sphere162.off" "$work/o4.off" --iterations 2000000000 2> "$work/err"
+check "an integer beyond 10^9 refused, the bound named" "[ $? -eq 1 ] && grep -q 'from 0 to 1000000000' '$work/err' && [ ! -e '$work/o4.off' ]"
 "$tool" "$work/in.off" "$work/link.off" --quiet --in-place --iterations 2
 check "--in-place through a link: the link stays, the input is replaced" "[ $? -eq 0 ] && [ -L '$work/link.off' ] && ! cmp -s '$work/in.off' '$data/sphere162.off'"
 long=$(printf 'x%.0s' $(seq 1 250)).off
