@@ -231,8 +231,12 @@ inline std::string target_of(const std::string& path) {
   char buf[PATH_MAX + 1];
   if (::realpath(path.c_str(), buf)) return buf;
   struct stat st {};
-  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+    // a link to what has no path: /dev/stdout on a pipe
+    if (::stat(path.c_str(), &st) == 0)
+      throw Write_error(path + " leads to a pipe or socket, not a file (a report to standard output: --report -)");
     throw Write_error(path + " is a symbolic link to a missing file or folder");
+  }
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);

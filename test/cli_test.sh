@@ -341,6 +341,8 @@ check "OUTPUT a hard link of the INPUT refused" "[ $? -eq 1 ] && grep -q 'OUTPUT
 "$tool" "$work/hard.off" "$work/o3.off" --quiet --report "$work/in.off" 2> /dev/null
 check "--report a hard link of the INPUT refused" "[ $? -eq 1 ] && cmp -s '$work/in.off' '$data/sphere162.off' && [ ! -e '$work/o3.off' ]"
 rm "$work/hard.off"
+"$tool" "$data/sphere162.off" "$work/o5.off" --iterations 1 --report /dev/stdout 2> "$work/err" | cat > /dev/null
+check "--report /dev/stdout on a pipe: exit 3, the way to standard output named" "[ \${PIPESTATUS[0]} -eq 3 ] && grep -q 'report -' '$work/err' && [ ! -e '$work/o5.off' ]"
 "$tool" "$data/sphere162.off" "$work/o4.off" --iterations 2000000000 2> "$work/err"
 check "an integer beyond 10^9 refused, the bound named" "[ $? -eq 1 ] && grep -q 'from 0 to 1000000000' '$work/err' && [ ! -e '$work/o4.off' ]"
 "$tool" "$work/in.off" "$work/link.off" --quiet --in-place --iterations 2
