@@ -2,40 +2,13 @@
 # differ by more than DEGREES (a fold: the surface turns back on itself there), in the
 # input and in the output, and the output's edges folded that were not in the input, worst
 # first, with how far each end moved (% of the input's bounding-box diagonal).
+import os
 import sys
-from collections import defaultdict
+
 import numpy as np
 
-
-def read_off(path):
-    toks = []
-    for line in open(path):
-        line = line.split('#')[0].strip()
-        if line:
-            toks += line.split()
-    assert toks[0].endswith('OFF'), path + ': not an OFF file'
-    nv, nf = int(toks[1]), int(toks[2])
-    k = 4
-    V = np.array(toks[k:k + 3 * nv], float).reshape(nv, 3)
-    k += 3 * nv
-    F = []
-    for _ in range(nf):
-        n = int(toks[k])
-        F.append([int(x) for x in toks[k + 1:k + 1 + n]])
-        k += 1 + n
-    return V, np.array([f for f in F if len(f) == 3])
-
-
-def edge_cosines(V, F):
-    """By interior edge (i < j): the cosine between its two faces' unit normals."""
-    n = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    n /= np.maximum(np.linalg.norm(n, axis=1)[:, None], 1e-300)
-    faces = defaultdict(list)
-    for t, f in enumerate(F):
-        for k in range(3):
-            a, b = f[k], f[(k + 1) % 3]
-            faces[(min(a, b), max(a, b))].append(t)
-    return {e: float(n[ts[0]] @ n[ts[1]]) for e, ts in faces.items() if len(ts) == 2}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from shape_measure import edge_cosines, read_off  # noqa: E402
 
 
 def main():

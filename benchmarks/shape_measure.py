@@ -22,16 +22,17 @@ def angles(V, F):
         u, v = x - o, y - o
         return np.degrees(np.arctan2(np.linalg.norm(np.cross(u, v), axis=1), (u*v).sum(1)))
     return np.minimum(np.minimum(ang(a,b,c), ang(b,c,a)), ang(c,a,b))
-def sharp_edges(V, F, deg=60):
+def edge_cosines(V, F):
+    """By interior edge (i < j): the cosine between its two faces' unit normals."""
     n = np.cross(V[F[:,1]]-V[F[:,0]], V[F[:,2]]-V[F[:,0]]); n /= np.maximum(np.linalg.norm(n, axis=1)[:,None], 1e-300)
     e = {}
     for fi, f in enumerate(F):
         for k in range(3):
             a, b = f[k], f[(k+1)%3]; key = (min(a,b), max(a,b)); e.setdefault(key, []).append(fi)
-    c = np.cos(np.radians(deg)); out = []
-    for key, fs in e.items():
-        if len(fs) == 2 and np.dot(n[fs[0]], n[fs[1]]) < c: out.append(key)
-    return np.array(out).reshape(-1, 2)
+    return {key: float(np.dot(n[fs[0]], n[fs[1]])) for key, fs in e.items() if len(fs) == 2}
+def sharp_edges(V, F, deg=60):
+    c = np.cos(np.radians(deg))
+    return np.array([key for key, cos in edge_cosines(V, F).items() if cos < c]).reshape(-1, 2)
 def seg_dist(P, A, B):  # distance from points P to the nearest segment AB (brute force, chunked)
     best = np.full(len(P), np.inf)
     AB = B - A; L = np.maximum((AB*AB).sum(1), 1e-300)
@@ -54,13 +55,14 @@ def wedge(V, F, E):  # the smallest angle of a face at a vertex between two of i
                 u, v = V[b] - V[a], V[c] - V[a]
                 w = min(w, np.degrees(np.arctan2(np.linalg.norm(np.cross(u, v)), np.dot(u, v))))
     return w
-Vi, Fi = read_off(sys.argv[1]); Vo, Fo = read_off(sys.argv[2]); r = json.load(open(sys.argv[3]))
-diag = np.linalg.norm(Vo.max(0) - Vo.min(0))
-ai, ao = angles(Vi, Fi), angles(Vo, Fo)
-Ei, Eo = sharp_edges(Vi, Fi), sharp_edges(Vo, Fo)
-fd = 0.0
-if len(Ei) and len(Eo):
-    fd = max(seg_dist(samples(Vo, Eo), Vi[Ei[:,0]], Vi[Ei[:,1]]).max(), seg_dist(samples(Vi, Ei), Vo[Eo[:,0]], Vo[Eo[:,1]]).max()) * 100 / diag
-elif len(Ei) != len(Eo): fd = float('inf')
-print("%6.1f %6.1f %5.2f %5.2f %6.2f %7.2f %5d %5d %4d %5d %6.1f" % (ai.min(), ao.min(), (ai < 30).mean(), (ao < 30).mean(),
-      r['output']['hausdorff_percent'], fd, len(Ei), len(Eo), r['corners'], r['creases'], wedge(Vi, Fi, Ei)))
+if __name__ == '__main__':
+    Vi, Fi = read_off(sys.argv[1]); Vo, Fo = read_off(sys.argv[2]); r = json.load(open(sys.argv[3]))
+    diag = np.linalg.norm(Vo.max(0) - Vo.min(0))
+    ai, ao = angles(Vi, Fi), angles(Vo, Fo)
+    Ei, Eo = sharp_edges(Vi, Fi), sharp_edges(Vo, Fo)
+    fd = 0.0
+    if len(Ei) and len(Eo):
+        fd = max(seg_dist(samples(Vo, Eo), Vi[Ei[:,0]], Vi[Ei[:,1]]).max(), seg_dist(samples(Vi, Ei), Vo[Eo[:,0]], Vo[Eo[:,1]]).max()) * 100 / diag
+    elif len(Ei) != len(Eo): fd = float('inf')
+    print("%6.1f %6.1f %5.2f %5.2f %6.2f %7.2f %5d %5d %4d %5d %6.1f" % (ai.min(), ao.min(), (ai < 30).mean(), (ao < 30).mean(),
+          r['output']['hausdorff_percent'], fd, len(Ei), len(Eo), r['corners'], r['creases'], wedge(Vi, Fi, Ei)))
