@@ -132,9 +132,11 @@ double parse_double(const std::string& flag, const char* s) {
 
 int parse_int(const std::string& flag, const char* s, int lo) {
   char* end = nullptr;
+  constexpr long most = 1000000000L;
   const long v = std::strtol(s, &end, 10);
-  if (end == s || *end != '\0' || v < lo || v > 1000000000L)
-    throw Usage_error(flag + " needs an integer from " + std::to_string(lo) + " to 1000000000, got '" + s + "'");
+  if (end == s || *end != '\0' || v < lo || v > most)
+    throw Usage_error(flag + " needs an integer from " + std::to_string(lo) + " to " + std::to_string(most) + ", got '" + s +
+                      "'");
   return int(v);
 }
 
