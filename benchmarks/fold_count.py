@@ -3,6 +3,7 @@
 # input and in the output, and the output's edges folded that were not in the input, worst
 # first, with how far each end moved (% of the input's bounding-box diagonal).
 import os
+import signal
 import sys
 
 import numpy as np
@@ -27,4 +28,5 @@ def main():
 
 
 if __name__ == '__main__':
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # piped into head: no traceback
     main()

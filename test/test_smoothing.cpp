@@ -343,11 +343,11 @@ TEST(Shape, TipsAndBentFeatureLinesStayOnTheInput) {
 
 TEST(Shape, CadPartsDoNotFold) {
   // Lawson's flips and the moves after them may not bend a sharp edge on past
-  // a right angle and some (Sharp_side::fold_degrees): triceratops's largest
-  // bend went 136.9 -> 174.3 degrees with a triangle turned against the input
-  const Mesh in = load_cgal_mesh("triceratops.off");
-  Mesh out = in;
-  Renka::smooth_mesh(out);
+  // a right angle and some (Sharp_side::fold_degrees), nor one the input bent
+  // further by more than a degree: triceratops's largest bend went 136.9 ->
+  // 174.3 degrees with a triangle turned against the input; blade's, 71.6 ->
+  // 140.9 a degree at a time (a degree of slack per change); u's 120-degree
+  // edges may wobble, but not fold on
   auto largest_bend = [](const Mesh& m) {
     double worst = 0;
     for (auto e : m.edges()) {
@@ -358,7 +358,14 @@ TEST(Shape, CadPartsDoNotFold) {
     }
     return worst;
   };
-  EXPECT_LE(largest_bend(out), largest_bend(in) + 2.0);
+  for (const char* name : {"triceratops.off", "blade.off", "u.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    const double before = largest_bend(in), after = largest_bend(out);
+    EXPECT_LE(after, std::max(before + 1.0, 100.0) + 0.01) << name;
+    std::printf("[ figures  ] %s: largest bend %.2f -> %.2f degrees\n", name, before, after);
+  }
 }
 
 TEST(Shape, SharpEdgesOfCadPartsStayFeatureEdges) {

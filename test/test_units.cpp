@@ -835,13 +835,25 @@ TEST(Features, SharpSideKeepsEachEdgeOnItsSide) {
   EXPECT_FALSE(side.keeps(c(59.5), c(59.8)));
   EXPECT_TRUE(side.keeps(c(70), c(99.5)));   // a crease may sharpen to a right angle and some
   EXPECT_FALSE(side.keeps(c(70), c(101)));   // not fold past it
+  EXPECT_FALSE(side.keeps(c(100), c(100.5)));  // nor by a little at a time
   EXPECT_TRUE(side.keeps(c(137), c(120)));   // a fold of the input may open
   EXPECT_TRUE(side.keeps(c(137), c(137)));
-  EXPECT_FALSE(side.keeps(c(137), c(160)));  // and not close further
-  EXPECT_TRUE(side.keeps(c(137), c(137.9)));  // but by a degree at a time (a crease's wobble)
-  EXPECT_FALSE(side.keeps(c(100.5), c(102)));
+  EXPECT_FALSE(side.keeps(c(137), c(137.5)));  // and not close further
   EXPECT_FALSE(Sharp_side::of_degrees(180, 1).active());
   EXPECT_FALSE(Sharp_side().active());
+  // an edge the input bent by 137 degrees (bound 138) wobbles up to its
+  // bound, whichever way round its ends are named, and no further; the others keep 100
+  const std::vector<std::pair<std::uint64_t, double>> input_folds = {{Sharp_side::edge_key(4, 9), c(138)}};
+  Sharp_side bounded = side;
+  bounded.input_folds = &input_folds;
+  EXPECT_TRUE(bounded.keeps(c(137), c(137.9), 4, 9));
+  EXPECT_TRUE(bounded.keeps(c(120), c(137.9), 9, 4));
+  EXPECT_FALSE(bounded.keeps(c(137.9), c(138.5), 4, 9));
+  EXPECT_FALSE(bounded.keeps(c(137), c(160), 4, 9));
+  EXPECT_FALSE(bounded.keeps(c(137), c(137.9), 4, 8));
+  EXPECT_FALSE(bounded.keeps(c(100), c(100.5), 9, 5));
+  EXPECT_TRUE(bounded.keeps(c(70), c(99.5), 3, 9));
+  EXPECT_FALSE(bounded.keeps(c(137), c(137.9)));  // an edge not named
 }
 
 // --- exact predicate --------------------------------------------------------

@@ -354,9 +354,10 @@ void rings_from_corners(const Corner_table& ct, const Movable& movable, Mesh_arr
 /// (beside a,b in triangle abc) and d: with the dihedral guard no fold, no
 /// turn of the pair, no smaller angle and no side carried across the sharp
 /// angle. `beyond[k]` is the apex across side k of the quad (bc, ca, ad, db),
-/// or null on the border.
+/// or null on the border; `quad` the indices of a, b, c, d, for the sides'
+/// Sharp_side::fold_of (null: cos_fold for each).
 inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3* const beyond[4],
-                         const Flip_options& opt) {
+                         const Flip_options& opt, const Index* quad = nullptr) {
   if (opt.guard != Flip_guard::dihedral) return true;
   if (fold_height(a, b, c, d) > opt.fold_bound) return false;
   // the new pair must face the way the old pair faced (no fold-over on a
@@ -380,6 +381,7 @@ inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
     const Vec3* const p_of[4] = {&c, &a, &d, &b};
     const Vec3* const q_of[4] = {&b, &c, &a, &d};
     const Vec3* const y_of[4] = {&a, &b, &b, &a};
+    const int p_at[4] = {2, 0, 3, 1}, q_at[4] = {1, 2, 0, 3};  // p and q as corners of the quad a, b, c, d
     for (int k = 0; k < 4; ++k) {
       if (!beyond[k]) continue;
       const Vec3 &p = *p_of[k], &q = *q_of[k], &x = *beyond[k], &y = *y_of[k];
@@ -390,7 +392,7 @@ inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
         continue;
       const double was = dot(k < 2 ? m1 : m2, out) / ((k < 2 ? k1 : k2) * lb);
       const double will = dot(k == 0 || k == 3 ? n1 : n2, out) / ((k == 0 || k == 3 ? l1 : l2) * lb);
-      if (!opt.sharp.keeps(was, will)) return false;
+      if (!opt.sharp.keeps(was, will, quad ? quad[p_at[k]] : no_index, quad ? quad[q_at[k]] : no_index)) return false;
     }
   }
   return true;
@@ -505,7 +507,8 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
       const Index across[4] = {ct.across(nc), ct.across(pc), ct.across(nd), ct.across(pd)};
       for (int k = 0; k < 4; ++k) beyond[k] = across[k] == no_index ? nullptr : &pos[across[k]];
     }
-    return flip_allowed(a, b, cc, dd, beyond, opt);
+    const Index quad[4] = {A, B, ct.vertex(c), ct.vertex(d)};
+    return flip_allowed(a, b, cc, dd, beyond, opt, quad);
   };
   const std::vector<std::uint8_t> marked = marked_edges(ct, pos, wanted, threads);
   const std::vector<std::array<Index, 3>>& tri = *ct.tri;

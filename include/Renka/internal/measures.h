@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace Renka {
@@ -80,17 +81,24 @@ inline Triangle_measure measure_triangle(const Vec3& a, const Vec3& b, const Vec
 /// bend (cosines between the normals of its two faces). A sharp edge stays
 /// sharp and a soft one soft; within `margin` of the angle an edge may move
 /// away from it only, so that rounding cannot carry a 60.1-degree edge to 60.
-/// Nor does a sharp edge fold: past fold_degrees (or the angle plus the
-/// margin, if more) it may bend no further than it already did, but for a
-/// degree of slack per change (fold_slack_degrees). Staying sharp
-/// alone let it bend on without bound, and Lawson's flips and the moves after
-/// them folded CAD parts' sides onto each other (triceratops: a 128.6-degree
-/// side of a flipped quad went to 159 and the moves took it to 174, a triangle
-/// turned; blade: a 63-degree edge beside a flip's new pair moved to 149).
+/// Nor does a sharp edge fold: it may bend no further than it already did,
+/// or than its fold bound, if more (fold_of: fold_degrees, or the angle plus
+/// the margin if more; for an edge the input bent further, a degree more
+/// than the input did). Staying sharp alone let it
+/// bend on without bound, and Lawson's flips and the moves after them folded
+/// CAD parts' sides onto each other (triceratops: a 128.6-degree side of a
+/// flipped quad went to 159 and the moves took it to 174, a triangle turned).
+/// The bound is fixed for the run, not measured from the edge's last bend:
+/// a degree of slack per change let blade.off's 72-degree feature edges
+/// creep past 100 to 141, a degree at a time, until its sides folded.
 struct Sharp_side {
   double cos_sharp = -1;                 // -1: no rule
   double cos_above = -1, cos_below = 1;  // cosines of the angle plus and minus the margin
-  double cos_fold = -1;                  // of the largest bend a sharp edge may grow to
+  double cos_fold = -1;                  // of the largest bend a sharp edge may grow to (but input_folds)
+  /// The edges the input bent past cos_fold, by edge_key, sorted, each with
+  /// the cosine of the largest bend it may grow to (Smoother::bound_folds:
+  /// fold_slack_degrees more than the input's); null: none.
+  const std::vector<std::pair<std::uint64_t, double>>* input_folds = nullptr;
   /// A right angle and some: a CAD part's right angles wobble across 90 as
   /// their vertices slide (patch-01's 90.8-degree edges held at 90: smallest
   /// angle 41.0 -> 26.3 degrees).
@@ -109,16 +117,28 @@ struct Sharp_side {
   /// A triangle of `twice_area` and `sum_sq_sides` (the sum of its squared
   /// sides) has a normal to measure a bend by: not flat to rounding.
   static bool has_normal(double twice_area, double sum_sq_sides) { return twice_area > 1e-12 * sum_sq_sides; }
-  /// How much further than it was an edge bent past fold_degrees may bend
-  /// in one change: rounding, and the wobble of a crease whose vertices slide
-  /// (u.off's 120-degree edges held to the bit: nothing moved, smallest angle 2.99 -> 0.07).
+  /// How much further than the input an edge it bent past cos_fold may bend:
+  /// the wobble of a crease whose vertices slide (u.off's 120-degree edges
+  /// held to the bit: nothing moved, smallest angle 2.99 -> 0.07).
   static constexpr double fold_slack_degrees = 1.0;
-  bool keeps(double was, double will) const {
+  /// The edge between vertices a and b, either way round.
+  static std::uint64_t edge_key(Index a, Index b) {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
+  }
+  /// The cosine of the largest bend the edge ab may grow to: its input_folds
+  /// entry, else cos_fold (also for a or b no_index: an edge not known).
+  double fold_of(Index a, Index b) const {
+    if (!input_folds || a == no_index || b == no_index) return cos_fold;
+    const std::uint64_t key = edge_key(a, b);
+    const auto it = std::lower_bound(input_folds->begin(), input_folds->end(), std::make_pair(key, -2.0));
+    return it != input_folds->end() && it->first == key ? it->second : cos_fold;
+  }
+  /// Whether a change of the bend of edge ab from `was` to `will` keeps its side.
+  bool keeps(double was, double will, Index a = no_index, Index b = no_index) const {
     if (!(was < cos_sharp)) return will >= std::min(was, cos_below);
     if (!(will <= std::max(was, cos_above))) return false;
-    if (will >= std::min(was, cos_fold)) return true;
-    return std::acos(std::clamp(will, -1.0, 1.0)) <=
-           std::acos(std::clamp(was, -1.0, 1.0)) + fold_slack_degrees * 3.14159265358979323846 / 180.0;
+    // the edge's own bound only when its bend grows past cos_fold (seldom)
+    return will >= std::min(was, cos_fold) || will >= fold_of(a, b);
   }
 };
 

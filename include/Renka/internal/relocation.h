@@ -415,13 +415,13 @@ inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
   return on_feature_line(ctx, i) ? ctx.model->face_at_segment(home) : home;
 }
 
-/// Every edge of the star (spoke, or outer edge with the triangle beyond it)
+/// Every edge of the star of vertex i (spoke, or outer edge with the triangle beyond it)
 /// stays on its side of the sharp angle with the centre at v (Sharp_side): a
 /// move turns no 45-degree chamfer of a CAD part into a fold, and no crease
 /// that the feature graph left out into a soft bend. An edge of a triangle
 /// flat to rounding has no bend to keep (Sharp_side::has_normal): a move may
 /// repair the triangle.
-inline bool keeps_sides(const Star& s, const Vec3& v, const Sharp_side& sharp) {
+inline bool keeps_sides(const Star& s, Index i, const Vec3& v, const Sharp_side& sharp) {
   if (!sharp.active()) return true;
   auto unit = [](const Vec3& a) {
     const double l = norm(a);
@@ -434,13 +434,14 @@ inline bool keeps_sides(const Star& s, const Vec3& v, const Sharp_side& sharp) {
     const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
     const Vec3 n = unit(cross(a - v, b - v));
     const Vec3& old = s.tri[k].unit_normal;
-    if (has_normal(k) && has_normal(prev) && !sharp.keeps(dot(old, s.tri[prev].unit_normal), dot(n, prev_new)))
+    if (has_normal(k) && has_normal(prev) &&
+        !sharp.keeps(dot(old, s.tri[prev].unit_normal), dot(n, prev_new), i, s.ring.id[k]))
       return false;
     if (s.outer && s.outer[k] != no_index && has_normal(k)) {
       const Vec3& x = s.ring.pos[s.outer[k]];
       const Vec3 area = cross(a - b, x - b);
       if (Sharp_side::has_normal(norm(area), norm2(a - b) + norm2(x - b) + norm2(x - a)) &&
-          !sharp.keeps(dot(old, unit(area)), dot(n, unit(area))))
+          !sharp.keeps(dot(old, unit(area)), dot(n, unit(area)), s.ring.id[k], s.ring.id[s.ring.next(k)]))
         return false;
     }
     prev_new = n;
@@ -530,7 +531,7 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
          (std::fabs(v.x) <= most.x && std::fabs(v.y) <= most.y && std::fabs(v.z) <= most.z)) &&
         (!ctx.safety || keeps_orientation(s, v)) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
-        (!ctx.model || !ctx.safety || keeps_sides(s, v, ctx.sharp))) {
+        (!ctx.model || !ctx.safety || keeps_sides(s, i, v, ctx.sharp))) {
       out.position = v;
       out.displacement = ctx.model ? norm(v - s.p0) : t * norm(d);
       return out;

@@ -203,6 +203,7 @@ class Smoother {
       if (cad_part_ && st_.use_safety_constraints && has_edge_bent_by(bends, 0.5 * st_.sharp_angle)) {
         fopt_.sharp = Sharp_side::of_degrees(st_.sharp_angle, sharp_margin_degrees);
         m_.with_outer = fopt_.sharp.active();
+        if (fopt_.sharp.active()) bound_folds(bends);
       }
       features = find_features(edge_is_constrained, bends);
     }
@@ -393,6 +394,22 @@ class Smoother {
   }
   static constexpr double cad_flat_fraction = 0.12;
   static constexpr double cad_sharp_fraction = 0.5;
+
+  /// Sharp_side::input_folds: the edges the input bent past the rule's
+  /// largest bend (cos_fold), each with the cosine of fold_slack_degrees
+  /// more. Fixed for the run: the vertices keep their indices through the flips.
+  void bound_folds(const Edge_cos_map& bends) {
+    const double r = 3.14159265358979323846 / 180.0;
+    input_folds_.clear();
+    for (edge_descriptor e : edges(tmesh_)) {
+      const double c = get(bends, e);
+      if (!(c < fopt_.sharp.cos_fold)) continue;  // bent less, or on the border
+      const double bound = std::cos(std::min(180.0 * r, std::acos(std::max(c, -1.0)) + Sharp_side::fold_slack_degrees * r));
+      input_folds_.emplace_back(Sharp_side::edge_key(Index(index(source(e, tmesh_))), Index(index(target(e, tmesh_)))), bound);
+    }
+    std::sort(input_folds_.begin(), input_folds_.end());
+    fopt_.sharp.input_folds = &input_folds_;
+  }
 
   /// Some interior edge of the input bends by at least `degrees`. The sharp
   /// side rule guards the edges of a CAD part that bend by about the sharp
@@ -901,6 +918,7 @@ class Smoother {
   bool cad_part_ = false;                 // looks_like_cad_part()
   std::vector<std::uint8_t> curved_;     // by vertex: mark_curved()
   std::vector<double> tolerance_;        // by vertex: mark_curved()
+  std::vector<std::pair<std::uint64_t, double>> input_folds_;  // bound_folds()
   std::vector<Vertex_category> category_;
   std::vector<double> density_;  // by index; empty for uniform density
   bool compute_density_ = false;
