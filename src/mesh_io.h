@@ -200,6 +200,9 @@ inline void mesh_from_soup(renka_io::Soup& soup, Mesh& mesh) {
 /// there (Soup::ts_coordinate_system), for write_mesh.
 inline void read_mesh(const std::string& path, Mesh& mesh, std::string* ts_coordinate_system = nullptr) {
   const std::string ext = lower_extension(path);
+  if (ext.empty())
+    throw Bad_input("'" + path + "' has no extension to tell its format (reads .off .obj .ply .stl .ts" +
+                    (path == "-" ? ", from files only: not from standard input)" : ")"));
   if (!supported_extension(ext))
     throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
   renka_io::Soup soup;

@@ -205,11 +205,21 @@ std::size_t count(std::string_view t, const char* what, std::size_t bytes, std::
   return std::size_t(v);
 }
 
-inline void not_a_triangle(std::size_t face, long long corners) {
-  // fewer than 3: most often a vertex read as a face, the header's vertex count short
+/// " (its lines end in CR alone ...)" when the first 4 KiB of `text` hold a
+/// CR and no LF, else "": a reader that finds one long line names the cause.
+inline std::string cr_alone_hint(std::string_view text) {
+  const std::string_view start = text.substr(0, 4096);
+  const bool cr_alone = start.find('\r') != std::string_view::npos && start.find('\n') == std::string_view::npos;
+  return cr_alone ? " (its lines end in CR alone, as on classic Mac OS: LF or CR LF is read)" : "";
+}
+
+/// `counted`: the format's header counts the vertices (OFF, PLY), and a face
+/// of fewer than 3 is most often a vertex read as a face, that count short.
+inline void not_a_triangle(std::size_t face, long long corners, bool counted = false) {
   throw Bad_input("face " + std::to_string(face) + " has " + std::to_string(corners) + " vertices " +
-                  (corners < 3 ? std::string("(a face has at least 3: does the header count fewer vertices than the file lists?)")
-                               : std::string("(only triangle meshes are accepted)")));
+                  (corners >= 3 ? std::string("(only triangle meshes are accepted)")
+                   : counted    ? std::string("(a face has at least 3: does the header count fewer vertices than the file lists?)")
+                                : std::string("(a face has at least 3)")));
 }
 
 inline std::size_t vertex_index(long long v, std::size_t face, std::size_t vertices) {
@@ -267,7 +277,7 @@ inline Soup parse_off(std::string_view text) {
     const long long k = integer(in.tokens[0], "vertex count of a face", in);
     if (k != 3 && f == 0 && in.tokens.size() == 3)
       throw Bad_input("face 0 has 3 values, as a vertex line has" + counts_said + in.where());
-    if (k != 3) not_a_triangle(f, k);
+    if (k != 3) not_a_triangle(f, k, true);
     if (in.tokens.size() < 4) throw Bad_input("face " + std::to_string(f) + " lists fewer than 3 vertices" + in.where());
     if (in.tokens.size() > 8 || in.truncated)
       throw Bad_input("face " + std::to_string(f) + " has " +
@@ -294,6 +304,23 @@ inline bool other_obj_statement(std::string_view key) {
       "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech", "call", "csh",
       "bsp",   "bzp",  "cdc",   "cdp",      "res"};  // the last five: superseded forms
   return std::find(std::begin(known), std::end(known), key) != std::end(known);
+}
+
+/// The texture and normal indices of an OBJ face corner, after its vertex
+/// index (v, v/vt, v//vn or v/vt/vn): integers, read but not used.
+template <typename Source>
+void obj_corner_tail(std::string_view corner, const Source& in) {
+  std::size_t slash = corner.find('/');
+  for (int part = 1; slash != std::string_view::npos; ++part) {
+    const std::size_t end = corner.find('/', slash + 1);
+    const std::string_view index = corner.substr(slash + 1, end == std::string_view::npos ? end : end - slash - 1);
+    // only the texture index of v//vn may be left out
+    const bool may_be_empty = part == 1 && end != std::string_view::npos;
+    if (part > 2 || (index.empty() && !may_be_empty))
+      throw Bad_input("the face corner '" + detail::shown(corner) + "' is not v, v/vt, v//vn or v/vt/vn" + in.where());
+    if (!index.empty()) detail::integer(index, part == 1 ? "texture index" : "normal index", in);
+    slash = end;
+  }
 }
 
 /// Wavefront OBJ: `v x y z [w]` (colours after them ignored) and `f` (or the
@@ -325,6 +352,7 @@ inline Soup parse_obj(std::string_view text) {
       for (int j = 0; j < 3; ++j) {
         const std::string_view corner = in.tokens[j + 1];
         t[j] = integer(corner.substr(0, corner.find('/')), "vertex index", in);
+        obj_corner_tail(corner, in);
         if (t[j] == 0) throw Bad_input("face " + std::to_string(f) + " refers to vertex 0 (OBJ counts from 1)" + in.where());
       }
       faces.push_back({t, s.points.size()});
@@ -532,10 +560,7 @@ inline Soup parse_ply(std::string_view text) {
   while (header_end != std::string_view::npos && !is_the_line(header_end)) header_end = text.find("end_header", header_end + 1);
   if (text.substr(0, 3) != "ply") throw Bad_input("the file does not start with 'ply'");
   if (header_end == std::string_view::npos) {
-    const std::string_view start = text.substr(0, 4096);
-    const bool cr_alone = start.find('\r') != std::string_view::npos && start.find('\n') == std::string_view::npos;
-    throw Bad_input(std::string("the PLY header has no end_header line") +
-                    (cr_alone ? " (its lines end in CR alone, as on classic Mac OS: LF or CR LF is read)" : ""));
+    throw Bad_input(std::string("the PLY header has no end_header line") + cr_alone_hint(text));
   }
   std::size_t body_begin = text.find('\n', header_end);
   body_begin = body_begin == std::string_view::npos ? text.size() : body_begin + 1;
@@ -554,6 +579,11 @@ inline Soup parse_ply(std::string_view text) {
       if (format >= 0) throw Bad_input("the PLY header has a second format line" + head.where());
       format = t[1] == "ascii" ? 0 : t[1] == "binary_little_endian" ? 1 : t[1] == "binary_big_endian" ? 2 : -2;
       if (format == -2) throw Bad_input("'" + shown(t[1]) + "' is not a PLY format" + head.where());
+      // 1.0 is the only version there is: another is a file this reader cannot know
+      if (t.size() != 3 || t[2] != "1.0")
+        throw Bad_input((t.size() < 3 ? std::string("the PLY format line names no version")
+                                      : "PLY version '" + shown(t[2]) + "' is not 1.0, the only one there is") +
+                        head.where());
     } else if (t[0] == "element") {
       if (t.size() != 3) throw Bad_input("a PLY element line needs a name and a count" + head.where());
       // a second vertex or face element: which one is the mesh would be a guess
@@ -635,7 +665,7 @@ inline Soup parse_ply(std::string_view text) {
         }
         const double n = body.value(p.count_type);
         if (face && int(k) == indices) {
-          if (n != 3) not_a_triangle(i, (long long)n);
+          if (n != 3) not_a_triangle(i, (long long)n, true);
           std::array<std::size_t, 3> t{};
           for (int j = 0; j < 3; ++j) {
             const double v = body.value(p.type);
@@ -1080,11 +1110,20 @@ inline Soup parse(const std::string& ext, std::string_view bytes) {
   if (bom && !(ext == "stl" && bytes.size() >= 84 && bytes.size() == 84 + 50 * std::size_t(stl_header_count(bytes))))
     throw Bad_input("the file starts with a UTF-8 byte-order mark (bytes EF BB BF), which the format does not allow; "
                     "save it without one");
-  if (ext == "off") return parse_off(bytes);
-  if (ext == "obj") return parse_obj(bytes);
-  if (ext == "ply") return parse_ply(bytes);
-  if (ext == "stl") return parse_stl(bytes);
-  if (ext == "ts") return parse_ts(bytes);
+  if (ext == "ply") return parse_ply(bytes);  // names CR line ends itself, in its header only
+  try {
+    if (ext == "off") return parse_off(bytes);
+    if (ext == "obj") return parse_obj(bytes);
+    if (ext == "stl") return parse_stl(bytes);
+    if (ext == "ts") return parse_ts(bytes);
+  } catch (const Bad_input& e) {
+    // a text read as one long line fails somewhere: the cause, not only the symptom
+    const std::string hint = ext == "stl" && bytes.size() >= 84 && bytes.size() == 84 + 50 * std::size_t(stl_header_count(bytes))
+                                 ? std::string()  // a binary STL's bytes say nothing of lines
+                                 : detail::cr_alone_hint(bytes);
+    if (hint.empty()) throw;
+    throw Bad_input(e.what() + hint);
+  }
   throw Bad_input("unknown mesh format '." + ext + "' (reads .off .obj .ply .stl .ts)");
 }
 

@@ -233,6 +233,14 @@ for f in "$data"/bad/*; do
 done
 "$tool" "$work/missing.off" "$work/bad.off" 2>/dev/null
 check "missing file exits 2" "[ $? -eq 2 ] && [ ! -e '$work/bad.off' ]"
+"$tool" - "$work/bad.off" 2> "$work/err"
+check "INPUT '-' refused: files only, not standard input" "[ $? -eq 2 ] && grep -q 'not from standard input' '$work/err' && [ ! -e '$work/bad.off' ]"
+"$tool" "$data/bad/obj_two_corner_face.obj" "$work/bad.off" 2> "$work/err"
+check "an OBJ face of 2 corners: no word of a header" "[ $? -eq 2 ] && grep -q 'has 2 vertices' '$work/err' && ! grep -q header '$work/err'"
+for f in off_cr_line_ends.off obj_cr_line_ends.obj ply_cr_line_ends.ply; do
+  "$tool" "$data/bad/$f" "$work/bad.off" 2> "$work/err"
+  check "$f: the CR line ends named" "[ $? -eq 2 ] && grep -q 'CR alone' '$work/err'"
+done
 
 # inputs that are odd but smoothable: exit 0, no NaN written
 for f in "$data"/accepted/*; do
