@@ -235,8 +235,8 @@ Options parse(int argc, char** argv) {
 }
 
 void print_quality(const char* label, const Renka::Mesh_quality& q) {
-  std::fprintf(stderr, "%-7s q_min %.3f  alpha_min %6.2f  gamma_max %6.2f  sigma %6.2f%%\n", label, q.q_min,
-               q.alpha_min, q.gamma_max, q.sigma);
+  std::fprintf(stderr, "%-7s q_min %.3f  alpha_min %6.2f  gamma_max %6.2f  sigma %6.2f%%  folded edges %zu\n", label,
+               q.q_min, q.alpha_min, q.gamma_max, q.sigma, q.folded_edges);
 }
 
 }  // namespace

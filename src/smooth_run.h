@@ -117,7 +117,8 @@ inline Renka::Mesh_quality result_quality(const Mesh& mesh, const Settings& st,
 
 inline nlohmann::json quality_json(const Renka::Mesh_quality& q) {
   return {{"q_min", q.q_min}, {"q_mean", q.q_mean},   {"alpha_min", q.alpha_min}, {"gamma_max", q.gamma_max},
-          {"sigma", q.sigma}, {"triangles", q.triangles}, {"degenerate", q.degenerate}};
+          {"sigma", q.sigma}, {"triangles", q.triangles}, {"degenerate", q.degenerate},
+          {"folded_edges", q.folded_edges}};
 }
 
 /// The report as JSON text: a file name that is not UTF-8 (Linux allows any

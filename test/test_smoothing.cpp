@@ -808,6 +808,31 @@ TEST(Quality, FiguresOfDegenerateMeshesAreFiniteAndQuick) {
   EXPECT_LE(h, 0.5);
 }
 
+TEST(Quality, FoldedEdgesAreThoseBentPast120Degrees) {
+  // a unit square folded along its diagonal ab by `bend` degrees, its two
+  // triangles consistently oriented, the second one scaled by `scale` (the
+  // count does not depend on sizes); a box and a sphere have none
+  auto folded = [](double bend, double scale) {
+    Mesh m;
+    const double r = bend * CGAL_PI / 180.0;
+    const V a = m.add_vertex(K::Point_3(0, 0, 0)), b = m.add_vertex(K::Point_3(1, 1, 0)),
+            c = m.add_vertex(K::Point_3(1, 0, 0));
+    // the apex across ab, the unfolded one (0, 1, 0) turned about ab by the bend
+    const K::Vector_3 out(-0.5, 0.5, 0), up(0, 0, std::sqrt(0.5));
+    const V d = m.add_vertex(K::Point_3(0.5, 0.5, 0) + scale * (std::cos(r) * out + std::sin(r) * up));
+    m.add_face(a, c, b);
+    m.add_face(a, b, d);
+    return m;
+  };
+  EXPECT_EQ(Renka::mesh_quality(folded(0, 1)).folded_edges, 0u);
+  EXPECT_EQ(Renka::mesh_quality(folded(100, 1)).folded_edges, 0u);
+  EXPECT_EQ(Renka::mesh_quality(folded(119, 1e-3)).folded_edges, 0u);
+  EXPECT_EQ(Renka::mesh_quality(folded(121, 1)).folded_edges, 1u);
+  EXPECT_EQ(Renka::mesh_quality(folded(170, 1e3)).folded_edges, 1u);
+  EXPECT_EQ(Renka::mesh_quality(Renka_test::jittered_box(4, 0.0, 1)).folded_edges, 0u);  // 90 degrees at most
+  EXPECT_EQ(Renka::mesh_quality(Renka_test::random_sphere(2000, 1)).folded_edges, 0u);
+}
+
 TEST(Quality, DensitiesThatAreNotPositiveAndFiniteAreRefused) {
   // as smooth_mesh refuses them: a single NaN density gave sigma 0
   Mesh m = Renka_test::random_sphere(422, 5);

@@ -43,7 +43,14 @@ struct Mesh_quality {
   double area = 0;       ///< total surface area
   std::size_t triangles = 0;   ///< triangles measured
   std::size_t degenerate = 0;  ///< triangles of zero area
+  /// Interior edges whose two faces' normals differ by more than
+  /// folded_edge_degrees: the surface turns back on itself there (a fold).
+  std::size_t folded_edges = 0;
 };
+
+/// The bend past which Mesh_quality counts an edge as folded, in degrees
+/// between its faces' normals (180: the faces lie on each other).
+constexpr double folded_edge_degrees = 120.0;
 
 namespace internal {
 
@@ -75,6 +82,27 @@ void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::v
 template <typename TriangleMesh>
 void mesh_arrays_of(const TriangleMesh& tmesh, std::vector<Vec3>& pos, std::vector<std::array<Index, 3>>& tri) {
   mesh_arrays_of(tmesh, get_const_property_map(CGAL::vertex_point, tmesh), pos, tri);
+}
+
+/// Calls f(h) for each interior edge of `tmesh` (h one of its halfedges)
+/// whose two faces' normals, from the points of `vpm` in `frame`, differ by
+/// more than `degrees`; an edge of a face of zero area has no bend.
+template <typename TriangleMesh, typename VertexPointMap, typename F>
+void for_each_edge_bent_past(const TriangleMesh& tmesh, const VertexPointMap& vpm, const Unit_frame& frame,
+                             double degrees, const F& f) {
+  const double cos_bound = std::cos(degrees * CGAL_PI / 180.0);
+  auto at = [&](auto v) {
+    const auto& p = get(vpm, v);
+    return frame.to_unit(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+  };
+  auto normal = [&](auto h) { return area_vector(at(source(h, tmesh)), at(target(h, tmesh)), at(target(next(h, tmesh), tmesh))); };
+  for (auto e : edges(tmesh)) {
+    const auto h = halfedge(e, tmesh);
+    if (is_border_edge(h, tmesh)) continue;
+    const Vec3 n1 = normal(h), n2 = normal(opposite(h, tmesh));
+    const double l = norm(n1) * norm(n2);
+    if (l > 0 && dot(n1, n2) < cos_bound * l) f(h);
+  }
 }
 
 }  // namespace internal
@@ -125,6 +153,7 @@ Mesh_quality mesh_quality(const TriangleMesh& tmesh,
   out.area = frame.user_length(frame.user_length(fig.area));
   out.triangles = fig.triangles;
   out.degenerate = fig.degenerate;
+  internal::for_each_edge_bent_past(tmesh, vpm, frame, folded_edge_degrees, [&](auto) { ++out.folded_edges; });
   return out;
 }
 
@@ -389,23 +418,14 @@ namespace internal {
 /// by more than `degrees`) as segments of doubles in `frame`.
 template <typename TriangleMesh>
 std::vector<std::array<Vec3, 2>> sharp_segments(const TriangleMesh& tmesh, double degrees, const Unit_frame& frame) {
-  const double cos_sharp = std::cos(degrees * CGAL_PI / 180.0);
+  const auto vpm = get_const_property_map(CGAL::vertex_point, tmesh);
   auto as_vec = [&](auto v) {
-    const auto& p = get(CGAL::vertex_point, tmesh, v);
+    const auto& p = get(vpm, v);
     return frame.to_unit(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
   };
-  auto normal = [&](auto h) {
-    const Vec3 a = as_vec(source(h, tmesh)), b = as_vec(target(h, tmesh)), c = as_vec(target(next(h, tmesh), tmesh));
-    return area_vector(a, b, c);
-  };
   std::vector<std::array<Vec3, 2>> out;
-  for (auto e : edges(tmesh)) {
-    const auto h = halfedge(e, tmesh);
-    if (is_border_edge(h, tmesh)) continue;
-    const Vec3 n1 = normal(h), n2 = normal(opposite(h, tmesh));
-    const double l = norm(n1) * norm(n2);
-    if (l > 0 && dot(n1, n2) < cos_sharp * l) out.push_back({as_vec(source(h, tmesh)), as_vec(target(h, tmesh))});
-  }
+  for_each_edge_bent_past(tmesh, vpm, frame, degrees,
+                          [&](auto h) { out.push_back({as_vec(source(h, tmesh)), as_vec(target(h, tmesh))}); });
   return out;
 }
 
