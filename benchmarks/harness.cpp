@@ -76,7 +76,7 @@ json measures(const Input& in, const Mesh& out, bool density_method, Method meth
   }
   json j = {{"q", q.q_min}, {"alpha", q.alpha_min}, {"gamma", q.gamma_max}, {"sigma", q.sigma},
             {"h", Renka::hausdorff_percent(in.mesh, out)}, {"feature", Renka::feature_distance_percent(in.mesh, out)},
-            {"f30", fraction_under_30(out)}, {"triangles", q.triangles}};
+            {"f30", fraction_under_30(out)}, {"triangles", q.triangles}, {"folds", q.folded_edges}};
   if (in.closed) {
     const double v0 = PMP::volume(in.mesh), v1 = PMP::volume(out);
     j["volume_change"] = v0 != 0 ? (v1 - v0) / v0 : 0.0;

@@ -146,10 +146,12 @@ def shape_table(runs):
           "60 degrees of each mesh sampled, the largest distance to the other's, both ways; on scans those",
           "edges are noise, and the figure says little). Ours: hybrid with the defaults (the iterate it returns),",
           "and without the worst-triangle stage. CGAL: the best of its four smoothers by alpha (sharp edges",
-          "constrained, up to 30 iterations each), and the one with the smallest h.", "",
+          "constrained, up to 30 iterations each), and the one with the smallest h. folds: the edges whose",
+          "faces' normals differ by more than 120 degrees (the surface turned back on itself), in the input,",
+          "ours, CGAL's best by alpha and CGAL's smallest h.", "",
           "| mesh | kind | input alpha / f30 | ours alpha / f30 / h / feat | ours without lift: alpha | "
-          "CGAL's best alpha: alpha / f30 / h / feat (smoother) | CGAL's smallest h: alpha / h (smoother) |",
-          "|---|---|---|---|---|---|---|"]
+          "CGAL's best alpha: alpha / f30 / h / feat (smoother) | CGAL's smallest h: alpha / h (smoother) | folds |",
+          "|---|---|---|---|---|---|---|---|"]
     cad_in = cad_out = cad_cgal = 0.0
     for name, kind in SHAPE_MESHES:
         inp = one(runs, input=name, method="None", settings="input", count="chosen")
@@ -164,7 +166,8 @@ def shape_table(runs):
         md.append(f"| {name} | {kind} | {inp['alpha']:.1f} / {inp['f30']:.2f} | {ours['alpha']:.1f} / {ours['f30']:.2f} / "
                   f"{ours['h']:.2f} / {ours['feature']:.2f} | {nolift['alpha']:.1f} | {best['alpha']:.1f} / "
                   f"{best['f30']:.2f} / {best['h']:.2f} / {best['feature']:.2f} ({short(best)}) | "
-                  f"{closest['alpha']:.1f} / {closest['h']:.2f} ({short(closest)}) |")
+                  f"{closest['alpha']:.1f} / {closest['h']:.2f} ({short(closest)}) | "
+                  f"{inp['folds']} / {ours['folds']} / {best['folds']} / {closest['folds']} |")
         if kind == "CAD":
             n = inp["triangles"]
             cad_in += inp["f30"] * n
