@@ -24,6 +24,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -365,6 +366,43 @@ TEST(Shape, CadPartsDoNotFold) {
     const double before = largest_bend(in), after = largest_bend(out);
     EXPECT_LE(after, std::max(before + 1.0, 100.0) + 0.01) << name;
     std::printf("[ figures  ] %s: largest bend %.2f -> %.2f degrees\n", name, before, after);
+  }
+}
+
+TEST(Shape, ScansKeepTheirTrianglesFacingTheInput) {
+  // each move held each triangle within a right angle of its last normal,
+  // and many such moves turned triangles over: with the defaults armadillo
+  // ended with 12 triangles facing against the input's normals at their
+  // corners (the unit sums of the input's area vectors around each vertex,
+  // keeps_facing_input's), homer 5, lion 5; now none that faced the input
+  auto facing = [](const Mesh& m) {
+    auto n = std::make_shared<std::vector<K::Vector_3>>(m.number_of_vertices(), K::Vector_3(0, 0, 0));
+    for (auto f : m.faces()) {
+      const auto h = m.halfedge(f);
+      const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
+      const K::Vector_3 area = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
+      for (V v : {a, b, c}) (*n)[v.idx()] = (*n)[v.idx()] + area;
+    }
+    for (auto& x : *n) x = x.squared_length() > 0 ? x / std::sqrt(x.squared_length()) : x;
+    return n;
+  };
+  auto turned = [](const Mesh& m, const std::vector<K::Vector_3>& n) {
+    std::size_t t = 0;
+    for (auto f : m.faces()) {
+      const auto h = m.halfedge(f);
+      const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
+      const K::Vector_3 area = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
+      t += !(area * (n[a.idx()] + n[b.idx()] + n[c.idx()]) > 0);
+    }
+    return t;
+  };
+  for (const char* name : {"armadillo.off", "homer.off", "lion.off", "camel.off"}) {
+    const Mesh in = load_cgal_mesh(name);
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    const auto n = facing(in);
+    EXPECT_LE(turned(out, *n), turned(in, *n)) << name;
+    EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << name;
   }
 }
 

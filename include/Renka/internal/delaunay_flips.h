@@ -35,6 +35,7 @@ struct Flip_options {
   double fold_bound = std::sin(14.0 * 3.14159265358979323846 / 180.0) / std::sqrt(2.0);  // 28 degrees
   double cos_bend_bound = std::cos(28.0 * 3.14159265358979323846 / 180.0);  // the new pair's normals
   Sharp_side sharp;  // the quad's four sides keep their side of the sharp angle (inactive: no rule)
+  const Facing* input_facing = nullptr;  // by vertex: the input's unit normal (no new pair turned against it)
 };
 
 /// Fold of the quad a c b d: distance between the lines ab and cd over the
@@ -365,6 +366,14 @@ inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b), old_n = m1 + m2;
   const Vec3 n1 = cross(d - c, b - c), n2 = cross(c - d, a - d);
   if (!(dot(n1, old_n) > 0) || !(dot(n2, old_n) > 0)) return false;
+  // nor turn against the input a pair that faced the way it faces (keeps_facing_input)
+  if (opt.input_facing && quad) {
+    const Vec3 fa = opt.input_facing[quad[0]].vec(), fb = opt.input_facing[quad[1]].vec(),
+               fc = opt.input_facing[quad[2]].vec(), fd = opt.input_facing[quad[3]].vec();
+    if (dot(m1, fa + fb + fc) > 0 && dot(m2, fb + fa + fd) > 0 &&
+        (!(dot(n1, fc + fd + fb) > 0) || !(dot(n2, fd + fc + fa) > 0)))
+      return false;
+  }
   // nor bend more than the bound where the old pair bent less: a quad of
   // long thin triangles across a cylinder folds without a height to show it
   const double cos_new = dot(n1, n2) / (norm(n1) * norm(n2));

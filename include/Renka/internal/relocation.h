@@ -287,6 +287,7 @@ struct Sweep_context {
   bool preserve_volume = false;
   bool safety = true;
   Sharp_side sharp;  // with the model: every edge of the star keeps its side (keeps_sides)
+  const Facing* input_facing = nullptr;  // by vertex: the input's unit normal there (keeps_facing_input)
   const double* density = nullptr;
 };
 
@@ -398,6 +399,22 @@ inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after) {
 inline bool keeps_orientation(const Star& s, const Vec3& v) {
   for (int k = 0; k < s.ring.n; ++k)
     if (!keeps_orientation_of(s, k, cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v))) return false;
+  return true;
+}
+
+/// No triangle of the star of vertex i that faced the way the input faces
+/// at its corners (the sum of their input normals `facing`) turns against
+/// it with the centre at v. keeps_orientation holds each move to within a
+/// right angle of the triangle's last normal, and many such moves turned
+/// triangles over: armadillo.off's defaults left 20 facing against the input,
+/// homer.off's 7.
+inline bool keeps_facing_input(const Star& s, Index i, const Vec3& v, const Facing* facing) {
+  const Vec3 centre = facing[i].vec();
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Index a = s.ring.id[k], b = s.ring.id[s.ring.next(k)];
+    const Vec3 ref = centre + facing[a].vec() + facing[b].vec();
+    if (dot(s.tri[k].unit_normal, ref) > 0 && !(dot(cross(s.ring.pos[a] - v, s.ring.pos[b] - v), ref) > 0)) return false;
+  }
   return true;
 }
 
@@ -529,7 +546,7 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
     const Vec3& most = ctx.coordinate_bound;
     if (((ctx.model && out.home != no_index) ||
          (std::fabs(v.x) <= most.x && std::fabs(v.y) <= most.y && std::fabs(v.z) <= most.z)) &&
-        (!ctx.safety || keeps_orientation(s, v)) &&
+        (!ctx.safety || (keeps_orientation(s, v) && (!ctx.input_facing || keeps_facing_input(s, i, v, ctx.input_facing)))) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
         (!ctx.model || !ctx.safety || keeps_sides(s, i, v, ctx.sharp))) {
       out.position = v;

@@ -211,6 +211,7 @@ class Smoother {
     region_.emplace(tmesh_, faces, whole, is_feature, [this](vertex_descriptor v) { return index(v); }, verts_, m_.pos,
                     cos_sharp(), vertex_is_constrained, threads_);
     rebuild_rings();
+    if (st_.use_safety_constraints) face_input();
     movable_.assign(verts_.size(), 0);
     for (Index i : region_->movers()) movable_[i] = 1;
     fig_ = figures(Figure_set::iteration, st_.protect_smallest_angle);
@@ -326,6 +327,25 @@ class Smoother {
     const Vec3 x(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     require_finite(x, i, verts_[i]);
     return x;
+  }
+
+  /// By vertex: the unit sum of its triangles' area vectors in the input
+  /// (keeps_facing_input), read by the moves and the flips.
+  /// Summed in place, in single precision (no copy of 24 bytes a vertex at
+  /// the set-up's peak): the unit frame's areas are near 1, and only a sign
+  /// is read.
+  void face_input() {
+    input_facing_.assign(verts_.size(), Facing());
+    for (const auto& t : m_.tri) {
+      const Vec3 a = area_vector(m_.pos[t[0]], m_.pos[t[1]], m_.pos[t[2]]);
+      for (Index v : t) input_facing_[v] = Facing(input_facing_[v].vec() + a);
+    }
+    for (Facing& f : input_facing_) {
+      const Vec3 v = f.vec();
+      const double l = norm(v);
+      f = Facing(l > 0 ? (1.0 / l) * v : Vec3());
+    }
+    fopt_.input_facing = input_facing_.data();
   }
 
   /// The 1-rings and triangles of the flat arrays anew, after flips.
@@ -657,6 +677,7 @@ class Smoother {
     ctx.max_step = st_.max_step;
     ctx.cos_bend = fopt_.cos_bend_bound;
     ctx.sharp = fopt_.sharp;
+    ctx.input_facing = fopt_.input_facing;
     ctx.step_cap_global = st_.max_step * (st_.local_step_cap ? input_mean_diameter_ : fig_.mean_diameter);
     ctx.coordinate_bound = frame_.coordinate_bound();
     ctx.local_cap = st_.local_step_cap;
@@ -919,6 +940,7 @@ class Smoother {
   std::vector<std::uint8_t> curved_;     // by vertex: mark_curved()
   std::vector<double> tolerance_;        // by vertex: mark_curved()
   std::vector<std::pair<std::uint64_t, double>> input_folds_;  // bound_folds()
+  std::vector<Facing> input_facing_;                             // face_input()
   std::vector<Vertex_category> category_;
   std::vector<double> density_;  // by index; empty for uniform density
   bool compute_density_ = false;

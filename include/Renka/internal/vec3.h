@@ -170,6 +170,15 @@ struct Unit_frame {
   double user_length(double l) const { return l / scale; }
 };
 
+/// A unit direction in single precision (12 bytes a vertex where a Vec3
+/// takes 24): what the guards compare a sign against.
+struct Facing {
+  float x = 0, y = 0, z = 0;
+  Facing() = default;
+  explicit Facing(const Vec3& v) : x(float(v.x)), y(float(v.y)), z(float(v.z)) {}
+  Vec3 vec() const { return Vec3(x, y, z); }
+};
+
 }  // namespace internal
 }  // namespace Renka
 
