@@ -374,7 +374,7 @@ TEST(Shape, ScansKeepTheirTrianglesFacingTheInput) {
   // and many such moves turned triangles over: with the defaults armadillo
   // ended with 12 triangles facing against the input's normals at their
   // corners (the unit sums of the input's area vectors around each vertex,
-  // keeps_facing_input's), homer 5, lion 5; now none that faced the input
+  // keeps_orientation_of's), homer 5, lion 5; now none that faced the input
   auto facing = [](const Mesh& m) {
     auto n = std::make_shared<std::vector<K::Vector_3>>(m.number_of_vertices(), K::Vector_3(0, 0, 0));
     for (auto f : m.faces()) {

@@ -366,7 +366,7 @@ inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   const Vec3 m1 = cross(b - a, c - a), m2 = cross(a - b, d - b), old_n = m1 + m2;
   const Vec3 n1 = cross(d - c, b - c), n2 = cross(c - d, a - d);
   if (!(dot(n1, old_n) > 0) || !(dot(n2, old_n) > 0)) return false;
-  // nor turn against the input a pair that faced the way it faces (keeps_facing_input)
+  // nor turn against the input a pair that faced the way it faces (keeps_orientation_of)
   if (opt.input_facing && quad) {
     const Vec3 fa = opt.input_facing[quad[0]].vec(), fb = opt.input_facing[quad[1]].vec(),
                fc = opt.input_facing[quad[2]].vec(), fd = opt.input_facing[quad[3]].vec();

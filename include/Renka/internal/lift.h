@@ -34,12 +34,13 @@ constexpr double lift_max_turn_degrees = 30.0;
 /// cylinder; without this they fold against their neighbours. One pass, each
 /// triangle's new normal made once; the outer sides must have been gathered
 /// (gather_outer_sides).
-inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos_turn, double cos_bend) {
+inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos_turn, double cos_bend,
+                                        const Facing* facing = nullptr, Index i = 0) {
   Vec3 first_new, prev_new, prev_old;
   for (int k = 0; k < s.ring.n; ++k) {
     const Star_entry& e = s.tri[k];
     const Vec3 a = cross(e.outer_a - v, e.outer_b - v);
-    if (!keeps_orientation_of(s, k, a)) return false;
+    if (!keeps_orientation_of(s, k, a, facing, i)) return false;
     const double la = norm(a);
     if (!(la > 0)) return false;
     const Vec3 n = (1.0 / la) * a;
@@ -58,9 +59,8 @@ inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos
 /// stays on the input.
 inline bool star_allowed(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
   static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
-  if (!keeps_orientation_and_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0) ||
-      (ctx.model && !keeps_sides(s, i, v, ctx.sharp)) ||
-      (ctx.input_facing && !keeps_facing_input(s, i, v, ctx.input_facing)))
+  if (!keeps_orientation_and_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0, ctx.input_facing, i) ||
+      (ctx.model && !keeps_sides(s, i, v, ctx.sharp)))
     return false;
   return !(ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx));
 }

@@ -287,7 +287,7 @@ struct Sweep_context {
   bool preserve_volume = false;
   bool safety = true;
   Sharp_side sharp;  // with the model: every edge of the star keeps its side (keeps_sides)
-  const Facing* input_facing = nullptr;  // by vertex: the input's unit normal there (keeps_facing_input)
+  const Facing* input_facing = nullptr;  // by vertex: the input's unit normal there (keeps_orientation_of)
   const double* density = nullptr;
 };
 
@@ -386,35 +386,29 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
   return is_finite(d);
 }
 
-/// Triangle k of the star, whose area vector with the centre moved is
-/// `after`, neither folds nor flattens: flat before, it must come out facing
-/// along the normal, and facing along it, it must not turn away.
-inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after) {
+/// Triangle k of the star of vertex i, whose area vector with the centre
+/// moved is `after`, neither folds nor flattens: flat before, it must come
+/// out facing along the normal, and facing along it, it must not turn away.
+/// With `facing` (by vertex, the input's unit normals), a triangle that
+/// faced the way the input faces at its corners (the sum of their normals)
+/// must not turn against it: each move's own bound, a right angle from the
+/// triangle's last normal, let many moves turn triangles over (the defaults
+/// left armadillo.off 12 triangles facing against the input, homer.off 5).
+inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after, const Facing* facing = nullptr,
+                                 Index i = 0) {
   const Vec3& ref = s.tri[k].twice_area > 0 ? s.tri[k].unit_normal : s.normal;
   if (!(dot(ref, after) > 0)) return false;
-  return !(dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0));
+  if (dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0)) return false;
+  if (!facing) return true;
+  const Vec3 input = facing[i].vec() + facing[s.ring.id[k]].vec() + facing[s.ring.id[s.ring.next(k)]].vec();
+  return !(dot(s.tri[k].unit_normal, input) > 0 && !(dot(after, input) > 0));
 }
 
-/// No triangle of the star folds or flattens with the centre at v.
-inline bool keeps_orientation(const Star& s, const Vec3& v) {
+/// No triangle of the star of vertex i folds, flattens or (with `facing`)
+/// turns against the input with the centre at v (keeps_orientation_of).
+inline bool keeps_orientation(const Star& s, const Vec3& v, const Facing* facing = nullptr, Index i = 0) {
   for (int k = 0; k < s.ring.n; ++k)
-    if (!keeps_orientation_of(s, k, cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v))) return false;
-  return true;
-}
-
-/// No triangle of the star of vertex i that faced the way the input faces
-/// at its corners (the sum of their input normals `facing`) turns against
-/// it with the centre at v. keeps_orientation holds each move to within a
-/// right angle of the triangle's last normal, and many such moves turned
-/// triangles over: armadillo.off's defaults left 20 facing against the input,
-/// homer.off's 7.
-inline bool keeps_facing_input(const Star& s, Index i, const Vec3& v, const Facing* facing) {
-  const Vec3 centre = facing[i].vec();
-  for (int k = 0; k < s.ring.n; ++k) {
-    const Index a = s.ring.id[k], b = s.ring.id[s.ring.next(k)];
-    const Vec3 ref = centre + facing[a].vec() + facing[b].vec();
-    if (dot(s.tri[k].unit_normal, ref) > 0 && !(dot(cross(s.ring.pos[a] - v, s.ring.pos[b] - v), ref) > 0)) return false;
-  }
+    if (!keeps_orientation_of(s, k, cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v), facing, i)) return false;
   return true;
 }
 
@@ -546,7 +540,7 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
     const Vec3& most = ctx.coordinate_bound;
     if (((ctx.model && out.home != no_index) ||
          (std::fabs(v.x) <= most.x && std::fabs(v.y) <= most.y && std::fabs(v.z) <= most.z)) &&
-        (!ctx.safety || (keeps_orientation(s, v) && (!ctx.input_facing || keeps_facing_input(s, i, v, ctx.input_facing)))) &&
+        (!ctx.safety || keeps_orientation(s, v, ctx.input_facing, i)) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
         (!ctx.model || !ctx.safety || keeps_sides(s, i, v, ctx.sharp))) {
       out.position = v;

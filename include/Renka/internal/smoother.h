@@ -330,7 +330,7 @@ class Smoother {
   }
 
   /// By vertex: the unit sum of its triangles' area vectors in the input
-  /// (keeps_facing_input), read by the moves and the flips.
+  /// (keeps_orientation_of), read by the moves and the flips.
   /// Summed in place, in single precision (no copy of 24 bytes a vertex at
   /// the set-up's peak): the unit frame's areas are near 1, and only a sign
   /// is read.
