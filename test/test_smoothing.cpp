@@ -24,7 +24,6 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <sstream>
 #include <string>
 
@@ -71,6 +70,20 @@ bool same_bits(const K::Point_3& a, const K::Point_3& b) {
 
 long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
 
+// The triangles of `m` whose normal does not face along the sum of
+// `normal_at` at their corners (normals of the input, by vertex).
+template <typename NormalAt>
+std::size_t turned_against(const Mesh& m, const NormalAt& normal_at) {
+  std::size_t t = 0;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
+    const K::Vector_3 n = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
+    t += !(n * (normal_at(a) + normal_at(b) + normal_at(c)) > 0);
+  }
+  return t;
+}
+
 // Invariants every run must keep: counts and topology, fixed vertices to the
 // bit, finite coordinates, no triangle turned against the input's normals at
 // its vertices, smallest angle not lowered.
@@ -91,19 +104,9 @@ void check_invariants(const Mesh& in, const Mesh& out, const std::function<bool(
   }
   // a triangle turned against the input's normals at its vertices; an ugly input
   // may have some already: the count must not grow
-  auto turned = [&](const Mesh& m) {
-    std::size_t t = 0;
-    for (auto f : m.faces()) {
-      const auto h = m.halfedge(f);
-      const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
-      const K::Vector_3 n = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
-      const K::Vector_3 ref = vn[a] + vn[b] + vn[c];
-      if (!(n * ref > 0)) ++t;
-    }
-    return t;
-  };
-  inverted = turned(out);
-  const std::size_t inverted_before = turned(in);
+  auto normal_at = [&](V v) { return vn[v]; };
+  inverted = turned_against(out, normal_at);
+  const std::size_t inverted_before = turned_against(in, normal_at);
   EXPECT_EQ(non_finite, 0u);
   EXPECT_EQ(moved_fixed, 0u);
   EXPECT_LE(inverted, inverted_before);
@@ -376,32 +379,23 @@ TEST(Shape, ScansKeepTheirTrianglesFacingTheInput) {
   // corners (the unit sums of the input's area vectors around each vertex,
   // keeps_orientation_of's), homer 5, lion 5; now none that faced the input
   auto facing = [](const Mesh& m) {
-    auto n = std::make_shared<std::vector<K::Vector_3>>(m.number_of_vertices(), K::Vector_3(0, 0, 0));
+    std::vector<K::Vector_3> n(m.number_of_vertices(), K::Vector_3(0, 0, 0));
     for (auto f : m.faces()) {
       const auto h = m.halfedge(f);
       const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
       const K::Vector_3 area = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
-      for (V v : {a, b, c}) (*n)[v.idx()] = (*n)[v.idx()] + area;
+      for (V v : {a, b, c}) n[v.idx()] = n[v.idx()] + area;
     }
-    for (auto& x : *n) x = x.squared_length() > 0 ? x / std::sqrt(x.squared_length()) : x;
+    for (auto& x : n) x = x.squared_length() > 0 ? x / std::sqrt(x.squared_length()) : x;
     return n;
-  };
-  auto turned = [](const Mesh& m, const std::vector<K::Vector_3>& n) {
-    std::size_t t = 0;
-    for (auto f : m.faces()) {
-      const auto h = m.halfedge(f);
-      const V a = m.source(h), b = m.target(h), c = m.target(m.next(h));
-      const K::Vector_3 area = CGAL::cross_product(m.point(b) - m.point(a), m.point(c) - m.point(a));
-      t += !(area * (n[a.idx()] + n[b.idx()] + n[c.idx()]) > 0);
-    }
-    return t;
   };
   for (const char* name : {"armadillo.off", "homer.off", "lion.off", "camel.off"}) {
     const Mesh in = load_cgal_mesh(name);
     Mesh out = in;
     Renka::smooth_mesh(out);
     const auto n = facing(in);
-    EXPECT_LE(turned(out, *n), turned(in, *n)) << name;
+    auto normal_at = [&](V v) { return n[v.idx()]; };
+    EXPECT_LE(turned_against(out, normal_at), turned_against(in, normal_at)) << name;
     EXPECT_GE(Renka::mesh_quality(out).alpha_min, Renka::mesh_quality(in).alpha_min) << name;
   }
 }
