@@ -40,6 +40,7 @@ inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos
   for (int k = 0; k < s.ring.n; ++k) {
     const Star_entry& e = s.tri[k];
     const Vec3 a = cross(e.outer_a - v, e.outer_b - v);
+    e.moved = a;  // for keeps_sides
     if (!keeps_orientation_of(s, k, a, facing, i)) return false;
     const double la = norm(a);
     if (!(la > 0)) return false;
@@ -60,7 +61,7 @@ inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos
 inline bool star_allowed(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
   static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
   if (!keeps_orientation_and_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0, ctx.input_facing, i) ||
-      (ctx.model && !keeps_sides(s, i, v, ctx.sharp)))
+      (ctx.model && !keeps_sides(s, i, v, ctx.sharp, true)))
     return false;
   return !(ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx));
 }

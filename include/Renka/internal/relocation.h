@@ -184,6 +184,9 @@ struct Star_entry {
   // k and k + 1 of the ring and the squared side between them
   Vec3 outer_a, outer_b;
   double outer_side2 = 0;
+  // keeps_orientation: the triangle's area vector with the centre at the
+  // trial position, for keeps_sides to read rather than make again
+  mutable Vec3 moved;
 };
 
 /// A measured star: centre, ring, the normal of eq. (1) and its triangles.
@@ -386,6 +389,12 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
   return is_finite(d);
 }
 
+/// A triangle of unit normal `was` that faced along `input` (the sum of the
+/// input's normals at its corners) still does with area vector `after`.
+inline bool faces_as_before(const Vec3& was, const Vec3& after, const Vec3& input) {
+  return !(dot(was, input) > 0 && !(dot(after, input) > 0));
+}
+
 /// Triangle k of the star of vertex i, whose area vector with the centre
 /// moved is `after`, neither folds nor flattens: flat before, it must come
 /// out facing along the normal, and facing along it, it must not turn away.
@@ -401,14 +410,33 @@ inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after, const 
   if (dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0)) return false;
   if (!facing) return true;
   const Vec3 input = facing[i].vec() + facing[s.ring.id[k]].vec() + facing[s.ring.id[s.ring.next(k)]].vec();
-  return !(dot(s.tri[k].unit_normal, input) > 0 && !(dot(after, input) > 0));
+  return faces_as_before(s.tri[k].unit_normal, after, input);
 }
 
 /// No triangle of the star of vertex i folds, flattens or (with `facing`)
 /// turns against the input with the centre at v (keeps_orientation_of).
+/// Each triangle's area vector at v is left in its entry (Star_entry::moved)
+/// as far as the test went. Each ring vertex's difference from v, and its
+/// input normal, is made once, though two triangles share it: the same bits
+/// as keeps_orientation_of triangle by triangle.
 inline bool keeps_orientation(const Star& s, const Vec3& v, const Facing* facing = nullptr, Index i = 0) {
-  for (int k = 0; k < s.ring.n; ++k)
-    if (!keeps_orientation_of(s, k, cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v), facing, i)) return false;
+  const int n = s.ring.n;
+  const Vec3 first = s.ring(0) - v;
+  const Vec3 centre = facing ? facing[i].vec() : Vec3(), first_facing = facing ? facing[s.ring.id[0]].vec() : Vec3();
+  Vec3 here = first, here_facing = first_facing;
+  for (int k = 0; k < n; ++k) {
+    const bool last = k + 1 == n;
+    const Vec3 next = last ? first : s.ring(k + 1) - v;
+    const Vec3 after = cross(here, next);
+    s.tri[k].moved = after;
+    if (!keeps_orientation_of(s, k, after)) return false;
+    if (facing) {
+      const Vec3 next_facing = last ? first_facing : facing[s.ring.id[k + 1]].vec();
+      if (!faces_as_before(s.tri[k].unit_normal, after, centre + here_facing + next_facing)) return false;
+      here_facing = next_facing;
+    }
+    here = next;
+  }
   return true;
 }
 
@@ -432,18 +460,21 @@ inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
 /// that the feature graph left out into a soft bend. An edge of a triangle
 /// flat to rounding has no bend to keep (Sharp_side::has_normal): a move may
 /// repair the triangle.
-inline bool keeps_sides(const Star& s, Index i, const Vec3& v, const Sharp_side& sharp) {
+/// With `moved`, the star's area vectors at v are those keeps_orientation
+/// left (Star_entry::moved), as it passed.
+inline bool keeps_sides(const Star& s, Index i, const Vec3& v, const Sharp_side& sharp, bool moved = false) {
   if (!sharp.active()) return true;
-  auto unit = [](const Vec3& a) {
-    const double l = norm(a);
-    return l > 0 ? (1.0 / l) * a : Vec3();
+  auto unit_of = [](const Vec3& a, double l) { return l > 0 ? (1.0 / l) * a : Vec3(); };
+  auto unit = [&](const Vec3& a) { return unit_of(a, norm(a)); };
+  auto after = [&](int k) {
+    return moved ? s.tri[k].moved : cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v);
   };
   auto has_normal = [&](int k) { return Sharp_side::has_normal(s.tri[k].twice_area, s.tri[k].sum_sq_sides); };
-  Vec3 prev_new = unit(cross(s.ring(s.ring.n - 1) - v, s.ring(0) - v));
+  Vec3 prev_new = unit(after(s.ring.n - 1));
   int prev = s.ring.n - 1;
   for (int k = 0; k < s.ring.n; ++k) {
     const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
-    const Vec3 n = unit(cross(a - v, b - v));
+    const Vec3 n = unit(after(k));
     const Vec3& old = s.tri[k].unit_normal;
     if (has_normal(k) && has_normal(prev) &&
         !sharp.keeps(dot(old, s.tri[prev].unit_normal), dot(n, prev_new), i, s.ring.id[k]))
@@ -451,8 +482,10 @@ inline bool keeps_sides(const Star& s, Index i, const Vec3& v, const Sharp_side&
     if (s.outer && s.outer[k] != no_index && has_normal(k)) {
       const Vec3& x = s.ring.pos[s.outer[k]];
       const Vec3 area = cross(a - b, x - b);
-      if (Sharp_side::has_normal(norm(area), norm2(a - b) + norm2(x - b) + norm2(x - a)) &&
-          !sharp.keeps(dot(old, unit(area)), dot(n, unit(area)), s.ring.id[k], s.ring.id[s.ring.next(k)]))
+      const double l = norm(area);
+      const Vec3 beyond = unit_of(area, l);
+      if (Sharp_side::has_normal(l, norm2(a - b) + norm2(x - b) + norm2(x - a)) &&
+          !sharp.keeps(dot(old, beyond), dot(n, beyond), s.ring.id[k], s.ring.id[s.ring.next(k)]))
         return false;
     }
     prev_new = n;
@@ -542,7 +575,7 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
          (std::fabs(v.x) <= most.x && std::fabs(v.y) <= most.y && std::fabs(v.z) <= most.z)) &&
         (!ctx.safety || keeps_orientation(s, v, ctx.input_facing, i)) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
-        (!ctx.model || !ctx.safety || keeps_sides(s, i, v, ctx.sharp))) {
+        (!ctx.model || !ctx.safety || keeps_sides(s, i, v, ctx.sharp, true))) {
       out.position = v;
       out.displacement = ctx.model ? norm(v - s.p0) : t * norm(d);
       return out;
