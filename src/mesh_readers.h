@@ -108,20 +108,30 @@ inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c ==
 /// Lines of a text, '\r' and comments stripped, split into tokens.
 class Lines {
  public:
-  explicit Lines(std::string_view text, char comment = '#') : text_(text), comment_(comment) {}
+  /// With `continued`, a line whose last character (before any comment and
+  /// trailing blanks) is a backslash goes on on the next line (OBJ).
+  explicit Lines(std::string_view text, char comment = '#', bool continued = false)
+      : text_(text), comment_(comment), continued_(continued) {}
   /// The next line with at least one token; false at the end of the text.
   bool next() {
+    tokens.clear();
+    truncated = false;
     while (pos_ < text_.size()) {
       const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
       std::string_view line = text_.substr(pos_, end - pos_);
       pos_ = end + 1;
       ++number_;
       if (comment_) line = line.substr(0, std::min(line.find(comment_), line.size()));
+      bool goes_on = false;
+      if (continued_) {
+        while (!line.empty() && is_space(line.back())) line.remove_suffix(1);
+        goes_on = !line.empty() && line.back() == '\\';
+        if (goes_on) line.remove_suffix(1);
+      }
       split(line);
-      if (!tokens.empty()) return true;
+      if (!goes_on && !tokens.empty()) return true;
     }
-    tokens.clear();
-    return false;
+    return !tokens.empty();
   }
   std::string where() const { return " (line " + std::to_string(number_) + ")"; }
   std::vector<std::string_view> tokens;  // at most max_tokens
@@ -129,9 +139,8 @@ class Lines {
   static constexpr std::size_t max_tokens = 32;
 
  private:
+  /// Appends the tokens of `line` (a line and those it goes on on).
   void split(std::string_view line) {
-    tokens.clear();
-    truncated = false;
     std::size_t i = 0;
     while (i < line.size()) {
       while (i < line.size() && is_space(line[i])) ++i;
@@ -147,6 +156,7 @@ class Lines {
   }
   std::string_view text_;
   char comment_;
+  bool continued_;
   std::size_t pos_ = 0, number_ = 0;
 };
 
@@ -329,13 +339,14 @@ void obj_corner_tail(std::string_view corner, const Source& in) {
 /// statements are read over, and any other word is an error.
 inline Soup parse_obj(std::string_view text) {
   using namespace detail;
-  Lines in(text);
+  Lines in(text, '#', true);
   Soup s;
   std::vector<std::pair<std::array<long long, 3>, std::size_t>> faces;  // raw indices, vertices read before
   while (in.next()) {
     const std::string_view key = in.tokens[0];
-    if (in.truncated) throw Bad_input("a line of more than 32 values" + in.where());
     if (key == "v") {
+      if (in.truncated)
+        throw Bad_input("vertex " + std::to_string(s.points.size()) + " has over 31 values (3, 4, 6 or 7: x y z [w] [r g b])" + in.where());
       const std::size_t values = in.tokens.size() - 1;
       if (values < 3) throw Bad_input("vertex " + std::to_string(s.points.size()) + " has fewer than 3 coordinates" + in.where());
       // x y z, then a weight w, a colour r g b, or both: numbers all (two
@@ -347,6 +358,7 @@ inline Soup parse_obj(std::string_view text) {
       s.points.push_back({number(in.tokens[1], in), number(in.tokens[2], in), number(in.tokens[3], in)});
     } else if (key == "f" || key == "fo") {
       const std::size_t f = faces.size();
+      if (in.truncated) throw Bad_input("face " + std::to_string(f) + " has over 31 vertices (only triangle meshes are accepted)" + in.where());
       if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
       std::array<long long, 3> t{};
       for (int j = 0; j < 3; ++j) {
@@ -906,7 +918,10 @@ inline Soup parse_ts(std::string_view text) {
       if (!id.emplace(k, it->second).second) throw Bad_input("vertex id " + std::to_string(k) + " is defined twice" + in.where());
     } else if (key == "TRGL") {
       const std::size_t f = s.triangles.size();
-      if (in.tokens.size() != 4) not_a_triangle(f, (long long)in.tokens.size() - 1);
+      // a comment after the ids, as a VRTX line may have one after its coordinates
+      std::size_t values = 0;
+      while (values + 1 < in.tokens.size() && in.tokens[values + 1][0] != '#') ++values;
+      if (values != 3) not_a_triangle(f, (long long)values);
       std::array<std::size_t, 3> t{};
       for (int j = 0; j < 3; ++j) {
         const long long k = integer(in.tokens[std::size_t(j) + 1], "vertex id", in);

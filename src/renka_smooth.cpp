@@ -87,7 +87,9 @@ std::string usage_text() {
          "  --preserve-volume     keep the enclosed volume (implies --no-flips)\n"
          "  --max-step F          largest move per sweep, fraction of the mean triangle diameter (default " +
          num(d.max_step) +
-         ")\n"
+         "):\n"
+         "                        of the main and angle-based phases; the worst-triangle stage takes its own\n"
+         "                        steps (--lift-iterations 0: none)\n"
          "  --tolerance T         convergence tolerance, same unit (default " +
          num(d.convergence_tolerance) +
          ")\n"

@@ -251,6 +251,10 @@ for f in "$data"/accepted/*; do
   case "$f" in *.off)
     check "$(basename "$f") keeps its vertex count" "[ \"\$(awk 'NF && \$1 !~ /^#/ {n++; if (n == 2) {print \$1; exit}}' '$f')\" = \"\$(sed -n 2p '$work/acc.off' | cut -d' ' -f1)\" ]";;
   esac
+  # the tetrahedra of OBJ and TSurf statements read over or continued: all 4 faces read
+  case "$(basename "$f")" in obj_long_*|obj_line_continuation.obj|ts_trailing_comment.ts)
+    check "$(basename "$f") reads 4 vertices and 4 faces" "[ \"\$(sed -n 2p '$work/acc.off' | cut -d' ' -f1-2)\" = '4 4' ]";;
+  esac
 done
 
 # meshes at the ends of the doubles: finite output with every method (a

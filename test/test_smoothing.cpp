@@ -345,6 +345,28 @@ TEST(Shape, TipsAndBentFeatureLinesStayOnTheInput) {
   }
 }
 
+TEST(Shape, SpikeTipsStay) {
+  // a tip's triangles' centroids stay near the input while it slides down
+  // its spike, so that only is_tip holds it: before, the defaults slid a
+  // sphere's vertex drawn out to 1.5 radii back by 0.08 (h 3.2%), one drawn
+  // out to 50 radii down to the sphere (h 2671%), and cut blob-closed's
+  // spike (h 1.45%)
+  for (double F : {3.0, 100.0}) {
+    Mesh in = load_cgal_mesh("sphere.off");
+    const V tip = *in.vertices().begin();
+    const K::Point_3 p = in.point(tip);
+    in.point(tip) = K::Point_3(F * p.x(), F * p.y(), F * p.z());
+    Mesh out = in;
+    Renka::smooth_mesh(out);
+    EXPECT_TRUE(same_bits(out.point(tip), in.point(tip))) << F;
+    EXPECT_LE(Renka::hausdorff_percent(in, out), 1.0) << F;
+  }
+  const Mesh in = load_cgal_mesh("blob-closed.off");
+  Mesh out = in;
+  Renka::smooth_mesh(out);
+  EXPECT_LE(Renka::hausdorff_percent(in, out), 1.0);
+}
+
 TEST(Shape, CadPartsDoNotFold) {
   // Lawson's flips and the moves after them may not bend a sharp edge on past
   // a right angle and some (Sharp_side::fold_degrees), nor one the input bent
@@ -1391,6 +1413,30 @@ TEST(Shape, FlatSliverOfACadPartIsRepaired) {
   EXPECT_GT(Renka::mesh_quality(m).alpha_min, 30.0);
   EXPECT_EQ(Renka::mesh_quality(m).degenerate, 0u);
   EXPECT_LE(Renka::hausdorff_percent(in, m), 1e-6);
+}
+
+TEST(Shape, FlipsMakeNoFlatTriangleOnAThinStrip) {
+  // a planar grid a billionth as wide as long: every angle's cosine rounds to
+  // 1, and the flips' test that the pair's smallest angle does not shrink,
+  // made by cosines, let Lawson join three vertices of one column (160
+  // triangles of zero area with the Laplacian); by sines it holds
+  const int n = 19;
+  Mesh m;
+  std::vector<V> g;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) g.push_back(m.add_vertex(K::Point_3(double(i) / n, 1e-9 * j / n, 0)));
+  auto at = [&](int i, int j) { return g[std::size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  ASSERT_EQ(Renka::mesh_quality(m).degenerate, 0u);
+  for (Method meth : {Method::laplacian, Method::sodt, Method::hybrid}) {
+    Mesh out = m;
+    Renka::smooth_mesh(out, Renka::parameters::method(meth));
+    EXPECT_EQ(Renka::mesh_quality(out).degenerate, 0u) << method_name(meth);
+  }
 }
 
 TEST(NeverWorse, GoodMeshesAreNotMadeWorse) {

@@ -14,8 +14,13 @@ namespace Renka {
 
 /// Writes into `category_map` (a writable map vertex -> Renka::Vertex_category)
 /// the category smooth_mesh gives each vertex of `tmesh` before it moves:
-/// `fixed` for border, isolated and constrained vertices and the end vertices
-/// of constrained edges, else corner, crease or smooth.
+/// `fixed` for border, isolated and constrained vertices; with the safety
+/// constraints a corner at the tip of a spike (every edge from the vertex
+/// within 30 degrees of the direction to its neighbours' centroid); else, on
+/// the feature edges (`edge_is_constrained_map`, or those the run finds), a
+/// crease for a vertex on two of them and a corner for one on one or on
+/// three or more; else corner, crease or smooth by the structure tensor, or
+/// smooth with `Feature_detection::sharp_edges`.
 ///
 /// @tparam TriangleMesh a model of `FaceGraph` whose faces are all triangles,
 ///         not const: the run adds its temporary vertex and face properties

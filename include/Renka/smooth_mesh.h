@@ -114,7 +114,9 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///   \cgalParamNBegin{max_step}
 ///     \cgalParamDescription{largest move of a vertex in one sweep, as a fraction of the mean
 ///       triangle diameter (longest side); with `local_step_cap` of the input's mean and of the
-///       star's own.}
+///       star's own. The sweeps of the main and angle-based phases: the worst-triangle stage
+///       (`lift_iterations`) takes its own steps, a compass search from a quarter of the
+///       star's shortest edge.}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{`0.05`}
 ///   \cgalParamNEnd
@@ -304,6 +306,7 @@ template <typename FaceRange, typename TriangleMesh,
                                       internal::is_named_parameters<NamedParameters>::value>>
 Smoothing_report smooth_mesh(const FaceRange& face_range, TriangleMesh& tmesh,
                              const NamedParameters& np = parameters::default_values()) {
+  static_assert(!std::is_const_v<TriangleMesh>, "Renka::smooth_mesh moves the mesh's vertices: it needs a mesh that is not const");
   return internal::smooth_mesh_impl(face_range, false, tmesh, np);
 }
 
@@ -312,6 +315,7 @@ template <typename TriangleMesh, typename NamedParameters = parameters::Default_
           typename = std::enable_if_t<!internal::is_named_parameters<TriangleMesh>::value &&
                                       internal::is_named_parameters<NamedParameters>::value>>
 Smoothing_report smooth_mesh(TriangleMesh& tmesh, const NamedParameters& np = parameters::default_values()) {
+  static_assert(!std::is_const_v<TriangleMesh>, "Renka::smooth_mesh moves the mesh's vertices: it needs a mesh that is not const");
   return internal::smooth_mesh_impl(faces(tmesh), true, tmesh, np);
 }
 

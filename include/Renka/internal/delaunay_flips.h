@@ -379,9 +379,12 @@ inline bool flip_allowed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   const double cos_new = dot(n1, n2) / (norm(n1) * norm(n2));
   const double cos_old = dot(m1, m2) / (norm(m1) * norm(m2));
   if (cos_new < std::min(cos_old, opt.cos_bend_bound)) return false;
-  const double before = std::max(cos_smallest_angle(a, b, c), cos_smallest_angle(b, a, d));
-  const double after = std::max(cos_smallest_angle(c, d, b), cos_smallest_angle(d, c, a));
-  if (after > before) return false;  // the pair's smallest angle would shrink
+  // the pair's smallest angle must not shrink, by the sines, which stay
+  // accurate for needles: on a strip a billionth as wide as long every
+  // cosine rounds to 1, and flips made triangles of three collinear vertices
+  const double before = std::min(sin_smallest_angle(a, b, c), sin_smallest_angle(b, a, d));
+  const double after = std::min(sin_smallest_angle(c, d, b), sin_smallest_angle(d, c, a));
+  if (after < before) return false;
   // nor carry one of the quad's four sides across the sharp angle with the
   // triangle beyond (a side of a flat triangle has no bend to keep)
   if (opt.sharp.active()) {

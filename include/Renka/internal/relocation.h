@@ -195,6 +195,8 @@ struct Star {
   Ring ring;
   Vec3 normal;              // unit normal of eq. (1)
   double diameter_sum = 0;  // sum of the triangles' longest sides (measure_star with_diameters, else 0)
+  Vec3 ring_sum;            // sum of the ring's positions
+  double min_spoke2 = 0;    // the shortest spoke, squared
   const Star_entry* tri = nullptr;
   const Index* outer = nullptr;  // by triangle k: the apex across its outer edge, or no_index
 };
@@ -213,11 +215,11 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
   // locals, not members of s, in the loop: the stores into scratch cannot alias them
   const Vec3 p0 = s.p0;
   const Ring ring = s.ring;
-  Vec3 nsum;
+  Vec3 nsum, ring_sum;
   double diameter_sum = 0;
   // each spoke's squared length once: the second side of triangle k is the first of k + 1
   const double l_first = norm2(ring(0) - p0);
-  double la = l_first;
+  double la = l_first, min_spoke2 = l_first;
   for (int k = 0; k < n; ++k) {
     const Vec3 &a = ring(k), &b = ring(ring.next(k));
     const Vec3 ak = area_vector(p0, a, b);
@@ -227,11 +229,15 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
     const double len = norm(ak);
     scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
     scratch[k].twice_area = len;
+    ring_sum += b;
+    min_spoke2 = std::min(min_spoke2, lb);
     scratch[k].sum_sq_sides = la + lb + lab;
     scratch[k].input_distance = -1;
     la = lb;
   }
   s.diameter_sum = diameter_sum;
+  s.ring_sum = ring_sum;
+  s.min_spoke2 = min_spoke2;
   const double nlen = norm(nsum);
   if (!(nlen > 0) || !std::isfinite(nlen)) return false;
   s.normal = (1.0 / nlen) * nsum;
@@ -302,15 +308,46 @@ struct Move_result {
   Index home = 0;  // the model's triangle or segment of the new position
 };
 
+/// The cosine of the largest angle between a tip's spokes and the
+/// direction from it to its ring's centroid.
+constexpr double cos_tip_spread = 0.8660254037844386;  // 30 degrees
+
+/// The star is the apex of a spike: every spoke lies within 30 degrees of
+/// the direction to the ring's centroid (a cone up to 30 degrees across
+/// whatever the ring, up to 60 when the ring is even). Wherever its centre
+/// moves, it cuts the tip off or draws it out, and its triangles'
+/// centroids stay near the input as it slides down the spike, so that no
+/// other guard holds it: the defaults slid the tip of a sphere drawn out to
+/// a spike 100 radii long down to the sphere, 97% of the diagonal. Only a
+/// star whose ring's centroid lies that far from its centre can be one
+/// (the centroid's distance is at least cos_tip_spread times the shortest
+/// spoke): one comparison on any other star.
+inline bool is_tip(const Star& s) {
+  const Vec3 c = (1.0 / s.ring.n) * s.ring_sum - s.p0;
+  const double cc = norm2(c), t2 = cos_tip_spread * cos_tip_spread;
+  if (!(cc >= t2 * s.min_spoke2) || !(cc > 0)) return false;
+  for (int k = 0; k < s.ring.n; ++k) {
+    const Vec3 d = s.ring(k) - s.p0;
+    const double dc = dot(d, c);
+    if (!(dc > 0) || !(dc * dc >= t2 * norm2(d) * cc)) return false;
+  }
+  return true;
+}
+
 /// Vertex i is a crease along two feature edges.
 inline bool on_feature_line(const Sweep_context& ctx, Index i) {
   return ctx.crease_ends && ctx.crease_ends[i][0] != no_index;
 }
 
-/// The category of a measured star: a crease along its two feature edges,
-/// else the structure tensor's verdict (seed 2.1), or smooth without it.
+/// The category of a measured star: with the safety constraints a corner at
+/// a tip (is_tip); else a crease along its two feature edges, else the
+/// structure tensor's verdict (seed 2.1), or smooth without it.
 RENKA_HOT_INLINE Star_category star_category(const Star& s, Index i, const Sweep_context& ctx) {
   Star_category sc;
+  if (ctx.safety && is_tip(s)) {
+    sc.category = Vertex_category::corner;
+    return sc;
+  }
   if (on_feature_line(ctx, i)) {
     const Vec3 d = s.ring.pos[ctx.crease_ends[i][1]] - s.ring.pos[ctx.crease_ends[i][0]];
     const double l = norm(d);

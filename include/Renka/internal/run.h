@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -26,28 +27,35 @@
 namespace Renka {
 namespace internal {
 
+/// A kernel whose FT is a floating-point type of at least double's precision.
 template <typename T, typename = void>
 struct has_floating_ft : std::false_type {};
 template <typename T>
-struct has_floating_ft<T, std::void_t<typename T::FT>> : std::is_floating_point<typename T::FT> {};
+struct has_floating_ft<T, std::void_t<typename T::FT>>
+    : std::bool_constant<std::is_floating_point<typename T::FT>::value &&
+                         std::numeric_limits<typename T::FT>::digits >= std::numeric_limits<double>::digits> {};
 
 /// What the run can serve, checked at compile time: it computes in double
 /// (its own exact predicate decides the flips), so a point type or a
-/// `geom_traits` whose number type is not a floating-point type (an exact
-/// kernel such as Epeck, whose points would be rounded, or no kernel at all)
-/// is refused rather than rounded silently.
+/// `geom_traits` whose number type is not a floating-point type of at least
+/// double's precision (an exact kernel such as Epeck, whose points would be
+/// rounded; float, whose points would be rounded after the guards had
+/// passed them: a sphere's smallest angle of the run 54.3 degrees, of the
+/// float mesh written 50.7; or no kernel at all) is refused rather than
+/// rounded silently.
 template <typename Point, typename NamedParameters>
 constexpr void check_number_types() {
   using Point_kernel = typename CGAL::Kernel_traits<Point>::Kernel;
   static_assert(has_floating_ft<Point_kernel>::value,
-                "Renka::smooth_mesh computes in double: the points' kernel must have a floating-point FT "
-                "(Epick or Simple_cartesian<double>, not an exact-constructions kernel such as Epeck)");
+                "Renka::smooth_mesh computes in double: the points' kernel must have a floating-point FT of at "
+                "least double precision (Epick or Simple_cartesian<double>; not float, not an exact-constructions "
+                "kernel such as Epeck)");
   if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::geom_traits_t>::value) {
     using Traits = std::decay_t<decltype(CGAL::parameters::get_parameter(std::declval<const NamedParameters&>(),
                                                                          CGAL::internal_np::geom_traits))>;
     static_assert(has_floating_ft<Traits>::value,
-                  "Renka::smooth_mesh: geom_traits must be a kernel with a floating-point FT (the run computes in "
-                  "double with its own exact predicate)");
+                  "Renka::smooth_mesh: geom_traits must be a kernel with a floating-point FT of at least double "
+                  "precision (the run computes in double with its own exact predicate)");
   }
 }
 

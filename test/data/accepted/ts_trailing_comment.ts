@@ -1,0 +1,14 @@
+GOCAD TSurf 1
+HEADER {
+name: t
+}
+TFACE
+VRTX 1 0 0 0
+VRTX 2 1 0 0
+VRTX 3 0 1 0
+VRTX 4 0 0 1
+TRGL 1 3 2 # first
+TRGL 1 2 4
+TRGL 1 4 3
+TRGL 2 3 4
+END
