@@ -195,8 +195,6 @@ struct Star {
   Ring ring;
   Vec3 normal;              // unit normal of eq. (1)
   double diameter_sum = 0;  // sum of the triangles' longest sides (measure_star with_diameters, else 0)
-  Vec3 ring_sum;            // sum of the ring's positions
-  double min_spoke2 = 0;    // the shortest spoke, squared
   const Star_entry* tri = nullptr;
   const Index* outer = nullptr;  // by triangle k: the apex across its outer edge, or no_index
 };
@@ -206,7 +204,7 @@ struct Star {
 /// `scratch` holds at least as many entries as the ring. The diameter sum
 /// (six square roots on a regular star) only `with_diameters`: only the local
 /// step cap reads it.
-inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, int n, Index i, Star_entry* scratch,
+RENKA_HOT_INLINE bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, int n, Index i, Star_entry* scratch,
                          Star& s, bool with_diameters = true) {
   s.p0 = pos[i];
   s.ring = Ring{pos.data(), ring_ids, n};
@@ -215,11 +213,11 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
   // locals, not members of s, in the loop: the stores into scratch cannot alias them
   const Vec3 p0 = s.p0;
   const Ring ring = s.ring;
-  Vec3 nsum, ring_sum;
+  Vec3 nsum;
   double diameter_sum = 0;
   // each spoke's squared length once: the second side of triangle k is the first of k + 1
   const double l_first = norm2(ring(0) - p0);
-  double la = l_first, min_spoke2 = l_first;
+  double la = l_first;
   for (int k = 0; k < n; ++k) {
     const Vec3 &a = ring(k), &b = ring(ring.next(k));
     const Vec3 ak = area_vector(p0, a, b);
@@ -229,15 +227,11 @@ inline bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, in
     const double len = norm(ak);
     scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
     scratch[k].twice_area = len;
-    ring_sum += b;
-    min_spoke2 = std::min(min_spoke2, lb);
     scratch[k].sum_sq_sides = la + lb + lab;
     scratch[k].input_distance = -1;
     la = lb;
   }
   s.diameter_sum = diameter_sum;
-  s.ring_sum = ring_sum;
-  s.min_spoke2 = min_spoke2;
   const double nlen = norm(nsum);
   if (!(nlen > 0) || !std::isfinite(nlen)) return false;
   s.normal = (1.0 / nlen) * nsum;
@@ -319,16 +313,24 @@ constexpr double cos_tip_spread = 0.8660254037844386;  // 30 degrees
 /// centroids stay near the input as it slides down the spike, so that no
 /// other guard holds it: the defaults slid the tip of a sphere drawn out to
 /// a spike 100 radii long down to the sphere, 97% of the diagonal. Only a
-/// star whose ring's centroid lies that far from its centre can be one
-/// (the centroid's distance is at least cos_tip_spread times the shortest
-/// spoke): one comparison on any other star.
+/// star whose ring's centroid lies far from its centre can be one: the
+/// centroid's distance is the mean of the spokes' projections onto its
+/// direction, each at least cos_tip_spread times the spoke, so at least
+/// cos_tip_spread times the root of the sum of their squares over n.
 inline bool is_tip(const Star& s) {
-  const Vec3 c = (1.0 / s.ring.n) * s.ring_sum - s.p0;
-  const double cc = norm2(c), t2 = cos_tip_spread * cos_tip_spread;
-  if (!(cc >= t2 * s.min_spoke2) || !(cc > 0)) return false;
-  for (int k = 0; k < s.ring.n; ++k) {
+  const int n = s.ring.n;
+  Vec3 sum;
+  double spokes2 = 0;
+  for (int k = 0; k < n; ++k) {
     const Vec3 d = s.ring(k) - s.p0;
-    const double dc = dot(d, c);
+    sum += d;
+    spokes2 += norm2(d);
+  }
+  const double cc = norm2(sum), t2 = cos_tip_spread * cos_tip_spread;  // sum: n times the centroid's offset
+  if (!(cc >= t2 * spokes2) || !(cc > 0)) return false;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 d = s.ring(k) - s.p0;
+    const double dc = dot(d, sum);
     if (!(dc > 0) || !(dc * dc >= t2 * norm2(d) * cc)) return false;
   }
   return true;
@@ -344,7 +346,10 @@ inline bool on_feature_line(const Sweep_context& ctx, Index i) {
 /// structure tensor's verdict (seed 2.1), or smooth without it.
 RENKA_HOT_INLINE Star_category star_category(const Star& s, Index i, const Sweep_context& ctx) {
   Star_category sc;
-  if (ctx.safety && is_tip(s)) {
+  // with the model, only where the input bends enough to matter (a tip's
+  // star does): the test's pass over the ring cost every other star 4% of
+  // the sweep
+  if (ctx.safety && (!ctx.model || ctx.curved[i]) && is_tip(s)) {
     sc.category = Vertex_category::corner;
     return sc;
   }
