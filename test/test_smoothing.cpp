@@ -591,6 +591,26 @@ TEST(Properties, FarIsolatedVertexLeavesTheShapeGuards) {
   EXPECT_EQ(Renka::hausdorff_percent(in, out), Renka::hausdorff_percent(in, without));
 }
 
+TEST(Properties, PartsTooFarApartForOneFrameAreRefused) {
+  // a triangle 1e17 widths from a unit sphere: in the frame of the whole
+  // surface the sphere's x coordinates round to one value, and the run
+  // flattened it onto a disc, silently. Now Invalid_input, the mesh as it
+  // was; a million widths off, the frame holds the sphere and the run goes on.
+  for (const double far : {1e6, 1e17}) {
+    Mesh m = Renka_test::random_sphere(422, 5);
+    const V a = m.add_vertex(K::Point_3(far, 0, 0)), b = m.add_vertex(K::Point_3(far, 1, 0)),
+            c = m.add_vertex(K::Point_3(far, 0, 1));
+    m.add_face(a, b, c);
+    const Mesh in = m;
+    if (far > 1e16) {
+      EXPECT_THROW(Renka::smooth_mesh(m), Renka::Invalid_input);
+      for (const V v : m.vertices()) EXPECT_TRUE(same_bits(m.point(v), in.point(v)));
+    } else {
+      EXPECT_NO_THROW(Renka::smooth_mesh(m));
+    }
+  }
+}
+
 TEST(Properties, FarIsolatedVertexChangesNothingElse) {
   // the unit frame is the box of the triangles: a vertex on no face 1e16
   // widths off rounded a unit sphere's coordinates to 2 in the frame of all
