@@ -348,8 +348,8 @@ TEST(Shape, TipsAndBentFeatureLinesStayOnTheInput) {
 TEST(Shape, SpikeTipsStay) {
   // a tip's triangles' centroids stay near the input while it slides down
   // its spike, so that only is_tip holds it: before, the defaults slid a
-  // sphere's vertex drawn out to 1.5 radii back by 0.08 (h 3.2%), one drawn
-  // out to 50 radii down to the sphere (h 2671%), and cut blob-closed's
+  // sphere's vertex drawn out to 3 radii back by 0.08 (h 3.2%), one drawn
+  // out to 100 radii down to the sphere (h 2671%), and cut blob-closed's
   // spike (h 1.45%)
   for (double F : {3.0, 100.0}) {
     Mesh in = load_cgal_mesh("sphere.off");

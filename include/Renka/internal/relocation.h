@@ -312,7 +312,7 @@ constexpr double cos_tip_spread = 0.8660254037844386;  // 30 degrees
 /// moves, it cuts the tip off or draws it out, and its triangles'
 /// centroids stay near the input as it slides down the spike, so that no
 /// other guard holds it: the defaults slid the tip of a sphere drawn out to
-/// a spike 100 radii long down to the sphere, 97% of the diagonal. Only a
+/// 100 radii from its centre down to the sphere, 97% of the diagonal. Only a
 /// star whose ring's centroid lies far from its centre can be one: the
 /// centroid's distance is the mean of the spokes' projections onto its
 /// direction, each at least cos_tip_spread times the spoke, so at least
