@@ -61,7 +61,7 @@ inline bool keeps_orientation_and_bends(const Star& s, const Vec3& v, double cos
 inline bool star_allowed(const Star& s, Index i, const Vec3& v, Index home, const Sweep_context& ctx) {
   static const double cos_turn = std::cos(lift_max_turn_degrees * 3.14159265358979323846 / 180.0);
   if (!keeps_orientation_and_bends(s, v, cos_turn, on_feature_line(ctx, i) ? ctx.cos_bend : -1.0, ctx.input_facing, i) ||
-      (ctx.model && !keeps_sides(s, i, v, ctx.sharp, true)))
+      (ctx.model && !keeps_sides(s, i, ctx.sharp)))
     return false;
   return !(ctx.model && ctx.curved[i] && !stays_on_input(s, i, surface_face(ctx, i, home), v, ctx));
 }

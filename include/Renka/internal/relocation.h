@@ -497,26 +497,23 @@ inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
 }
 
 /// Every edge of the star of vertex i (spoke, or outer edge with the triangle beyond it)
-/// stays on its side of the sharp angle with the centre at v (Sharp_side): a
-/// move turns no 45-degree chamfer of a CAD part into a fold, and no crease
-/// that the feature graph left out into a soft bend. An edge of a triangle
-/// flat to rounding has no bend to keep (Sharp_side::has_normal): a move may
-/// repair the triangle.
-/// With `moved`, the star's area vectors at v are those keeps_orientation
-/// left (Star_entry::moved), as it passed.
-inline bool keeps_sides(const Star& s, Index i, const Vec3& v, const Sharp_side& sharp, bool moved = false) {
+/// stays on its side of the sharp angle with the centre at the trial
+/// position (Sharp_side): a move turns no 45-degree chamfer of a CAD part
+/// into a fold, and no crease that the feature graph left out into a soft
+/// bend. An edge of a triangle flat to rounding has no bend to keep
+/// (Sharp_side::has_normal): a move may repair the triangle. The star's area
+/// vectors at the trial position are those the orientation test left as it
+/// passed (Star_entry::moved: keeps_orientation, keeps_orientation_and_bends).
+inline bool keeps_sides(const Star& s, Index i, const Sharp_side& sharp) {
   if (!sharp.active()) return true;
   auto unit_of = [](const Vec3& a, double l) { return l > 0 ? (1.0 / l) * a : Vec3(); };
   auto unit = [&](const Vec3& a) { return unit_of(a, norm(a)); };
-  auto after = [&](int k) {
-    return moved ? s.tri[k].moved : cross(s.ring(k) - v, s.ring(s.ring.next(k)) - v);
-  };
   auto has_normal = [&](int k) { return Sharp_side::has_normal(s.tri[k].twice_area, s.tri[k].sum_sq_sides); };
-  Vec3 prev_new = unit(after(s.ring.n - 1));
+  Vec3 prev_new = unit(s.tri[s.ring.n - 1].moved);
   int prev = s.ring.n - 1;
   for (int k = 0; k < s.ring.n; ++k) {
     const Vec3 &a = s.ring(k), &b = s.ring(s.ring.next(k));
-    const Vec3 n = unit(after(k));
+    const Vec3 n = unit(s.tri[k].moved);
     const Vec3& old = s.tri[k].unit_normal;
     if (has_normal(k) && has_normal(prev) &&
         !sharp.keeps(dot(old, s.tri[prev].unit_normal), dot(n, prev_new), i, s.ring.id[k]))
@@ -617,7 +614,7 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
          (std::fabs(v.x) <= most.x && std::fabs(v.y) <= most.y && std::fabs(v.z) <= most.z)) &&
         (!ctx.safety || keeps_orientation(s, v, ctx.input_facing, i)) &&
         (!check_surface || stays_on_input(s, i, surface_face(ctx, i, out.home), v, ctx)) &&
-        (!ctx.model || !ctx.safety || keeps_sides(s, i, v, ctx.sharp, true))) {
+        (!ctx.model || !ctx.safety || keeps_sides(s, i, ctx.sharp))) {
       out.position = v;
       out.displacement = ctx.model ? norm(v - s.p0) : t * norm(d);
       return out;
