@@ -182,7 +182,9 @@ void mark_vertices(const py::object& selection, Mesh& mesh, renka_cli::Vertex_fl
     if (std::size_t(sel.shape(0)) != n)
       throw Bad_argument("constrained_vertices as a mask needs one entry per vertex (" + std::to_string(n) + "), got " +
                          std::to_string(sel.shape(0)));
-    const auto m = checked(py::array_t<bool, py::array::forcecast>::ensure(sel)).unchecked<1>();
+    // the converted array named: a view into a temporary would outlive it
+    const auto mask = checked(py::array_t<bool, py::array::forcecast>::ensure(sel));
+    const auto m = mask.unchecked<1>();
     for (std::size_t i = 0; i < n; ++i) flags[Mesh::Vertex_index(Mesh::size_type(i))] = m(py::ssize_t(i));
     return;
   }
@@ -215,7 +217,9 @@ void read_densities(const py::object& values, Mesh& mesh, renka_cli::Vertex_valu
   if (a.ndim() != 1 || std::size_t(a.shape(0)) != n || a.dtype().kind() != 'f')
     throw Bad_argument("vertex_density must be a 1-D float array of one entry per vertex (" + std::to_string(n) +
                        "), got shape " + shape_of(a) + " and dtype " + std::string(py::str(a.dtype())));
-  const auto r = checked(py::array_t<double, py::array::forcecast>::ensure(a)).unchecked<1>();
+  // the converted array named (float32, big-endian): its view must not outlive it
+  const auto d = checked(py::array_t<double, py::array::forcecast>::ensure(a));
+  const auto r = d.unchecked<1>();
   for (std::size_t i = 0; i < n; ++i) {
     const double x = r(py::ssize_t(i));
     if (!(x > 0) || !std::isfinite(x))

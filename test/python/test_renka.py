@@ -231,6 +231,13 @@ def test_given_densities_are_the_ones_used():
     for bad in (v[:-1, 0] + 2, -np.ones(len(v)), np.full(len(v), np.nan), np.ones((len(v), 1))):
         with pytest.raises(ValueError, match="vertex_density"):
             renka.smooth(v, f, vertex_density=bad)
+    # densities of another float type are converted, and read from the
+    # converted array while it lives (once read from freed memory: refused)
+    wide = np.exp(v[:, 0])
+    for dtype in (np.float32, ">f8", np.float16):
+        got, _, _ = renka.smooth(v, f, vertex_density=wide.astype(dtype), **one)
+        same, _, _ = renka.smooth(v, f, vertex_density=wide.astype(dtype).astype(np.float64), **one)
+        assert np.array_equal(got, same)
 
 
 def test_sigma_is_weighted_by_the_densities_used():
