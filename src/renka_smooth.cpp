@@ -72,7 +72,8 @@ std::string usage_text() {
          num(d.stall_iterations) + "; 0: never)\n"
          "  --sweeps S            smoothing sweeps per iteration (default " +
          num(d.sweeps_per_iteration) +
-         ")\n"
+         "); from the second on, a sweep that moves no\n"
+         "                        vertex by more than the tolerance ends them\n"
          "  --epsilon E --eta H   feature saliency weights of the structure tensor (default " +
          num(d.feature_epsilon) + ", " + num(d.feature_eta) +
          ")\n"

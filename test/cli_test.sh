@@ -267,6 +267,11 @@ for m in hybrid curvature feature-size; do
     check "$f with $m exits 0, finite" "[ $? -eq 0 ] && [ -s '$work/x.off' ] && ! grep -qi 'nan\|inf' '$work/x.off'"
   done
 done
+# a tetrahedron 2^-1074 across (the smallest subnormal, whose half rounds
+# to zero): measured in its unit frame as at any other scale, once all four
+# faces degenerate and h infinite
+"$tool" "$data/extreme/tetra_smallest_subnormal.off" "$work/x.off" --report "$work/x.json" --quiet
+check "the smallest subnormal tetrahedron is measured as shaped" "[ $? -eq 0 ] && grep -q '\"degenerate\": 0' '$work/x.json' && ! grep -q 'null' '$work/x.json' && grep -q '\"alpha_min\": 45' '$work/x.json'"
 # binary STL keeps floats: coordinates beyond them, or vertices that become
 # one point there, fail the run (status 3) with nothing written
 "$tool" "$data/extreme/huge_tetra_1e200.off" "$work/x.stl" --iterations 0 2> "$work/err"

@@ -611,6 +611,24 @@ TEST(Properties, PartsTooFarApartForOneFrameAreRefused) {
   }
 }
 
+TEST(Properties, SweepsEndOnceTheyMoveNoVertexBeyondTheTolerance) {
+  // a billion sweeps an iteration ran for days on a settled sphere (its moves
+  // never reach exactly zero): from the second on, a sweep under the
+  // tolerance ends them, so that a million and a billion give the same run,
+  // at once
+  const Mesh in = Renka_test::random_sphere(300, 8);
+  std::vector<Mesh> out;
+  for (const int sweeps : {1000000, 1000000000}) {
+    Mesh m = in;
+    const Renka::Smoothing_report r = Renka::smooth_mesh(
+        m, Renka::parameters::number_of_iterations(3).angle_iterations(0).lift_iterations(0).sweeps_per_iteration(sweeps));
+    EXPECT_LE(r.iterations, 3);
+    out.push_back(m);
+  }
+  for (const V v : in.vertices()) EXPECT_TRUE(same_bits(out[0].point(v), out[1].point(v)));
+  EXPECT_GT(Renka::mesh_quality(out[0]).alpha_min, Renka::mesh_quality(in).alpha_min);
+}
+
 TEST(Properties, FarIsolatedVertexChangesNothingElse) {
   // the unit frame is the box of the triangles: a vertex on no face 1e16
   // widths off rounded a unit sphere's coordinates to 2 in the frame of all

@@ -102,7 +102,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDefault{`8`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{sweeps_per_iteration}
-///     \cgalParamDescription{Gauss-Seidel sweeps between two flip phases.}
+///     \cgalParamDescription{Gauss-Seidel sweeps between two flip phases, at most: from the second on,
+///       a sweep that moves no vertex by more than `convergence_tolerance` ends them.}
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{`2`}
 ///   \cgalParamNEnd

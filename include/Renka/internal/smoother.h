@@ -733,6 +733,14 @@ class Smoother {
       itf.creases = std::size_t(std::count(category_.begin(), category_.end(), Vertex_category::crease));
       itf.rejected_moves += tot.rejected;
       max_disp = std::max(max_disp, tot.max_displacement);
+      // from the second sweep on, one that moved no vertex by more than the
+      // convergence tolerance ends the iteration's sweeps: `--sweeps 1e9` on a
+      // 162-vertex sphere ran on for days after the mesh had settled (its moves
+      // never reach exactly zero). The first two always run, so that the
+      // default of two sweeps gives the run it gave before (ending after a
+      // first sweep under the tolerance moved 22 of the 143 results of the
+      // defaults on libcgal-demo's meshes, cylinder.off's smallest angle 40.6 -> 37.9)
+      if (k >= 1 && tot.max_displacement <= st_.convergence_tolerance * fig_.mean_diameter) break;
     }
     return max_disp;
   }

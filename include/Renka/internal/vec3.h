@@ -140,9 +140,15 @@ struct Unit_frame {
     // halves first: neither the centre nor the extent overflows
     f.centre = Vec3(lo.x / 2 + hi.x / 2, lo.y / 2 + hi.y / 2, lo.z / 2 + hi.z / 2);
     const double half = std::fmax(hi.x / 2 - lo.x / 2, std::fmax(hi.y / 2 - lo.y / 2, hi.z / 2 - lo.z / 2));
-    // a subnormal extent (below 2^-1022) would need a scale beyond the
-    // doubles: the largest power of two, which leaves the extent below 1
-    if (half > 0 && std::isfinite(half)) f.scale = std::ldexp(1.0, std::min(-std::ilogb(half) - 1, 1023));
+    // from the whole extent where it is finite (the same power of two as from
+    // the half, which is that halved exactly, but where half the smallest
+    // subnormal extent, 2^-1074, rounds to zero: a tetrahedron that small was
+    // measured unscaled, all four faces degenerate); a subnormal extent (below
+    // 2^-1022) would need a scale beyond the doubles: the largest power of
+    // two, which leaves the extent below 1
+    const double whole = std::fmax(hi.x - lo.x, std::fmax(hi.y - lo.y, hi.z - lo.z));
+    if (whole > 0 && std::isfinite(whole)) f.scale = std::ldexp(1.0, std::min(-std::ilogb(whole), 1023));
+    else if (half > 0 && std::isfinite(half)) f.scale = std::ldexp(1.0, std::min(-std::ilogb(half) - 1, 1023));
     return f;
   }
   /// The frame of the corners of the triangles `tri` of `pos`, or of all
