@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -609,6 +610,41 @@ TEST(Properties, PartsTooFarApartForOneFrameAreRefused) {
       EXPECT_NO_THROW(Renka::smooth_mesh(m));
     }
   }
+}
+
+TEST(Properties, PartsTooSmallForTheFrameAreRefusedByTheDensitiesToo) {
+  // a sphere of radius 10 and its copy 1e14 away: in one frame of doubles the
+  // copy is kept to a thousandth of its size, and its curvature densities
+  // came out 11% off, feature-size densities 32%, with no word. Now
+  // Invalid_input, the map as it was; 1e6 away they are computed.
+  for (const double far : {1e6, 1e14}) {
+    Mesh m = Renka_test::random_sphere(400, 3, 10.0);
+    const Mesh copy = m;
+    std::map<V, V> to;
+    for (const V v : copy.vertices()) {
+      const K::Point_3& p = copy.point(v);
+      to[v] = m.add_vertex(K::Point_3(p.x() + far, p.y(), p.z()));
+    }
+    for (const auto f : copy.faces()) {
+      std::vector<V> c;
+      for (const V v : CGAL::vertices_around_face(copy.halfedge(f), copy)) c.push_back(to[v]);
+      m.add_face(c[0], c[1], c[2]);
+    }
+    auto d = m.add_property_map<V, double>("v:d", -1.0).first;
+    if (far > 1e13) {
+      EXPECT_THROW(Renka::curvature_density(m, d), Renka::Invalid_input);
+      EXPECT_THROW(Renka::feature_size_density(m, d), Renka::Invalid_input);
+      EXPECT_THROW(Renka::smooth_mesh(m), Renka::Invalid_input);
+      for (const V v : m.vertices()) EXPECT_EQ(d[v], -1.0);
+    } else {
+      EXPECT_NO_THROW(Renka::curvature_density(m, d));
+      for (const V v : m.vertices()) EXPECT_GT(d[v], 0.0);
+    }
+  }
+  // no faces, but a NaN: refused as it is in a mesh with faces
+  Mesh lone;
+  lone.add_vertex(K::Point_3(std::nan(""), 0, 0));
+  EXPECT_THROW(Renka::smooth_mesh(lone), Renka::Invalid_input);
 }
 
 TEST(Properties, SweepsEndOnceTheyMoveNoVertexBeyondTheTolerance) {

@@ -199,6 +199,13 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
                    Index(get(vindex, target(next(h, tmesh), tmesh)))});
   }
   const Unit_frame frame = Unit_frame::of_surface(pos, tri);
+  // as smooth_mesh: a part the frame cannot resolve would get the densities of its rounding
+  const Unresolved_part part = unresolved_part(pos, frame, [&](const auto& f) {
+    for (const auto& t : tri) f(t[0], t[1], t[2]);
+  });
+  if (part.vertex != no_index)
+    throw Invalid_input(vertex_label(part.vertex, verts[part.vertex]) + unresolved_part_text(part, frame) +
+                        "; compute the densities of the parts apart");
   for (Vec3& p : pos) p = frame.to_unit(p);
   const std::vector<double> d = compute(pos, tri, frame);
   for (std::size_t i = 0; i < verts.size(); ++i) put(density, verts[i], d[i]);

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -44,6 +45,84 @@ std::string vertex_label(std::size_t place, const VertexDescriptor& v) {
 template <typename VertexDescriptor>
 void require_finite(const Vec3& p, std::size_t place, const VertexDescriptor& v) {
   if (!is_finite(p)) throw Invalid_input(vertex_label(place, v) + " has a non-finite coordinate");
+}
+
+/// The relative resolution below which one frame of doubles loses a part:
+/// it keeps each part of the surface to 2^-52 of the whole's half extent,
+/// which must be at most this much of the part's own size (a part some
+/// 5e7 times smaller than the whole is refused).
+constexpr double part_resolution = 1e-8;
+
+/// A part of a surface that one Unit_frame does not resolve (unresolved_part).
+struct Unresolved_part {
+  Index vertex = no_index;  // a vertex of the part, or no_index: every part resolved
+  double size = 0;          // the part's largest extent along an axis, user units
+  double resolution = 0;    // the frame's, against that size
+};
+
+/// Of the parts of a surface (its triangles joined through their corners;
+/// `each_triangle(f)` calls f(a, b, c) for each, indices into `pos`, user
+/// units), the one that `frame` resolves worst against its own size, when
+/// that is coarser than part_resolution. Checked per part, not per face: a
+/// face of two near-duplicate vertices, as small as their own rounding, is
+/// the input's, and its part is resolved (a unit sphere with such a face,
+/// 5e-16 across, was refused as parts too far apart), while a sphere of
+/// radius 10 with a copy 1e14 away changed its curvature densities by 11%.
+template <typename EachTriangle>
+Unresolved_part unresolved_part(const std::vector<Vec3>& pos, const Unit_frame& frame, const EachTriangle& each_triangle) {
+  std::vector<Index> parent(pos.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = Index(i);
+  auto find = [&](Index v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];  // path halving
+    return v;
+  };
+  auto join = [&](Index a, Index b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  each_triangle([&](Index a, Index b, Index c) {
+    join(a, b);
+    join(b, c);
+  });
+  // each part's box, by its root's slot
+  std::vector<Index> slot(pos.size(), no_index);
+  std::vector<std::array<Vec3, 2>> box;
+  std::vector<Index> root_of;
+  each_triangle([&](Index a, Index b, Index c) {
+    for (const Index v : {a, b, c}) {
+      const Index r = find(v);
+      if (slot[r] == no_index) {
+        slot[r] = Index(box.size());
+        box.push_back({pos[v], pos[v]});
+        root_of.push_back(r);
+      }
+      std::array<Vec3, 2>& bx = box[slot[r]];
+      const Vec3& p = pos[v];
+      bx[0] = Vec3(std::fmin(bx[0].x, p.x), std::fmin(bx[0].y, p.y), std::fmin(bx[0].z, p.z));
+      bx[1] = Vec3(std::fmax(bx[1].x, p.x), std::fmax(bx[1].y, p.y), std::fmax(bx[1].z, p.z));
+    }
+  });
+  // the frame's spacing near its unit, in user units: 2^-52 / scale (scale a power of two)
+  const double spacing = std::ldexp(1.0, -52) / frame.scale;
+  Unresolved_part worst;
+  for (std::size_t k = 0; k < box.size(); ++k) {
+    const Vec3 d = box[k][1] - box[k][0];
+    const double size = std::fmax(d.x, std::fmax(d.y, d.z));
+    if (!(size > 0)) continue;  // one point: the frame keeps it one point
+    const double r = spacing / size;
+    if (r > part_resolution && r > worst.resolution) worst = {root_of[k], size, r};
+  }
+  return worst;
+}
+
+/// What a message says of an Unresolved_part, after its vertex's label.
+inline std::string unresolved_part_text(const Unresolved_part& part, const Unit_frame& frame) {
+  char text[240];
+  std::snprintf(text, sizeof text,
+                ": the part of the surface it lies on (%.3g across) is too small against the whole (%.3g across) "
+                "for one frame of doubles, whose coordinates there step by %.2g times its size",
+                part.size, 2 / frame.scale, part.resolution);
+  return text;
 }
 
 /// Whether the face of halfedge `h` is a triangle: three halfedges, no fewer.

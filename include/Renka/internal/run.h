@@ -114,7 +114,16 @@ Smoothing_report run_smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Run
       check_in_mesh(f);
       check_degree(f);
     }
-  if (num_faces(tmesh) == 0 && !rq.categorize_only) return Smoothing_report();
+  if (num_faces(tmesh) == 0 && !rq.categorize_only) {
+    // nothing to smooth, but a coordinate that is not finite is refused as
+    // in a mesh with faces (an isolated NaN there is)
+    std::size_t place = 0;
+    for (auto v : vertices(tmesh)) {
+      const auto& p = get(vpm, v);
+      require_finite(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())), place++, v);
+    }
+    return Smoothing_report();
+  }
   Smoother<TriangleMesh, VertexPointMap> smoother(tmesh, vpm, rq.settings);
   if (rq.categorize_only) {
     smoother.select(rq.faces, rq.whole_mesh, rq.vertex_is_constrained, rq.edge_is_constrained);

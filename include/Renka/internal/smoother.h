@@ -324,36 +324,20 @@ class Smoother {
   /// Vertex i's place in the order of vertices(tmesh), the number messages give.
   std::size_t input_number(std::size_t i) const { return input_number_.empty() ? i : input_number_[i]; }
 
-  /// Invalid_input when a face's longest side, m_.pos still in user units,
-  /// is off by more than 1% in the unit frame: the frame, centred on the
-  /// whole surface, rounds the face's corners together. A unit sphere with a
-  /// triangle 1e17 away came out flattened onto a disc (all its x
-  /// coordinates rounded to one in the frame), silently.
+  /// Invalid_input when one frame of doubles for the whole surface cannot
+  /// resolve one of its parts (unresolved_part), m_.pos still in user
+  /// units: a unit sphere with a triangle 1e17 away came out flattened onto a
+  /// disc (all its x coordinates rounded to one in the frame), silently.
   void require_frame_resolution() const {
-    for (face_descriptor f : faces(tmesh_)) {
-      const halfedge_descriptor h = halfedge(f, tmesh_);
-      const std::size_t c[3] = {index(source(h, tmesh_)), index(target(h, tmesh_)),
-                                index(target(next(h, tmesh_), tmesh_))};
-      int k = 0;
-      double longest = -1;
-      for (int j = 0; j < 3; ++j) {
-        const double l = norm2(m_.pos[c[(j + 1) % 3]] - m_.pos[c[j]]);
-        if (l > longest) longest = l, k = j;
+    const Unresolved_part part = unresolved_part(m_.pos, frame_, [&](const auto& f) {
+      for (face_descriptor fd : faces(tmesh_)) {
+        const halfedge_descriptor h = halfedge(fd, tmesh_);
+        f(Index(index(source(h, tmesh_))), Index(index(target(h, tmesh_))), Index(index(target(next(h, tmesh_), tmesh_))));
       }
-      const std::size_t a = c[k], b = c[(k + 1) % 3];
-      // in the frame's units: 1 / scale overflows for an extent near the largest double
-      const Vec3 side = frame_.scale * (m_.pos[b] - m_.pos[a]);
-      const Vec3 in_frame = frame_.to_unit(m_.pos[b]) - frame_.to_unit(m_.pos[a]);
-      const double l = std::sqrt(longest);
-      if (l > 0 && std::isfinite(l) && norm(in_frame - side) > 0.01 * norm(side)) {
-        const double extent = 2 / frame_.scale;
-        char text[160];
-        std::snprintf(text, sizeof text, "a face's longest side (%.3g long) is lost to rounding in the frame of the whole surface (%.3g across)",
-                      l, extent);
-        throw Invalid_input(vertex_label(input_number(a), verts_[a]) + " and " + vertex_label(input_number(b), verts_[b]) + ": " +
-                            text + ": its parts lie too far apart, against their size, for one frame of doubles; smooth them apart");
-      }
-    }
+    });
+    if (part.vertex == no_index) return;
+    throw Invalid_input(vertex_label(input_number(part.vertex), verts_[part.vertex]) + unresolved_part_text(part, frame_) +
+                        "; smooth the parts apart");
   }
 
   Vec3 read_position(std::size_t i) const {
