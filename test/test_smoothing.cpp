@@ -1182,6 +1182,26 @@ TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
   EXPECT_THROW(Renka::smooth_mesh(quad), Renka::Invalid_input);
   Mesh empty;
   EXPECT_EQ(Renka::smooth_mesh(empty).iterations, 0);
+  // an int parameter given a number that is not a whole int: refused by
+  // name (1e10 overflowed into "must be >= 0", 2.9 ran 2 iterations)
+  auto refused_by_name = [&](const auto& np, const std::string& name) {
+    Mesh c = m;
+    try {
+      Renka::smooth_mesh(c, np);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name + " must be a whole number"), std::string::npos) << e.what();
+    }
+  };
+  refused_by_name(Renka::parameters::number_of_iterations(1e10), "number_of_iterations");
+  refused_by_name(Renka::parameters::number_of_iterations(2.9), "number_of_iterations");
+  refused_by_name(Renka::parameters::lift_iterations(3e9), "lift_iterations");
+  refused_by_name(Renka::parameters::angle_iterations(std::nan("")), "angle_iterations");
+  refused_by_name(Renka::parameters::number_of_threads(std::size_t(1) << 40), "number_of_threads");
+  refused_by_name(Renka::parameters::sweeps_per_iteration(-1e12), "sweeps_per_iteration");
+  Mesh whole = m;  // a whole double, and a short, are whole ints
+  EXPECT_EQ(Renka::smooth_mesh(whole, Renka::parameters::number_of_iterations(2.0).angle_iterations(short(1))).iterations,
+            Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(2).angle_iterations(1)).iterations);
 }
 
 TEST(Driver, EnumValuesOutsideTheirEnumeratorsAreRefused) {

@@ -8,9 +8,12 @@
 #include <Renka/types.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -64,10 +67,36 @@ struct Settings {
   }
 };
 
-/// `value` = the parameter `tag` of `np` when given, converted to T.
+/// `x`, the value of the int parameter `name`, as an int: std::invalid_argument
+/// for a number that is not whole or lies beyond int (number_of_iterations(1e10)
+/// overflowed into "must be >= 0", and 2.9 ran 2 iterations).
+template <typename V>
+int whole_number(const V& x, const char* name) {
+  bool whole = true;
+  if constexpr (std::is_floating_point_v<V>)
+    whole = x >= V(std::numeric_limits<int>::min()) && x <= V(std::numeric_limits<int>::max()) && x == std::trunc(x);
+  else if constexpr (std::is_integral_v<V> && !std::is_same_v<V, bool>) {
+    if constexpr (std::is_signed_v<V> && sizeof(V) > sizeof(int))
+      whole = x >= V(std::numeric_limits<int>::min()) && x <= V(std::numeric_limits<int>::max());
+    else if constexpr (!std::is_signed_v<V> && sizeof(V) >= sizeof(int))
+      whole = x <= V(std::numeric_limits<int>::max());
+  }
+  if (!whole) {
+    std::ostringstream text;
+    text.precision(17);
+    text << "Renka::smooth_mesh: " << name << " must be a whole number within int's range, not " << x;
+    throw std::invalid_argument(text.str());
+  }
+  return int(x);
+}
+
+/// `value` = the parameter `tag` of `np` (`name`) when given, converted to T
+/// (checked by whole_number for an int).
 template <typename NP, typename Tag, typename T>
-void read_parameter(const NP& np, Tag tag, T& value) {
-  value = T(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), value));
+void read_parameter(const NP& np, Tag tag, T& value, const char* name) {
+  const auto given = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), value);
+  if constexpr (std::is_same_v<T, int>) value = whole_number(given, name);
+  else value = T(given);
 }
 
 template <typename NP>
@@ -75,18 +104,18 @@ Settings read_settings(const NP& np) {
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   Settings s;
-  read_parameter(np, CGAL::internal_np::number_of_iterations, s.number_of_iterations);
-  read_parameter(np, CGAL::internal_np::use_Delaunay_flips, s.use_Delaunay_flips);
-  read_parameter(np, CGAL::internal_np::use_safety_constraints, s.use_safety_constraints);
-  read_parameter(np, CGAL::internal_np::do_project, s.do_project);
-#define RENKA_READ_SETTING(N) read_parameter(np, internal_np::N##_tag, s.N);
+  read_parameter(np, CGAL::internal_np::number_of_iterations, s.number_of_iterations, "number_of_iterations");
+  read_parameter(np, CGAL::internal_np::use_Delaunay_flips, s.use_Delaunay_flips, "use_Delaunay_flips");
+  read_parameter(np, CGAL::internal_np::use_safety_constraints, s.use_safety_constraints, "use_safety_constraints");
+  read_parameter(np, CGAL::internal_np::do_project, s.do_project, "do_project");
+#define RENKA_READ_SETTING(N) read_parameter(np, internal_np::N##_tag, s.N, #N);
   RENKA_SETTING_PARAMETERS(RENKA_READ_SETTING)
 #undef RENKA_READ_SETTING
   // the optional ones: their defaults depend on the method
   if constexpr (!is_default_parameter<NP, internal_np::angle_iterations_t>::value)
-    s.angle_iterations = int(get_parameter(np, internal_np::angle_iterations_tag));
+    s.angle_iterations = whole_number(get_parameter(np, internal_np::angle_iterations_tag), "angle_iterations");
   if constexpr (!is_default_parameter<NP, internal_np::lift_iterations_t>::value)
-    s.lift_iterations = int(get_parameter(np, internal_np::lift_iterations_tag));
+    s.lift_iterations = whole_number(get_parameter(np, internal_np::lift_iterations_tag), "lift_iterations");
   if constexpr (!is_default_parameter<NP, internal_np::density_bounds_t>::value) {
     const auto b = get_parameter(np, internal_np::density_bounds_tag);
     s.density_bounds = std::make_pair(double(b.first), double(b.second));
