@@ -316,9 +316,9 @@ struct Tool_seconds {
 };
 
 nlohmann::json report_json(const Options& o, const Renka::Smoothing_report& rep, const Renka::Mesh_quality& before,
-                           const Renka::Mesh_quality& after, double h, const Tool_seconds& t) {
+                           const Renka::Mesh_quality& after, double h, double h_input, const Tool_seconds& t) {
   const renka_cli::Run_description d{o.input, o.output, o.method_name, o.seed_settings, o.s.number_of_threads};
-  nlohmann::json j = renka_cli::report_json(d, rep, before, after, h);
+  nlohmann::json j = renka_cli::report_json(d, rep, before, after, h, h_input);
   j["tool_seconds"] = {{"read", t.read}, {"quality", t.quality}, {"hausdorff", t.hausdorff}, {"write", t.write}};
   return j;
 }
@@ -393,7 +393,7 @@ int main(int argc, char** argv) {
   // the densities of the result (for sigma and --write-density): computed on it
   auto density = mesh.add_property_map<renka_cli::Mesh::Vertex_index, double>("v:density", 1.0).first;
   Renka::Mesh_quality after;
-  double h = 0;
+  double h = 0, h_input = 0;
   try {  // a fault of the library's result ends the run here, before anything is written
     {
       const Renka::internal::Stopwatch watch(tool.quality);
@@ -402,7 +402,7 @@ int main(int argc, char** argv) {
     const Renka::internal::Stopwatch watch(tool.hausdorff);
     if (with_h)
       h = Renka::internal::hausdorff_percent_of(std::move(original_points), std::move(original_triangles), mesh,
-                                                o.s.number_of_threads);
+                                                o.s.number_of_threads, &h_input);
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: the result of the run is not a valid mesh, nothing is written: " << e.what() << "\n";
     return 4;
@@ -429,13 +429,13 @@ int main(int argc, char** argv) {
     std::unique_ptr<renka_cli::Atomic_file> report;
     if (!o.report.empty() && o.report != "-") {
       report = std::make_unique<renka_cli::Atomic_file>(o.report, 1);
-      report->stream() << renka_cli::report_text(report_json(o, rep, before, after, h, tool), 2) << "\n";
+      report->stream() << renka_cli::report_text(report_json(o, rep, before, after, h, h_input, tool), 2) << "\n";
       report->finish(true);
     }
     // the report on standard output before OUTPUT is committed: a full disk
     // or a closed pipe there fails the run (status 3) with nothing written
     if (o.report == "-") {
-      std::cout << renka_cli::report_text(report_json(o, rep, before, after, h, tool), 2) << std::endl;
+      std::cout << renka_cli::report_text(report_json(o, rep, before, after, h, h_input, tool), 2) << std::endl;
       if (!std::cout) throw renka_cli::Write_error("cannot write the report to standard output");
     }
     {
@@ -465,9 +465,15 @@ int main(int argc, char** argv) {
     print_quality("output", after);
     std::string hs;
     if (with_h) {
-      char b[64];
+      char b[128];
       std::snprintf(b, sizeof b, ", h %.3f%%", h);
       hs = b;
+      // the seed's h is in percent of the result's own diagonal: where that
+      // is not near the input's, the input's too (a result thrown far away)
+      if (!(std::fabs(h_input - h) <= 0.1 * h)) {
+        std::snprintf(b, sizeof b, " (%.3g%% of the input's diagonal)", h_input);
+        hs += b;
+      }
     }
     std::fprintf(stderr, "%d iterations%s, %zu flips kept of %zu, %zu corners, %zu creases%s, %.3f s\n",
                  rep.iterations, rep.converged ? " (converged)" : "", rep.kept_flips, rep.flips, rep.corners,

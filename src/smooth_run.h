@@ -137,10 +137,11 @@ struct Run_description {
 };
 
 /// The report of a run (the tool's --report, the Python module's dict); `h`
-/// is the Hausdorff figure, null when it was not measured.
+/// is the Hausdorff figure (seed: in percent of the result's diagonal) and
+/// `h_input` the same distance in percent of the input's, null when not measured.
 inline nlohmann::json report_json(const Run_description& d, const Renka::Smoothing_report& rep,
                                   const Renka::Mesh_quality& before, const Renka::Mesh_quality& after,
-                                  const std::optional<double>& h) {
+                                  const std::optional<double>& h, const std::optional<double>& h_input) {
   nlohmann::json j;
   j["input_file"] = d.input_file;
   j["output_file"] = d.output_file;
@@ -150,6 +151,7 @@ inline nlohmann::json report_json(const Run_description& d, const Renka::Smoothi
   j["input"] = quality_json(before);
   j["output"] = quality_json(after);
   j["output"]["hausdorff_percent"] = h ? nlohmann::json(*h) : nlohmann::json();
+  j["output"]["hausdorff_input_percent"] = h_input ? nlohmann::json(*h_input) : nlohmann::json();
   j["iterations"] = rep.iterations;
   j["converged"] = rep.converged;
   j["stop_reason"] = rep.stop_reason;

@@ -27,6 +27,9 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["output"]["alpha_min"] >= r["input"]["alpha_min"], r
 assert len(r["history"]) == r["iterations"] > 0
+# the same distance in percent of the input's diagonal: near the seed's h when the box is kept
+h, hi = r["output"]["hausdorff_percent"], r["output"]["hausdorff_input_percent"]
+assert 0 < h and abs(hi - h) <= 0.02 * h, r["output"]
 PY
 
 # --help prints the library's documented defaults (include/Renka/smooth_mesh.h)

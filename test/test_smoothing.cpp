@@ -979,6 +979,29 @@ TEST(Quality, DensitiesThatAreNotPositiveAndFiniteAreRefused) {
   }
 }
 
+TEST(Quality, HausdorffInPercentOfTheOriginalShowsAResultThrownFar) {
+  // the seed's h is in percent of the result's diagonal, below some 100%
+  // however far the result is thrown: a sphere blown up a million times
+  // scores 50%, and 5e7% of the original's diagonal
+  const Mesh a = Renka_test::random_sphere(300, 4);
+  Mesh b = a;
+  for (const V v : b.vertices()) b.point(v) = K::Point_3(1e6 * b.point(v).x(), 1e6 * b.point(v).y(), 1e6 * b.point(v).z());
+  std::vector<Renka::internal::Vec3> pa;
+  std::vector<std::array<Renka::internal::Index, 3>> ta;
+  Renka::internal::mesh_arrays_of(a, pa, ta);
+  double of_a = -1;
+  const double h = Renka::internal::hausdorff_percent_of(pa, ta, b, 1, &of_a);
+  EXPECT_NEAR(h, Renka::hausdorff_percent(a, b), 1e-12 * h);
+  EXPECT_LT(h, 100.0);
+  EXPECT_GT(of_a, 1e7);
+  // a result in the original's box: the two agree to the boxes' ratio
+  Mesh c = a;
+  Renka::smooth_mesh(c);
+  const double hc = Renka::internal::hausdorff_percent_of(pa, ta, c, 1, &of_a);
+  EXPECT_GT(hc, 0.0);
+  EXPECT_NEAR(of_a, hc, 0.02 * hc);
+}
+
 TEST(Quality, HausdorffOnTwoThreadsIsTheSameFigure) {
   // the two directed distances measured at once give the figure to the bit,
   // where they differ: one vertex of a smoothed torus pulled out, so that

@@ -358,26 +358,43 @@ namespace internal {
 
 /// hausdorff_percent with the original as its positions and triangles
 /// (mesh_arrays_of, user units): a copy of a mesh to measure against at 48
-/// bytes per vertex, where a copy of a Surface_mesh takes some 130.
+/// bytes per vertex, where a copy of a Surface_mesh takes some 130. With
+/// `of_original`, the same distance in percent of the original's diagonal
+/// there too: the seed's figure, in percent of the result's own diagonal,
+/// stays below some 100% however far a result is thrown (the seed's unguarded
+/// S-ODT with an unbounded step sent cow.off a million diagonals away: h 38%).
 template <typename TriangleMesh>
 double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 3>> ta, const TriangleMesh& smoothed,
-                            int threads = 1) {
+                            int threads = 1, double* of_original = nullptr) {
+  if (of_original) *of_original = 0.0;
   if (ta.empty() || num_faces(smoothed) == 0) return 0.0;
   std::vector<Vec3> pb;
   std::vector<std::array<Index, 3>> tb;
   mesh_arrays_of(smoothed, pb, tb);
   for (const auto* pos : {&pa, &pb})
     for (const Vec3& p : *pos)
-      if (!is_finite(p)) return std::numeric_limits<double>::quiet_NaN();
+      if (!is_finite(p)) {
+        if (of_original) *of_original = std::numeric_limits<double>::quiet_NaN();
+        return std::numeric_limits<double>::quiet_NaN();
+      }
   const Unit_frame frame = Unit_frame::of_surface(pb, tb);
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
-  const double diag = bbox_diagonal(pb, tb);
+  const double diag = bbox_diagonal(pb, tb), diag_a = bbox_diagonal(pa, ta);
   if (!(diag > 0)) {  // a distance in percent of zero: none, or beyond any
     const Vec3 c = pb[tb[0][0]];
     for (const auto& t : ta)
       for (Index v : t)
-        if (!(pa[v].x == c.x && pa[v].y == c.y && pa[v].z == c.z)) return std::numeric_limits<double>::infinity();
+        if (!(pa[v].x == c.x && pa[v].y == c.y && pa[v].z == c.z)) {
+          // the result is one point: in percent of the original, its farthest corner from it
+          if (of_original) {
+            double far = 0;
+            for (const auto& u : ta)
+              for (Index w : u) far = std::max(far, norm(pa[w] - c));
+            *of_original = diag_a > 0 ? 100.0 * far / diag_a : std::numeric_limits<double>::infinity();
+          }
+          return std::numeric_limits<double>::infinity();
+        }
     return 0.0;
   }
   const std::size_t faces = std::max(ta.size(), tb.size());
@@ -398,7 +415,9 @@ double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 
     a_to_b();
     b_to_a();
   }
-  return 100.0 * std::max(ab, ba) / diag;
+  const double d = std::max(ab, ba);
+  if (of_original) *of_original = diag_a > 0 ? 100.0 * d / diag_a : d > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+  return 100.0 * d / diag;
 }
 
 }  // namespace internal

@@ -297,10 +297,17 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
     if (!interrupted) {
       auto density = mesh.add_property_map<Mesh::Vertex_index, double>("v:renka-density", 1.0).first;
       const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density, ro.densities);
-      std::optional<double> h;
-      if (hausdorff) h = Renka::hausdorff_percent(original, mesh, threads);
+      std::optional<double> h, h_input;
+      if (hausdorff) {
+        std::vector<Renka::internal::Vec3> pa;
+        std::vector<std::array<Renka::internal::Index, 3>> ta;
+        Renka::internal::mesh_arrays_of(original, pa, ta);
+        double of_input = 0;
+        h = Renka::internal::hausdorff_percent_of(std::move(pa), std::move(ta), mesh, threads, &of_input);
+        h_input = of_input;
+      }
       const renka_cli::Run_description d{nullptr, nullptr, method, seed_settings, threads};
-      report = renka_cli::report_json(d, rep, before, after, h);
+      report = renka_cli::report_json(d, rep, before, after, h, h_input);
     }
   }
   if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
