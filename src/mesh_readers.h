@@ -228,6 +228,7 @@ inline std::string cr_alone_hint(std::string_view text) {
 inline void not_a_triangle(std::size_t face, long long corners, bool counted = false) {
   throw Bad_input("face " + std::to_string(face) + " has " + std::to_string(corners) + " vertices " +
                   (corners >= 3 ? std::string("(only triangle meshes are accepted)")
+                   : corners < 1 ? std::string("(a face has at least 3: the count is corrupt)")
                    : counted    ? std::string("(a face has at least 3: does the header count fewer vertices than the file lists?)")
                                 : std::string("(a face has at least 3)")));
 }

@@ -227,6 +227,7 @@ Options parse(int argc, char** argv) {
   if (positional.size() != 2) throw Usage_error("expected INPUT and OUTPUT");
   o.input = positional[0];
   o.output = positional[1];
+  if (o.input.empty()) throw Usage_error("INPUT is an empty name");
   if (o.s.feature_epsilon < 0 || o.s.feature_eta < 0) throw Usage_error("--epsilon and --eta must be >= 0");
   if (!(o.s.max_step > 0)) throw Usage_error("--max-step must be positive");
   if (o.s.convergence_tolerance < 0) throw Usage_error("--tolerance must be >= 0");

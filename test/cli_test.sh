@@ -13,6 +13,9 @@ check() {  # name, condition (as a command)
   if eval "$2"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $1"; fi
 }
 
+# an empty INPUT name is a usage error, named as such
+"$tool" "" "$work/e.off" 2> "$work/err"
+check "empty INPUT exits 1" "[ $? -eq 1 ] && [ ! -e '$work/e.off' ] && grep -q 'INPUT is an empty name' '$work/err'"
 # a good run writes the output and a complete report
 "$tool" "$data/sphere162.off" "$work/out.off" --report "$work/r.json" --quiet
 check "good run exits 0" "[ $? -eq 0 ]"
