@@ -83,13 +83,14 @@ inline CGAL::Sign cotangent_sum_sign_filtered(const Vec3& a, const Vec3& b, cons
                                               const Vec3& d) {
   {
     const Vec3 u = a - c, v = b - c, w = a - d, z = b - d;
+    const double nu = norm2(u), nv = norm2(v), nw = norm2(w), nz = norm2(z), uv = dot(u, v), wz = dot(w, z);
     // both opposite angles certainly acute: locally Delaunay, no square root needed
-    if (certainly_acute(u, v) && certainly_acute(w, z)) return CGAL::POSITIVE;
-    const double lu = norm(u), lv = norm(v), lw = norm(w), lz = norm(z);
-    auto in_range = [](double l) { return l > 1e-50 && l < 1e50; };  // no underflow or overflow below
-    if (in_range(lu) && in_range(lv) && in_range(lw) && in_range(lz)) {
-      const double L = lu * lv * lw * lz;
-      const double val = dot(u, v) * norm(cross(w, z)) + dot(w, z) * norm(cross(u, v));
+    if (certainly_acute(nu + nv, uv) && certainly_acute(nw + nz, wz)) return CGAL::POSITIVE;
+    auto in_range = [](double l2) { return l2 > 1e-100 && l2 < 1e100; };  // no underflow or overflow below
+    if (in_range(nu) && in_range(nv) && in_range(nw) && in_range(nz)) {
+      // L from two square roots, not four (a few units of 2^-53 apart: far inside the margin)
+      const double L = std::sqrt(nu * nv) * std::sqrt(nw * nz);
+      const double val = uv * norm(cross(w, z)) + wz * norm(cross(u, v));
       if (std::abs(val) > 1e-13 * L) return val > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
     }
   }
