@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <new>
 #include <optional>
 #include <string>
@@ -28,6 +29,24 @@ namespace {
 struct Bad_argument : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
+
+/// The int keyword `name`: TypeError for a bool or what is not an integer,
+/// ValueError for one beyond int, each naming the keyword (pybind's own
+/// conversion took True for 1 and answered 2**31 with a TypeError that
+/// listed the whole signature).
+int int_keyword(const py::object& obj, const char* name) {
+  if (py::isinstance<py::bool_>(obj) || !py::hasattr(obj, "__index__"))
+    throw py::type_error(std::string(name) + " must be an int, not " + std::string(py::str(py::type::of(obj).attr("__name__"))));
+  const py::int_ value = obj.attr("__index__")();
+  const py::int_ lo(std::numeric_limits<int>::min()), hi(std::numeric_limits<int>::max());
+  if (value < lo || value > hi)
+    throw Bad_argument(std::string(name) + " = " + std::string(py::repr(value)) + " is beyond the range of int");
+  return value.cast<int>();
+}
+std::optional<int> int_keyword_or_none(const py::object& obj, const char* name) {
+  if (obj.is_none()) return std::nullopt;
+  return int_keyword(obj, name);
+}
 
 /// `obj` as an array (numpy.asarray: lists and other array-likes too, no copy of an array).
 py::array as_array(const py::object& obj) {
@@ -229,15 +248,22 @@ void read_densities(const py::object& values, Mesh& mesh, renka_cli::Vertex_valu
 }
 
 py::tuple smooth(const py::object& vertices, const py::object& faces, const std::string& method,
-                 std::optional<int> iterations, std::optional<int> angle_iterations, std::optional<int> lift_iterations,
-                 int stall_iterations, int sweeps_per_iteration, double max_step, double convergence_tolerance,
+                 const py::object& iterations_, const py::object& angle_iterations_, const py::object& lift_iterations_,
+                 const py::object& stall_iterations_, const py::object& sweeps_per_iteration_, double max_step,
+                 double convergence_tolerance,
                  double feature_epsilon, double feature_eta, const std::string& feature_detection, double sharp_angle,
                  bool do_project, bool preserve_volume, bool use_delaunay_flips, bool protect_smallest_angle,
                  bool local_step_cap, bool use_safety_constraints, const std::string& flip_guard,
                  double flip_dihedral_bound, std::optional<std::pair<double, double>> density_bounds,
                  bool seed_settings, std::optional<py::object> constrained_vertices,
-                 std::optional<py::object> constrained_edges, std::optional<py::object> vertex_density, int threads,
-                 bool hausdorff) {
+                 std::optional<py::object> constrained_edges, std::optional<py::object> vertex_density,
+                 const py::object& threads_, bool hausdorff) {
+  const std::optional<int> iterations = int_keyword_or_none(iterations_, "iterations"),
+                           angle_iterations = int_keyword_or_none(angle_iterations_, "angle_iterations"),
+                           lift_iterations = int_keyword_or_none(lift_iterations_, "lift_iterations");
+  const int stall_iterations = int_keyword(stall_iterations_, "stall_iterations"),
+            sweeps_per_iteration = int_keyword(sweeps_per_iteration_, "sweeps_per_iteration"),
+            threads = int_keyword(threads_, "threads");
   renka_cli::Settings st;
   st.method = method_of(method);
   if (iterations) st.number_of_iterations = *iterations;

@@ -125,6 +125,23 @@ def test_same_result_and_report_as_the_tool(options):
     assert report == tool_report
 
 
+def test_int_keywords_are_checked_by_name():
+    # a bool, a float or a str is a TypeError, an int beyond C's int a
+    # ValueError, each naming the keyword (pybind's own conversion took True
+    # for 1 and answered 2**31 with the whole signature and both arrays)
+    v, f = read_off(SPHERE)
+    for key in ("iterations", "angle_iterations", "lift_iterations", "stall_iterations",
+                "sweeps_per_iteration", "threads"):
+        for bad in (True, 1.5, "3"):
+            with pytest.raises(TypeError, match="^" + key + " must be an int"):
+                renka.smooth(v, f, **{key: bad})
+        with pytest.raises(ValueError, match="^" + key + " = 2147483648 is beyond"):
+            renka.smooth(v, f, **{key: 2**31})
+    a, _, _ = renka.smooth(v, f, iterations=np.int64(2), angle_iterations=0, lift_iterations=0)
+    b, _, _ = renka.smooth(v, f, iterations=2, angle_iterations=0, lift_iterations=0)
+    assert np.array_equal(a, b)
+
+
 def test_bad_arrays_raise_value_error():
     v, f = read_off(SPHERE)
     cases = [

@@ -51,8 +51,10 @@ def smooth(
     Returns (vertices, faces, report): the new float64 (n, 3) positions, in the input's
     vertex order; the int64 (m, 3) faces after the edge flips, in the input's face order;
     and the report, a dict with the keys of ``renka-smooth --report`` (``input_file`` and
-    ``output_file`` are None; ``output["hausdorff_percent"]`` is None unless
-    ``hausdorff=True``, which measures it).
+    ``output_file`` are None; ``output["hausdorff_percent"]`` and
+    ``output["hausdorff_input_percent"]`` are None unless ``hausdorff=True``, which
+    measures them). The int keywords take ints (a numpy integer too): a bool, float or
+    str raises TypeError, an int beyond C's int ValueError, naming the keyword.
 
     The options are the library's named parameters, with its defaults (README, "Named
     parameters"): ``method`` as ``renka-smooth --method``; ``iterations`` bounds the outer
