@@ -1222,6 +1222,7 @@ TEST(Driver, BadOptionsAndBadMeshesAreRefused) {
   refused_by_name(Renka::parameters::angle_iterations(std::nan("")), "angle_iterations");
   refused_by_name(Renka::parameters::number_of_threads(std::size_t(1) << 40), "number_of_threads");
   refused_by_name(Renka::parameters::sweeps_per_iteration(-1e12), "sweeps_per_iteration");
+  refused_by_name(Renka::parameters::stall_iterations(2147483648.0f), "stall_iterations");  // float(INT_MAX)
   Mesh whole = m;  // a whole double, and a short, are whole ints
   EXPECT_EQ(Renka::smooth_mesh(whole, Renka::parameters::number_of_iterations(2.0).angle_iterations(short(1))).iterations,
             Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(2).angle_iterations(1)).iterations);

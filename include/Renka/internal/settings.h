@@ -73,8 +73,8 @@ struct Settings {
 template <typename V>
 int whole_number(const V& x, const char* name) {
   bool whole = true;
-  if constexpr (std::is_floating_point_v<V>)
-    whole = x >= V(std::numeric_limits<int>::min()) && x <= V(std::numeric_limits<int>::max()) && x == std::trunc(x);
+  if constexpr (std::is_floating_point_v<V>)  // against 2^31 exactly: float(INT_MAX) rounds up to it
+    whole = double(x) >= -2147483648.0 && double(x) < 2147483648.0 && x == std::trunc(x);
   else if constexpr (std::is_integral_v<V> && !std::is_same_v<V, bool>) {
     if constexpr (std::is_signed_v<V> && sizeof(V) > sizeof(int))
       whole = x >= V(std::numeric_limits<int>::min()) && x <= V(std::numeric_limits<int>::max());
