@@ -68,7 +68,7 @@ void mesh_arrays_of(const TriangleMesh& tmesh, const VertexPointMap& vpm, std::v
   for (auto v : vertices(tmesh)) {
     put(vindex, v, Index(pos.size()));
     const auto& p = get(vpm, v);
-    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    pos.push_back(vec3_of(p));
     require_finite(pos.back(), pos.size() - 1, v);
   }
   tri.reserve(num_faces(tmesh));
@@ -93,7 +93,7 @@ void for_each_edge_bent_past(const TriangleMesh& tmesh, const VertexPointMap& vp
   const double cos_bound = std::cos(degrees * CGAL_PI / 180.0);
   auto at = [&](auto v) {
     const auto& p = get(vpm, v);
-    return frame.to_unit(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+    return frame.to_unit(vec3_of(p));
   };
   auto normal = [&](auto h) { return area_vector(at(source(h, tmesh)), at(target(h, tmesh)), at(target(next(h, tmesh), tmesh))); };
   for (auto e : edges(tmesh)) {
@@ -440,7 +440,7 @@ std::vector<std::array<Vec3, 2>> sharp_segments(const TriangleMesh& tmesh, doubl
   const auto vpm = get_const_property_map(CGAL::vertex_point, tmesh);
   auto as_vec = [&](auto v) {
     const auto& p = get(vpm, v);
-    return frame.to_unit(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+    return frame.to_unit(vec3_of(p));
   };
   std::vector<std::array<Vec3, 2>> out;
   for_each_edge_bent_past(tmesh, vpm, frame, degrees,

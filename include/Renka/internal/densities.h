@@ -188,7 +188,7 @@ void write_densities(const TriangleMesh& tmesh, VertexDensityMap& density, const
     put(vindex, v, verts.size());
     verts.push_back(v);
     const auto& p = get(vpm, v);
-    pos.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    pos.push_back(vec3_of(p));
     require_finite(pos.back(), pos.size() - 1, v);
   }
   std::vector<std::array<Index, 3>> tri;

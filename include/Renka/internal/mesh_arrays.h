@@ -10,6 +10,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
@@ -38,6 +39,12 @@ std::string vertex_label(std::size_t place, const VertexDescriptor& v) {
   if constexpr (has_idx<VertexDescriptor>::value)
     if (std::size_t(v.idx()) != place) s += " (index " + std::to_string(std::size_t(v.idx())) + ")";
   return s;
+}
+
+/// A point of any CGAL kernel in doubles.
+template <typename Point>
+Vec3 vec3_of(const Point& p) {
+  return Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
 }
 
 /// Invalid_input unless `p`, the position of vertex `v` at `place` in

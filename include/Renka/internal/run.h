@@ -120,7 +120,7 @@ Smoothing_report run_smoother(TriangleMesh& tmesh, VertexPointMap vpm, const Run
     std::size_t place = 0;
     for (auto v : vertices(tmesh)) {
       const auto& p = get(vpm, v);
-      require_finite(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())), place++, v);
+      require_finite(vec3_of(p), place++, v);
     }
     return Smoothing_report();
   }

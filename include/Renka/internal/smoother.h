@@ -342,7 +342,7 @@ class Smoother {
 
   Vec3 read_position(std::size_t i) const {
     const Point& p = get(vpm_, verts_[i]);
-    const Vec3 x(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const Vec3 x = vec3_of(p);
     require_finite(x, i, verts_[i]);
     return x;
   }
