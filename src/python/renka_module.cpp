@@ -309,7 +309,10 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
   bool interrupted = false;
   {
     py::gil_scoped_release free;
-    const Mesh original = hausdorff ? mesh : Mesh();
+    // the input for h as arrays (48 bytes a vertex), not a copy of the mesh, as the tool keeps it
+    std::vector<Renka::internal::Vec3> original_points;
+    std::vector<std::array<Renka::internal::Index, 3>> original_triangles;
+    if (hausdorff) Renka::internal::mesh_arrays_of(mesh, original_points, original_triangles);
     const Renka::Mesh_quality before = Renka::mesh_quality(mesh);
     auto category = mesh.add_property_map<Mesh::Vertex_index, Renka::Vertex_category>("v:renka-category").first;
     // after each iteration: a Ctrl-C (or another signal's handler raising)
@@ -325,11 +328,9 @@ py::tuple smooth(const py::object& vertices, const py::object& faces, const std:
       const Renka::Mesh_quality after = renka_cli::result_quality(mesh, st, density, ro.densities);
       std::optional<double> h, h_input;
       if (hausdorff) {
-        std::vector<Renka::internal::Vec3> pa;
-        std::vector<std::array<Renka::internal::Index, 3>> ta;
-        Renka::internal::mesh_arrays_of(original, pa, ta);
         double of_input = 0;
-        h = Renka::internal::hausdorff_percent_of(std::move(pa), std::move(ta), mesh, threads, &of_input);
+        h = Renka::internal::hausdorff_percent_of(std::move(original_points), std::move(original_triangles), mesh,
+                                                  threads, &of_input);
         h_input = of_input;
       }
       const renka_cli::Run_description d{nullptr, nullptr, method, seed_settings, threads};
