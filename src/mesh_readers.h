@@ -242,9 +242,17 @@ inline std::size_t vertex_index(long long v, std::size_t face, std::size_t verti
 
 }  // namespace detail
 
+/// The values of the line after its first `used` (an OFF line's normal,
+/// colour or texture) are numbers, though not read: a word there ("1 2 3
+/// abc") is a fault of the file, not a colour.
+template <typename Source>
+void extra_values_are_numbers(const Source& in, std::size_t used) {
+  for (std::size_t k = used; k < in.tokens.size(); ++k) detail::number(in.tokens[k], in);
+}
+
 /// ASCII OFF (OFF, COFF, NOFF, CNOFF): a vertex line may carry up to 9 values
 /// after its coordinates (normal, colour, texture), a face line up to 4
-/// (colour); anything after the last face is an error.
+/// (colour), numbers all; anything after the last face is an error.
 inline Soup parse_off(std::string_view text) {
   using namespace detail;
   Lines in(text);
@@ -280,6 +288,7 @@ inline Soup parse_off(std::string_view text) {
                       (in.truncated ? std::string("over 32") : std::to_string(in.tokens.size())) +
                       " values (at most 12: coordinates, normal, colour, texture)" + in.where());
     s.points.push_back({number(in.tokens[0], in), number(in.tokens[1], in), number(in.tokens[2], in)});
+    extra_values_are_numbers(in, 3);
   }
   for (std::size_t f = 0; f < nf; ++f) {
     if (!in.next()) throw Bad_input("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces" + counts_said);
@@ -296,6 +305,7 @@ inline Soup parse_off(std::string_view text) {
                       " values after its vertices (at most 4: a colour)" + in.where());
     std::array<std::size_t, 3> t{};
     for (int j = 0; j < 3; ++j) t[j] = vertex_index(integer(in.tokens[j + 1], "vertex index", in), f, nv);
+    extra_values_are_numbers(in, 4);
     s.triangles.push_back(t);
   }
   if (in.next())
