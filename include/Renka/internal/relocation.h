@@ -206,13 +206,15 @@ struct Star {
 /// step cap reads it.
 RENKA_HOT_INLINE bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, int n, Index i, Star_entry* scratch,
                          Star& s, bool with_diameters = true) {
-  s.p0 = pos[i];
-  s.ring = Ring{pos.data(), ring_ids, n};
+  // locals, not members of s, in the loop: the stores into scratch cannot
+  // alias them; read from pos, not back from s.p0 (a load that the stores
+  // just made could not forward)
+  const Vec3 p0 = pos[i];
+  const Ring ring{pos.data(), ring_ids, n};
+  s.p0 = p0;
+  s.ring = ring;
   s.tri = scratch;
   if (n < 3) return false;
-  // locals, not members of s, in the loop: the stores into scratch cannot alias them
-  const Vec3 p0 = s.p0;
-  const Ring ring = s.ring;
   Vec3 nsum;
   double diameter_sum = 0;
   // each spoke's squared length once: the second side of triangle k is the first of k + 1
@@ -470,7 +472,13 @@ inline bool keeps_orientation(const Star& s, const Vec3& v, const Facing* facing
     const bool last = k + 1 == n;
     const Vec3 next = last ? first : s.ring(k + 1) - v;
     const Vec3 after = cross(here, next);
-    s.tri[k].moved = after;
+    // by component: a copy of the whole, made on the stack from three
+    // stores, was read back in 16 bytes, which no store forwards (a stall
+    // that held a quarter of this function's time on the 1M sphere)
+    Vec3& moved = s.tri[k].moved;
+    moved.x = after.x;
+    moved.y = after.y;
+    moved.z = after.z;
     if (!keeps_orientation_of(s, k, after)) return false;
     if (facing) {
       const Vec3 next_facing = last ? first_facing : facing[s.ring.id[k + 1]].vec();
@@ -597,8 +605,10 @@ inline bool stays_on_input(const Star& s, Index i, Index face, const Vec3& v, co
 
 /// Caps the step (seed section 3; with local_cap also by the star's own scale),
 /// projects it onto the input when asked to and, with the safety constraints,
-/// backs off by halving, then stays.
-inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_context& ctx, Move_result out) {
+/// backs off by halving, then stays. Fills `out` in place: passed by value,
+/// its copy read back in 16 bytes what the caller had just stored in 8, a
+/// load that no store forwards.
+inline void guard_move(const Star& s, Index i, Vec3 d, const Sweep_context& ctx, Move_result& out) {
   double cap = ctx.step_cap_global;
   if (ctx.local_cap) cap = std::min(cap, ctx.max_step * s.diameter_sum / s.ring.n);  // mean longest side of the star
   const double len = norm(d);
@@ -617,11 +627,10 @@ inline Move_result guard_move(const Star& s, Index i, Vec3 d, const Sweep_contex
         (!ctx.model || !ctx.safety || keeps_sides(s, i, ctx.sharp))) {
       out.position = v;
       out.displacement = ctx.model ? norm(v - s.p0) : t * norm(d);
-      return out;
+      return;
     }
   }
   out.rejected = true;
-  return out;
 }
 
 /// A vertex of more neighbours stays where it is: each trial position of it
@@ -654,7 +663,8 @@ Move_result relocate_vertex(const Arrays& m, Index i, const Sweep_context& ctx, 
   if (!movable_star(m, i, ctx, scratch, s, sc, out)) return out;
   Vec3 d;
   if (sc.category == Vertex_category::corner || !take_step(s, i, sc, ctx, d)) return out;
-  return guard_move(s, i, d, ctx, out);
+  guard_move(s, i, d, ctx, out);
+  return out;
 }
 
 }  // namespace internal
