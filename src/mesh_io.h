@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/IO/STL.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <type_traits>
 #include <cmath>
@@ -227,6 +228,45 @@ inline void remove_pending_temporaries() {
     if (p[0]) ::unlink(p);
 }
 
+// while the outputs are renamed into place: an asynchronous signal waits
+// (on_signal keeps it) until all are, so that none is left without the other
+// (lock-free atomics: safe in a handler, and seen by a handler on another thread)
+inline std::atomic<int> committing{0}, signal_held{0};
+
+/// A signal that ends the process first removes the pending temporaries, so
+/// that a run killed leaves no partial output (the input is never written).
+extern "C" inline void on_signal(int sig) {
+  const bool asynchronous = sig != SIGSEGV && sig != SIGBUS && sig != SIGFPE && sig != SIGILL && sig != SIGABRT &&
+                            sig != SIGTRAP && sig != SIGSYS;
+  if (committing && asynchronous) {
+    signal_held = sig;
+    return;
+  }
+  remove_pending_temporaries();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+/// on_signal for every signal whose default ends the process; SIGPIPE too
+/// (stderr may be a closed pipe).
+inline void install_cleanup() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU, SIGXFSZ, SIGVTALRM,
+                  SIGPROF, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS})
+    std::signal(sig, on_signal);
+}
+
+/// While it lives, on_signal keeps an asynchronous signal rather than acting
+/// on it; it acts on the last one kept when it ends.
+struct Signals_held {
+  Signals_held() { committing = 1; }
+  ~Signals_held() {
+    committing = 0;
+    if (signal_held) on_signal(signal_held);
+  }
+  Signals_held(const Signals_held&) = delete;
+  Signals_held& operator=(const Signals_held&) = delete;
+};
+
 /// The file a path names once its symbolic links are followed, or, for a file
 /// that does not exist yet, the canonical folder and its name. Two paths
 /// with the same target name the same file.
@@ -361,6 +401,11 @@ class Atomic_file {
     pending_temporaries()[slot_][0] = 0;
   }
   std::ostream& stream() { return *stream_; }
+  /// The temporary's descriptor, for a child process to write into (its
+  /// standard output) rather than stream().
+  int descriptor() const { return fd_; }
+  /// The temporary's name.
+  const std::string& temporary() const { return temp_; }
   /// Flushes and closes the temporary; throws Write_error with the reason.
   void finish(bool written) {
     stream_->flush();

@@ -885,7 +885,8 @@ inline bool looks_like_ts_record(std::string_view key) {
 /// TRGL a b c by vertex id; ids are any distinct integers. The coordinate
 /// system block is kept (Soup::ts_coordinate_system: its z may count depth,
 /// downwards); other lines (HEADER blocks, properties, TFACE, END) are read
-/// over.
+/// over. One object a file: a second GOCAD line is refused (its surface, or a
+/// PLine's points, would have been merged in or read over).
 inline Soup parse_ts(std::string_view text) {
   using namespace detail;
   Lines in(text, 0);
@@ -899,9 +900,14 @@ inline Soup parse_ts(std::string_view text) {
     const std::string_view key = in.tokens[0];
     ended = key == "END" && !in_header;
     if (in_header) {
-      in_header = key.find('}') == std::string_view::npos;
+      // closed by a '}' anywhere on the line ("name: a }" too), as on the line that opens it
+      in_header = std::none_of(in.tokens.begin(), in.tokens.end(),
+                               [](std::string_view t) { return t.find('}') != std::string_view::npos; });
       continue;
     }
+    if (key == "GOCAD")
+      throw Bad_input("a second GOCAD object ('GOCAD" + (in.tokens.size() > 1 ? " " + shown(in.tokens[1]) : std::string()) +
+                      "')" + in.where() + ": one TSurf a file is read (split the file, one object each)");
     if (key.substr(0, 7) == "HEADER{" || (key == "HEADER" && in.tokens.size() > 1 && in.tokens[1].substr(0, 1) == "{")) {
       in_header = in.tokens.back().find('}') == std::string_view::npos;
       header_at = in.where();

@@ -1,6 +1,6 @@
 // renka-render: draws a mesh file as a flat-shaded picture with its edges,
 // without display or GPU: orthographic projection, painter's algorithm, SVG;
-// PNG through rsvg-convert (Debian's librsvg2-bin).
+// PNG through rsvg-convert (Debian's librsvg2-bin), run without a shell.
 //
 //   renka-render INPUT OUTPUT.svg|OUTPUT.png [--view AZ EL] [--color none|category|quality|density]
 //                [--size W] [--title TEXT] [--no-edges] [--up x|y|z]
@@ -23,6 +23,7 @@
 #include <string>
 #include <tuple>
 #include <vector>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -118,13 +119,58 @@ const char* const usage_text =
     "usage: renka-render INPUT OUTPUT.svg|OUTPUT.png [options]\n"
     "  --view AZ EL      azimuth and elevation of the view, degrees (default 30 20)\n"
     "  --color C         none | category | quality | density (default none); a legend says what the colours mean\n"
-    "  --size W          width in pixels (default 800, at least 100)\n"
+    "  --size W          width in pixels (default 800; 100 to 10000)\n"
     "  --title TEXT      a title above the picture\n"
     "  --no-edges        faces only\n"
     "  --up x|y|z        the axis drawn upwards (default z)\n"
     "  --help, --version\n"
     "an option's value may also follow '=': --size=400\n"
     "exit status: 0 success, 1 usage error, 2 bad input, 3 the picture cannot be written\n";
+
+/// A picture's width: at least this, so that the title and legend fit; at
+/// most that, so that the PNG's pixels (4 bytes each) stay within some
+/// hundreds of megabytes.
+constexpr int min_size = 100, max_size = 10000;
+
+/// A finite number of degrees from the whole of `t`.
+bool angle(const std::string& t, double& out) {
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || *end != '\0' || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+/// A whole width from min_size to max_size from the whole of `t`.
+bool width(const std::string& t, int& out) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (t.empty() || *end != '\0' || errno == ERANGE || v < min_size || v > max_size) return false;
+  out = int(v);
+  return true;
+}
+
+/// Runs rsvg-convert on the SVG file `svg`, its PNG written to the descriptor
+/// `png` (its standard output), without a shell, so that no name can be read
+/// as a command; "" on success, else why not.
+std::string convert_to_png(const std::string& svg, int png) {
+  const pid_t child = ::fork();
+  if (child < 0) return std::string("cannot start rsvg-convert: ") + std::strerror(errno);
+  if (child == 0) {
+    if (::dup2(png, STDOUT_FILENO) < 0) ::_exit(126);
+    const char* argv[] = {"rsvg-convert", svg.c_str(), nullptr};
+    ::execvp(argv[0], const_cast<char* const*>(argv));
+    ::_exit(errno == ENOENT ? 127 : 126);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) return std::string("cannot wait for rsvg-convert: ") + std::strerror(errno);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "rsvg-convert is not installed (Debian's librsvg2-bin)";
+  if (WIFSIGNALED(status)) return "rsvg-convert was killed by signal " + std::to_string(WTERMSIG(status));
+  return "rsvg-convert failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+}
 
 int usage(const std::string& why) {
   std::cerr << "renka-render: " << why << " (renka-render --help lists the options)\n";
@@ -143,13 +189,27 @@ int main(int argc, char** argv) {
     auto need = [&](int k) { return i + k < n; };
     if (a == "--help" || a == "-h") { std::cout << usage_text; return 0; }
     else if (a == "--version") { std::cout << "renka-render " << RENKA_VERSION << "\n"; return 0; }
-    else if (a == "--view" && need(2)) { o.az = std::atof(args[++i].c_str()); o.el = std::atof(args[++i].c_str()); }
-    else if (a == "--color" && need(1)) o.color = args[++i];
-    else if (a == "--size" && need(1)) o.size = std::max(100, std::atoi(args[++i].c_str()));
-    else if (a == "--title" && need(1)) o.title = args[++i];
-    else if (a == "--no-edges") o.edges = false;
-    else if (a == "--up" && need(1)) o.up = args[++i].empty() ? 'z' : args[i][0];
-    else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
+    else if (a == "--view" && need(2)) {
+      const std::string &az = args[i + 1], &el = args[i + 2];
+      i += 2;
+      if (!angle(az, o.az) || !angle(el, o.el))
+        return usage("--view needs two angles in degrees, got '" + az + "' '" + el + "'");
+    } else if (a == "--color" && need(1)) o.color = args[++i];
+    else if (a == "--size" && need(1)) {
+      if (!width(args[++i], o.size))
+        return usage("--size needs a whole width of " + std::to_string(min_size) + " to " + std::to_string(max_size) +
+                     " pixels, got '" + args[i] + "'");
+    } else if (a == "--title" && need(1)) {
+      o.title = args[++i];
+      // XML 1.0 admits no control character but tab, line feed and carriage return
+      for (unsigned char c : o.title)
+        if ((c < 32 && c != '\t' && c != '\n' && c != '\r') || c == 127) return usage("--title holds a control character");
+    } else if (a == "--no-edges") o.edges = false;
+    else if (a == "--up" && need(1)) {
+      const std::string& u = args[++i];
+      if (u != "x" && u != "y" && u != "z") return usage("--up needs x, y or z, got '" + u + "'");
+      o.up = u[0];
+    } else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
     else pos.push_back(a);
   }
   if (pos.size() != 2) return usage("expected INPUT and OUTPUT");
@@ -268,10 +328,10 @@ int main(int argc, char** argv) {
   }
   std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.depth < y.depth; });
 
-  const std::string svg_path = ext == "svg" ? o.output + ".tmp" + std::to_string(::getpid()) + ".svg"
-                                            : o.output + ".tmp" + std::to_string(::getpid()) + ".svg";
-  {
-    std::ofstream out(svg_path);
+  // the picture through exclusively created temporaries beside OUTPUT,
+  // renamed into place (renka_cli::Atomic_file): a planted file or link is
+  // never written through, and a run that fails or is killed leaves none
+  auto write_svg = [&](std::ostream& out) {
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o.size << "\" height=\"" << int(height)
         << "\" viewBox=\"0 0 " << o.size << " " << int(height) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     if (!o.title.empty())
@@ -281,27 +341,28 @@ int main(int argc, char** argv) {
     for (const auto& it : items) out << it.svg;
     if (legend_h > 0) out << legend(o, picture_h, dmin, dmax);
     out << "</svg>\n";
-    if (!out) {
-      std::remove(svg_path.c_str());
-      std::cerr << "renka-render: cannot write " << o.output << "\n";
-      return 3;
+    return bool(out);
+  };
+  renka_cli::install_cleanup();
+  try {
+    renka_cli::Atomic_file picture(o.output, 0);
+    if (ext == "svg") {
+      picture.finish(write_svg(picture.stream()));
+    } else {
+      // the SVG beside it, under a name of the PNG's temporary and ".svg"
+      renka_cli::Atomic_file svg(picture.temporary() + ".svg", 1);
+      svg.finish(write_svg(svg.stream()));
+      const std::string why = convert_to_png(svg.temporary(), picture.descriptor());
+      if (!why.empty()) {
+        std::cerr << "renka-render: cannot write " << o.output << ": " << why << "\n";
+        return 3;
+      }
+      picture.finish(true);
     }
-  }
-  if (ext == "svg") {
-    if (std::rename(svg_path.c_str(), o.output.c_str()) != 0) {
-      std::remove(svg_path.c_str());
-      std::cerr << "renka-render: cannot write " << o.output << ": " << std::strerror(errno) << "\n";
-      return 3;
-    }
-    return 0;
-  }
-  const std::string tmp_png = o.output + ".tmp" + std::to_string(::getpid()) + ".png";
-  const std::string cmd = "rsvg-convert -o '" + tmp_png + "' '" + svg_path + "'";
-  const int rc = std::system(cmd.c_str());
-  std::remove(svg_path.c_str());
-  if (rc != 0 || std::rename(tmp_png.c_str(), o.output.c_str()) != 0) {
-    std::remove(tmp_png.c_str());
-    std::cerr << "renka-render: rsvg-convert failed (install librsvg2-bin)\n";
+    const renka_cli::Signals_held held;
+    picture.commit();
+  } catch (const renka_cli::Write_error& e) {
+    std::cerr << "renka-render: " << e.what() << "\n";
     return 3;
   }
   return 0;

@@ -246,49 +246,9 @@ void print_quality(const char* label, const Renka::Mesh_quality& q) {
 }  // namespace
 
 namespace {
-// while OUTPUT and the report are renamed into place: an asynchronous signal
-// waits (on_signal keeps it) until both are, so that none is left without the other
-// (lock-free atomics: safe in a handler, and seen by a handler on another thread)
-std::atomic<int> committing{0}, signal_held{0};
-}  // namespace
 
-extern "C" void on_signal(int sig);
-
-namespace {
-/// While it lives, on_signal keeps an asynchronous signal rather than acting
-/// on it; it acts on the last one kept when it ends.
-struct Signals_held {
-  Signals_held() { committing = 1; }
-  ~Signals_held() {
-    committing = 0;
-    if (signal_held) on_signal(signal_held);
-  }
-  Signals_held(const Signals_held&) = delete;
-  Signals_held& operator=(const Signals_held&) = delete;
-};
-}  // namespace
-
-extern "C" void on_signal(int sig) {
-  const bool asynchronous = sig != SIGSEGV && sig != SIGBUS && sig != SIGFPE && sig != SIGILL && sig != SIGABRT &&
-                            sig != SIGTRAP && sig != SIGSYS;
-  if (committing && asynchronous) {
-    signal_held = sig;
-    return;
-  }
-  // leave no partial output: the input is never written, the temporaries go
-  renka_cli::remove_pending_temporaries();
-  ::signal(sig, SIG_DFL);
-  ::raise(sig);
-}
-
-namespace {
-
-void install_cleanup() {
-  // every signal whose default ends the process; SIGPIPE too (stderr may be a closed pipe)
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU, SIGXFSZ, SIGVTALRM,
-                  SIGPROF, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS})
-    std::signal(sig, on_signal);
-}
+using renka_cli::install_cleanup;
+using renka_cli::Signals_held;
 
 /// Refuses a report that names the INPUT or the OUTPUT, and an OUTPUT that is
 /// the INPUT (unless --in-place): by the files they name once links are

@@ -258,7 +258,7 @@ for f in "$data"/accepted/*; do
     check "$(basename "$f") keeps its vertex count" "[ \"\$(awk 'NF && \$1 !~ /^#/ {n++; if (n == 2) {print \$1; exit}}' '$f')\" = \"\$(sed -n 2p '$work/acc.off' | cut -d' ' -f1)\" ]";;
   esac
   # the tetrahedra of OBJ and TSurf statements read over or continued: all 4 faces read
-  case "$(basename "$f")" in obj_long_*|obj_line_continuation.obj|ts_trailing_comment.ts)
+  case "$(basename "$f")" in obj_long_*|obj_line_continuation.obj|ts_trailing_comment.ts|ts_header_closed_after_a_value.ts)
     check "$(basename "$f") reads 4 vertices and 4 faces" "[ \"\$(sed -n 2p '$work/acc.off' | cut -d' ' -f1-2)\" = '4 4' ]";;
   esac
 done
@@ -435,6 +435,24 @@ if [ -n "$render" ]; then
   check "render PNG" "[ $? -eq 0 ] && head -c 8 '$work/r.png' | grep -q PNG"
   "$render" "$data/bad/quad.off" "$work/bad.png" 2>/dev/null
   check "render refuses bad input" "[ $? -eq 2 ] && [ ! -e '$work/bad.png' ]"
+  # a name is never read as a command (rsvg-convert runs without a shell),
+  # and the temporaries beside OUTPUT are fresh files, gone after the run
+  mkdir -p "$work/rq"
+  (data_abs=$(cd "$data" && pwd) && render_abs=$(cd "$(dirname "$render")" && pwd)/$(basename "$render") && cd "$work/rq" && "$render_abs" "$data_abs/sphere162.off" "x';touch INJECTED;'.png")
+  rc=$?
+  quoted=$(ls -A "$work/rq")
+  ok=0
+  [ $rc -eq 0 ] && [ ! -e "$work/rq/INJECTED" ] && [ "$quoted" = "x';touch INJECTED;'.png" ] && ok=1
+  check "render: a quote in OUTPUT runs nothing, and leaves only the picture" "[ $ok -eq 1 ]"
+  for bad in "--view 30 nan" "--view x 20" "--size abc" "--size 99999999999" "--size 50" "--up q"; do
+    rm -f "$work/rbad.png"
+    "$render" "$data/sphere162.off" "$work/rbad.png" $bad 2> "$work/err"
+    check "render refuses $bad" "[ $? -eq 1 ] && [ ! -e '$work/rbad.png' ] && grep -q -- '${bad%% *}' '$work/err'"
+  done
+  "$render" "$data/sphere162.off" "$work/rbad.svg" --title "$(printf 'a\001b')" 2> "$work/err"
+  check "render refuses a control character in the title" "[ $? -eq 1 ] && [ ! -e '$work/rbad.svg' ]"
+  PATH=/nonexistent "$render" "$data/sphere162.off" "$work/rbad.png" 2> "$work/err"
+  check "render names a missing rsvg-convert" "[ $? -eq 3 ] && grep -q 'rsvg-convert is not installed' '$work/err' && [ \$(ls -A '$work' | grep -c '^\.renka-') -eq 0 ]"
 fi
 
 echo "cli: $passed passed, $failed failed"
