@@ -60,7 +60,7 @@ void read_feature_edges(const std::string& path, const Mesh& mesh, EdgeMap& cons
     throw Bad_input("the features file " + path + " is " + (S_ISDIR(st.st_mode) ? "a directory" : "a device or socket") +
                     ", not a list of edges");
   std::ifstream in(path);
-  if (!in) throw Bad_input("cannot read the features file " + path);
+  if (!in) throw Bad_input("cannot read the features file " + path + ": " + std::strerror(errno));
   // bounded, since a pipe can be endless: a line of a pair and its comment
   // within max_line bytes, and at most a few lines per edge of the mesh
   constexpr std::size_t max_line = std::size_t(1) << 16;

@@ -199,6 +199,8 @@ long long integer(std::string_view t, const char* what, const Source& source) {
   strip_plus(t);
   long long v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == t.data() + t.size())
+    throw Bad_input(std::string("the ") + what + " '" + shown(t) + "' is beyond the 64-bit integers" + source.where());
   if (r.ec != std::errc() || r.ptr != t.data() + t.size() || t.empty())
     throw Bad_input(std::string("the ") + what + " '" + shown(t) + "' is not an integer" + source.where());
   return v;

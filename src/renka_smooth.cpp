@@ -157,6 +157,7 @@ Options parse(int argc, char** argv) {
     if (args[i] == "--density-bounds") throw Usage_error("--density-bounds takes two values: --density-bounds MIN MAX");
   }
   std::vector<std::string> positional;
+  bool tensor_given = false, sharp_given = false, bounds_given = false;
   const std::map<std::string, Renka::Method>& methods = renka_cli::methods_by_name();
   for (int i = 0; i < n; ++i) {
     const std::string& a = args[i];
@@ -190,6 +191,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--stall") o.s.stall_iterations = parse_int(a, value(), 0);
     else if (a == "--lift-iterations") o.s.lift_iterations = parse_int(a, value(), 0);
     else if (a == "--density-bounds") {
+      bounds_given = true;
       const double lo = parse_double(a, value()), hi = parse_double(a, value());
       if (!(lo > 0) || !(hi >= lo)) throw Usage_error("--density-bounds needs 0 < MIN <= MAX");
       o.s.density_bounds = std::make_pair(lo, hi);
@@ -204,8 +206,11 @@ Options parse(int argc, char** argv) {
     else if (a == "--tolerance") o.s.convergence_tolerance = parse_double(a, value());
     else if (a == "--no-flips") o.s.use_Delaunay_flips = false;
     else if (a == "--no-project") o.s.do_project = false;
-    else if (a == "--structure-tensor") o.s.feature_detection = Renka::Feature_detection::shape_weighted;
-    else if (a == "--sharp-angle") {
+    else if (a == "--structure-tensor") {
+      o.s.feature_detection = Renka::Feature_detection::shape_weighted;
+      tensor_given = true;
+    } else if (a == "--sharp-angle") {
+      sharp_given = true;
       o.s.sharp_angle = parse_double(a, value());
       if (!(o.s.sharp_angle >= 0 && o.s.sharp_angle <= 180)) throw Usage_error("--sharp-angle needs 0 <= DEG <= 180");
       o.s.feature_detection = Renka::Feature_detection::sharp_edges;
@@ -231,6 +236,12 @@ Options parse(int argc, char** argv) {
   if (o.s.feature_epsilon < 0 || o.s.feature_eta < 0) throw Usage_error("--epsilon and --eta must be >= 0");
   if (!(o.s.max_step > 0)) throw Usage_error("--max-step must be positive");
   if (o.s.convergence_tolerance < 0) throw Usage_error("--tolerance must be >= 0");
+  // options that would be read over, or of which the last would win, without a word
+  if (tensor_given && sharp_given)
+    throw Usage_error("--structure-tensor and --sharp-angle choose the features two ways: give one");
+  if (bounds_given && o.s.method != Renka::Method::curvature_density && o.s.method != Renka::Method::feature_size_density)
+    throw Usage_error("--density-bounds clamps the densities of --method curvature and feature-size, not of " +
+                      o.method_name);
   if (o.write_density && renka_cli::lower_extension(o.output) != "ply")
     throw Usage_error("--write-density needs a .ply OUTPUT");
   if (!renka_cli::supported_extension(renka_cli::lower_extension(o.output)))

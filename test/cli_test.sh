@@ -129,6 +129,13 @@ check "--write-density writes finite densities" "[ $? -eq 0 ] && ! grep -qi 'inf
 check "--density-bounds accepted" "[ $? -eq 0 ]"
 "$tool" "$data/sphere162.off" "$work/d2.off" --method curvature --density-bounds 2 1 2>/dev/null
 check "bad --density-bounds exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d2.off' ]"
+# options that would be read over, or the last of two win, without a word
+"$tool" "$data/sphere162.off" "$work/d2.off" --density-bounds 1 1 2> "$work/err"
+check "--density-bounds without a density method exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d2.off' ] && grep -q 'not of hybrid' '$work/err'"
+"$tool" "$data/sphere162.off" "$work/d2.off" --structure-tensor --sharp-angle 30 2> "$work/err"
+check "--structure-tensor with --sharp-angle exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d2.off' ] && grep -q 'give one' '$work/err'"
+"$tool" "$data/sphere162.off" "$work/d2.off" --features "$work/no-such-features.txt" 2> "$work/err"
+check "a missing --features file: the reason named" "[ $? -eq 2 ] && grep -q 'No such file' '$work/err'"
 "$tool" "$data/sphere162.off" "$work/d3.off" --write-density 2>/dev/null
 check "--write-density without .ply exits 1" "[ $? -eq 1 ] && [ ! -e '$work/d3.off' ]"
 
