@@ -1002,6 +1002,22 @@ TEST(Quality, HausdorffInPercentOfTheOriginalShowsAResultThrownFar) {
   EXPECT_NEAR(of_a, hc, 0.02 * hc);
 }
 
+TEST(Quality, HausdorffOfMeshesFarApartIsFinite) {
+  // the same sphere 1e300 away: the squared distances in the result's frame
+  // overflowed (h infinite), in the frame of both they do not
+  const Mesh a = Renka_test::random_sphere(300, 4);
+  Mesh b = a;
+  for (const V v : b.vertices()) b.point(v) = K::Point_3(b.point(v).x() + 1e300, b.point(v).y(), b.point(v).z());
+  const double h = Renka::hausdorff_percent(a, b);
+  ASSERT_TRUE(std::isfinite(h));
+  // at 1e300 the copy's x coordinates round to one value: a disc in y and z
+  const auto bb = CGAL::Polygon_mesh_processing::bbox(b);
+  const double diag = std::hypot(bb.xmax() - bb.xmin(), bb.ymax() - bb.ymin(), bb.zmax() - bb.zmin());
+  ASSERT_GT(diag, 1.0);
+  // the distance between the copies is the shift, to within the sphere's size
+  EXPECT_NEAR(h / 100.0 * diag / 1e300, 1.0, 1e-6);
+}
+
 TEST(Quality, HausdorffOnTwoThreadsIsTheSameFigure) {
   // the two directed distances measured at once give the figure to the bit,
   // where they differ: one vertex of a smoothed torus pulled out, so that

@@ -343,7 +343,9 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// every edge is sampled), and the largest distance of a sample to the other
 /// surface is exact (a hierarchy of boxes of its triangles), so the figure is the Hausdorff distance
 /// to within about the spacing. Deterministic, in the unit frame (any scale),
-/// and finite on any finite input (zero or degenerate areas included); 0 when
+/// and finite on any finite input (zero or degenerate areas included) where
+/// the figure is a double (meshes more than 2^500 of the smoothed one's size
+/// apart: the distance of their boxes' centres, exact to rounding); 0 when
 /// either has no face. Where the smoothed mesh's triangles are one point (a
 /// zero diagonal), 0 if the original's are that point too, else infinity. The
 /// diagonal is that of the smoothed mesh's triangles (not of isolated vertices).
@@ -378,6 +380,28 @@ double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 
         return std::numeric_limits<double>::quiet_NaN();
       }
   const Unit_frame frame = Unit_frame::of_surface(pb, tb);
+  // the original far off the result, beyond 2^500 of its size (a mesh set
+  // beside a copy 1e300 away): their squared distances, in any one frame,
+  // overflow or underflow the doubles; but every distance between the two is
+  // then that between their boxes' centres, to within their sizes, less
+  // than 2^-500 of it: that distance is the figure to the last bit
+  const auto far_off = [&](const std::array<Index, 3>& t) {
+    const Vec3 q = frame.to_unit(pa[t[0]]);
+    return !(std::fmax(std::fabs(q.x), std::fmax(std::fabs(q.y), std::fabs(q.z))) <= std::ldexp(1.0, 500));
+  };
+  if (std::any_of(ta.begin(), ta.end(), far_off)) {
+    const Unit_frame fa = Unit_frame::of_surface(pa, ta);
+    // user lengths: the diagonals from each one's own frame, the centres' distance from halves (no overflow)
+    auto user_diagonal = [](std::vector<Vec3> p, const std::vector<std::array<Index, 3>>& t, const Unit_frame& f) {
+      for (auto& x : p) x = f.to_unit(x);
+      return bbox_diagonal(p, t) / f.scale;
+    };
+    const double da = user_diagonal(pa, ta, fa), db = user_diagonal(pb, tb, frame);
+    const Vec3 half = 0.5 * fa.centre - 0.5 * frame.centre;
+    const double d = 2.0 * std::hypot(half.x, half.y, half.z);
+    if (of_original) *of_original = da > 0 ? 100.0 * d / da : std::numeric_limits<double>::infinity();
+    return db > 0 ? 100.0 * d / db : std::numeric_limits<double>::infinity();
+  }
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
   const double diag = bbox_diagonal(pb, tb), diag_a = bbox_diagonal(pa, ta);
