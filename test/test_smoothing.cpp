@@ -1016,6 +1016,11 @@ TEST(Quality, HausdorffOfMeshesFarApartIsFinite) {
   ASSERT_GT(diag, 1.0);
   // the distance between the copies is the shift, to within the sphere's size
   EXPECT_NEAR(h / 100.0 * diag / 1e300, 1.0, 1e-6);
+  // a sphere 1e200 across about the small one is no far copy: its distance
+  // is its size, not that of the centres (0), beyond what this measures
+  Mesh huge = a;
+  for (const V v : huge.vertices()) huge.point(v) = K::Point_3(1e200 * a.point(v).x(), 1e200 * a.point(v).y(), 1e200 * a.point(v).z());
+  EXPECT_EQ(Renka::hausdorff_percent(huge, a), std::numeric_limits<double>::infinity());
 }
 
 TEST(Quality, HausdorffOnTwoThreadsIsTheSameFigure) {

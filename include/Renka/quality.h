@@ -344,8 +344,10 @@ inline double directed_distance(const std::vector<Vec3>& pa, const std::vector<s
 /// surface is exact (a hierarchy of boxes of its triangles), so the figure is the Hausdorff distance
 /// to within about the spacing. Deterministic, in the unit frame (any scale),
 /// and finite on any finite input (zero or degenerate areas included) where
-/// the figure is a double (meshes more than 2^500 of the smoothed one's size
-/// apart: the distance of their boxes' centres, exact to rounding); 0 when
+/// the figure is a double (meshes farther apart than 2^500 times their sizes:
+/// the distance of their boxes' centres, exact to rounding), but infinity
+/// where the original lies beyond 2^500 of the smoothed one's size from it
+/// and is not so far apart (one more than 2^500 times the other); 0 when
 /// either has no face. Where the smoothed mesh's triangles are one point (a
 /// zero diagonal), 0 if the original's are that point too, else infinity. The
 /// diagonal is that of the smoothed mesh's triangles (not of isolated vertices).
@@ -382,9 +384,11 @@ double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 
   const Unit_frame frame = Unit_frame::of_surface(pb, tb);
   // the original far off the result, beyond 2^500 of its size (a mesh set
   // beside a copy 1e300 away): their squared distances, in any one frame,
-  // overflow or underflow the doubles; but every distance between the two is
-  // then that between their boxes' centres, to within their sizes, less
-  // than 2^-500 of it: that distance is the figure to the last bit
+  // overflow or underflow the doubles. When the two lie farther apart than
+  // 2^500 times their sizes, every distance between them is that of their
+  // boxes' centres to within less than 2^-500 of it: that is the figure to
+  // the last bit. Else one is more than 2^500 times the other's size, and
+  // the figure, beyond what this measures, infinity.
   const auto far_off = [&](const std::array<Index, 3>& t) {
     const Vec3 q = frame.to_unit(pa[t[0]]);
     return !(std::fmax(std::fabs(q.x), std::fmax(std::fabs(q.y), std::fabs(q.z))) <= std::ldexp(1.0, 500));
@@ -399,8 +403,10 @@ double hausdorff_percent_of(std::vector<Vec3> pa, std::vector<std::array<Index, 
     const double da = user_diagonal(pa, ta, fa), db = user_diagonal(pb, tb, frame);
     const Vec3 half = 0.5 * fa.centre - 0.5 * frame.centre;
     const double d = 2.0 * std::hypot(half.x, half.y, half.z);
-    if (of_original) *of_original = da > 0 ? 100.0 * d / da : std::numeric_limits<double>::infinity();
-    return db > 0 ? 100.0 * d / db : std::numeric_limits<double>::infinity();
+    const double inf = std::numeric_limits<double>::infinity();
+    const bool apart = std::ldexp(d, -500) > da + db;
+    if (of_original) *of_original = apart && da > 0 ? 100.0 * d / da : inf;
+    return apart && db > 0 ? 100.0 * d / db : inf;
   }
   for (auto& p : pa) p = frame.to_unit(p);
   for (auto& p : pb) p = frame.to_unit(p);
