@@ -50,9 +50,10 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 /// @pre `tmesh` is a valid polygon mesh (`CGAL::is_valid_polygon_mesh`);
 ///      Invalid_input is thrown for a face of the range that is not a triangle and
 ///      for non-finite coordinates (any finite ones are accepted: the run computes in
-///      a unit frame, so the result does not depend on the scale; but a face whose
-///      longest side that frame, centred on the whole surface, rounds by more than 1%,
-///      as on parts lying 1e14 times their size apart, throws Invalid_input); removed elements
+///      a unit frame, so the result does not depend on the scale; but a connected
+///      part of the surface that this frame, centred on the whole surface, resolves
+///      more coarsely than 1e-8 of the part's own size, as a part some 5e7 times
+///      smaller than the whole, or parts far apart, throws Invalid_input); removed elements
 ///      of a `Surface_mesh` (left by `isotropic_remeshing`) are skipped, as CGAL's
 ///      functions skip them; a vertex whose faces form several umbrellas stays in place.
 ///      The faces of `face_range` are faces of `tmesh`: the null face, and for a
