@@ -602,6 +602,30 @@ inline void write_mesh(Atomic_file& file, const std::string& ext, const Mesh& me
   file.finish(ok && os.good());
 }
 
+/// A command line that cannot be run (exit 1).
+struct Usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The finite number that the whole of `s` spells, the value of `flag`.
+inline double parse_double(const std::string& flag, const char* s) {
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || !std::isfinite(v)) throw Usage_error(flag + " needs a number, got '" + s + "'");
+  return v;
+}
+
+/// The integer from `lo` to `most` that the whole of `s` spells, the value of `flag`.
+inline int parse_int(const std::string& flag, const char* s, int lo, int most = 1000000000) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || errno == ERANGE || v < lo || v > most)
+    throw Usage_error(flag + " needs an integer from " + std::to_string(lo) + " to " + std::to_string(most) + ", got '" + s +
+                      "'");
+  return int(v);
+}
+
 /// The arguments, with each `--option=value` split into `--option` and `value`
 /// (up to a `--`, after which every argument is a name as it is);
 /// `attached[k]` says that argument k is a value split off that way.

@@ -242,15 +242,15 @@ inline std::size_t vertex_index(long long v, std::size_t face, std::size_t verti
   return std::size_t(v);
 }
 
-}  // namespace detail
-
 /// The values of the line after its first `used` (an OFF line's normal,
 /// colour or texture) are numbers, though not read: a word there ("1 2 3
 /// abc") is a fault of the file, not a colour.
 template <typename Source>
 void extra_values_are_numbers(const Source& in, std::size_t used) {
-  for (std::size_t k = used; k < in.tokens.size(); ++k) detail::number(in.tokens[k], in);
+  for (std::size_t k = used; k < in.tokens.size(); ++k) number(in.tokens[k], in);
 }
+
+}  // namespace detail
 
 /// ASCII OFF (OFF, COFF, NOFF, CNOFF): a vertex line may carry up to 9 values
 /// after its coordinates (normal, colour, texture), a face line up to 4

@@ -132,25 +132,6 @@ const char* const usage_text =
 /// hundreds of megabytes.
 constexpr int min_size = 100, max_size = 10000;
 
-/// A finite number of degrees from the whole of `t`.
-bool angle(const std::string& t, double& out) {
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (t.empty() || *end != '\0' || !std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
-
-/// A whole width from min_size to max_size from the whole of `t`.
-bool width(const std::string& t, int& out) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(t.c_str(), &end, 10);
-  if (t.empty() || *end != '\0' || errno == ERANGE || v < min_size || v > max_size) return false;
-  out = int(v);
-  return true;
-}
-
 /// Runs rsvg-convert on the SVG file `svg`, its PNG written to the descriptor
 /// `png` (its standard output), without a shell, so that no name can be read
 /// as a command; "" on success, else why not.
@@ -184,33 +165,32 @@ int main(int argc, char** argv) {
   std::vector<std::string> pos;
   const std::vector<std::string> args = renka_cli::split_arguments(argc, argv);
   const int n = int(args.size());
-  for (int i = 0; i < n; ++i) {
-    const std::string& a = args[i];
-    auto need = [&](int k) { return i + k < n; };
-    if (a == "--help" || a == "-h") { std::cout << usage_text; return 0; }
-    else if (a == "--version") { std::cout << "renka-render " << RENKA_VERSION << "\n"; return 0; }
-    else if (a == "--view" && need(2)) {
-      const std::string &az = args[i + 1], &el = args[i + 2];
-      i += 2;
-      if (!angle(az, o.az) || !angle(el, o.el))
-        return usage("--view needs two angles in degrees, got '" + az + "' '" + el + "'");
-    } else if (a == "--color" && need(1)) o.color = args[++i];
-    else if (a == "--size" && need(1)) {
-      if (!width(args[++i], o.size))
-        return usage("--size needs a whole width of " + std::to_string(min_size) + " to " + std::to_string(max_size) +
-                     " pixels, got '" + args[i] + "'");
-    } else if (a == "--title" && need(1)) {
-      o.title = args[++i];
-      // XML 1.0 admits no control character but tab, line feed and carriage return
-      for (unsigned char c : o.title)
-        if ((c < 32 && c != '\t' && c != '\n' && c != '\r') || c == 127) return usage("--title holds a control character");
-    } else if (a == "--no-edges") o.edges = false;
-    else if (a == "--up" && need(1)) {
-      const std::string& u = args[++i];
-      if (u != "x" && u != "y" && u != "z") return usage("--up needs x, y or z, got '" + u + "'");
-      o.up = u[0];
-    } else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
-    else pos.push_back(a);
+  try {  // the values parse_double and parse_int refuse
+    for (int i = 0; i < n; ++i) {
+      const std::string& a = args[i];
+      auto need = [&](int k) { return i + k < n; };
+      if (a == "--help" || a == "-h") { std::cout << usage_text; return 0; }
+      else if (a == "--version") { std::cout << "renka-render " << RENKA_VERSION << "\n"; return 0; }
+      else if (a == "--view" && need(2)) {
+        o.az = renka_cli::parse_double(a, args[++i].c_str());
+        o.el = renka_cli::parse_double(a, args[++i].c_str());
+      } else if (a == "--color" && need(1)) o.color = args[++i];
+      else if (a == "--size" && need(1)) o.size = renka_cli::parse_int(a, args[++i].c_str(), min_size, max_size);
+      else if (a == "--title" && need(1)) {
+        o.title = args[++i];
+        // XML 1.0 admits no control character but tab, line feed and carriage return
+        for (unsigned char c : o.title)
+          if ((c < 32 && c != '\t' && c != '\n' && c != '\r') || c == 127) return usage("--title holds a control character");
+      } else if (a == "--no-edges") o.edges = false;
+      else if (a == "--up" && need(1)) {
+        const std::string& u = args[++i];
+        if (u != "x" && u != "y" && u != "z") return usage("--up needs x, y or z, got '" + u + "'");
+        o.up = u[0];
+      } else if (!a.empty() && a[0] == '-') return usage("unknown or incomplete option '" + a + "'");
+      else pos.push_back(a);
+    }
+  } catch (const renka_cli::Usage_error& e) {
+    return usage(e.what());
   }
   if (pos.size() != 2) return usage("expected INPUT and OUTPUT");
   o.input = pos[0];

@@ -114,9 +114,9 @@ std::string usage_text() {
          "(with 1 to 4 nothing is written: OUTPUT and the report go through temporaries)\n";
 }
 
-struct Usage_error : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using renka_cli::Usage_error;
+using renka_cli::parse_double;
+using renka_cli::parse_int;
 
 struct Options {
   std::string input, output, report;
@@ -125,23 +125,6 @@ struct Options {
   std::string features;  // --features FILE
   bool seed_settings = false, quiet = false, write_density = false, in_place = false;
 };
-
-double parse_double(const std::string& flag, const char* s) {
-  char* end = nullptr;
-  const double v = std::strtod(s, &end);
-  if (end == s || *end != '\0' || !std::isfinite(v)) throw Usage_error(flag + " needs a number, got '" + s + "'");
-  return v;
-}
-
-int parse_int(const std::string& flag, const char* s, int lo) {
-  char* end = nullptr;
-  constexpr long most = 1000000000L;
-  const long v = std::strtol(s, &end, 10);
-  if (end == s || *end != '\0' || v < lo || v > most)
-    throw Usage_error(flag + " needs an integer from " + std::to_string(lo) + " to " + std::to_string(most) + ", got '" + s +
-                      "'");
-  return int(v);
-}
 
 Options parse(int argc, char** argv) {
   Options o;
