@@ -233,6 +233,11 @@ inline void remove_pending_temporaries() {
 // (lock-free atomics: safe in a handler, and seen by a handler on another thread)
 inline std::atomic<int> committing{0}, signal_held{0};
 
+/// A helper process the tool waits for (renka-render's rsvg-convert), or 0:
+/// a signal that ends the tool ends it too, so that it does not run on,
+/// writing into an output already removed.
+inline std::atomic<pid_t> running_child{0};
+
 /// A signal that ends the process first removes the pending temporaries, so
 /// that a run killed leaves no partial output (the input is never written).
 extern "C" inline void on_signal(int sig) {
@@ -242,17 +247,21 @@ extern "C" inline void on_signal(int sig) {
     signal_held = sig;
     return;
   }
+  if (const pid_t child = running_child.load()) ::kill(child, SIGTERM);
   remove_pending_temporaries();
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }
 
-/// on_signal for every signal whose default ends the process; SIGPIPE too
-/// (stderr may be a closed pipe).
+/// The signals whose default ends the process, which on_signal handles
+/// (install_cleanup); SIGPIPE too (stderr may be a closed pipe).
+inline constexpr int cleanup_signals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGPIPE, SIGALRM, SIGUSR1,
+                                          SIGUSR2, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGSEGV, SIGBUS,
+                                          SIGFPE,  SIGILL,  SIGABRT, SIGTRAP,   SIGSYS};
+
+/// on_signal for each of cleanup_signals.
 inline void install_cleanup() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU, SIGXFSZ, SIGVTALRM,
-                  SIGPROF, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP, SIGSYS})
-    std::signal(sig, on_signal);
+  for (int sig : cleanup_signals) std::signal(sig, on_signal);
 }
 
 /// While it lives, on_signal keeps an asynchronous signal rather than acting

@@ -23,8 +23,12 @@
 #include <string>
 #include <tuple>
 #include <vector>
+#include <csignal>
 #include <sys/wait.h>
 #include <unistd.h>
+#if defined(__linux__)
+#include <sys/prctl.h>
+#endif
 
 namespace {
 
@@ -134,19 +138,40 @@ constexpr int min_size = 100, max_size = 10000;
 
 /// Runs rsvg-convert on the SVG file `svg`, its PNG written to the descriptor
 /// `png` (its standard output), without a shell, so that no name can be read
-/// as a command; "" on success, else why not.
+/// as a command; "" on success, else why not. A signal that ends the
+/// renderer meanwhile ends rsvg-convert too (renka_cli::running_child): the
+/// signals wait while the child starts, and the child takes their default
+/// actions back before it runs, so that no signal finds it halfway, with the
+/// renderer's handler, which would remove the renderer's temporaries.
 std::string convert_to_png(const std::string& svg, int png) {
+  sigset_t all, before;
+  ::sigfillset(&all);
+  ::sigprocmask(SIG_BLOCK, &all, &before);
+  [[maybe_unused]] const pid_t parent = ::getpid();
   const pid_t child = ::fork();
-  if (child < 0) return std::string("cannot start rsvg-convert: ") + std::strerror(errno);
   if (child == 0) {
+    for (int sig : renka_cli::cleanup_signals) ::signal(sig, SIG_DFL);
+#if defined(__linux__)
+    // and a renderer killed outright (SIGKILL, which no handler sees) ends it too
+    if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || ::getppid() != parent) ::_exit(126);
+#endif
+    ::sigprocmask(SIG_SETMASK, &before, nullptr);
     if (::dup2(png, STDOUT_FILENO) < 0) ::_exit(126);
     const char* argv[] = {"rsvg-convert", svg.c_str(), nullptr};
     ::execvp(argv[0], const_cast<char* const*>(argv));
     ::_exit(errno == ENOENT ? 127 : 126);
   }
+  const int fork_error = errno;
+  if (child > 0) renka_cli::running_child = child;
+  ::sigprocmask(SIG_SETMASK, &before, nullptr);
+  if (child < 0) return std::string("cannot start rsvg-convert: ") + std::strerror(fork_error);
   int status = 0;
   while (::waitpid(child, &status, 0) < 0)
-    if (errno != EINTR) return std::string("cannot wait for rsvg-convert: ") + std::strerror(errno);
+    if (errno != EINTR) {
+      renka_cli::running_child = 0;
+      return std::string("cannot wait for rsvg-convert: ") + std::strerror(errno);
+    }
+  renka_cli::running_child = 0;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "rsvg-convert is not installed (Debian's librsvg2-bin)";
   if (WIFSIGNALED(status)) return "rsvg-convert was killed by signal " + std::to_string(WTERMSIG(status));

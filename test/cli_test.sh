@@ -460,6 +460,30 @@ if [ -n "$render" ]; then
   check "render refuses a control character in the title" "[ $? -eq 1 ] && [ ! -e '$work/rbad.svg' ]"
   PATH=/nonexistent "$render" "$data/sphere162.off" "$work/rbad.png" 2> "$work/err"
   check "render names a missing rsvg-convert" "[ $? -eq 3 ] && grep -q 'rsvg-convert is not installed' '$work/err' && [ \$(ls -A '$work' | grep -c '^\.renka-') -eq 0 ]"
+  # a renderer killed while rsvg-convert runs ends it too (a stand-in that
+  # notes its pid and waits), whether the signal has a handler or not
+  mkdir -p "$work/fakebin" "$work/rk"
+  printf '#!/bin/sh\necho $$ > "$RENKA_TEST_CHILD"\nexec sleep 60\n' > "$work/fakebin/rsvg-convert"
+  chmod +x "$work/fakebin/rsvg-convert"
+  for sig in TERM KILL; do
+    rm -f "$work/rk/child"
+    RENKA_TEST_CHILD="$work/rk/child" PATH="$work/fakebin:$PATH" "$render" "$data/sphere162.off" "$work/rk/k.png" &
+    pid=$!
+    for _ in $(seq 100); do [ -s "$work/rk/child" ] && break; sleep 0.1; done
+    kill -$sig $pid
+    wait $pid 2> /dev/null
+    child=$(cat "$work/rk/child" 2> /dev/null)
+    gone=0
+    for _ in $(seq 50); do
+      if [ -n "$child" ] && ! kill -0 "$child" 2> /dev/null; then gone=1; break; fi
+      sleep 0.1
+    done
+    [ $gone -eq 1 ] || { [ -n "$child" ] && kill "$child" 2> /dev/null; }
+    left=$(ls -A "$work/rk" | grep -v '^child$')
+    [ "$sig" = KILL ] && left=$(ls -A "$work/rk" | grep -v '^child$' | grep -v '^\.renka-')  # no handler removes a temporary
+    check "render killed by SIG$sig ends rsvg-convert, leaves no picture" "[ -n '$child' ] && [ $gone -eq 1 ] && [ -z '$left' ]"
+    rm -rf "$work/rk"/.renka-*
+  done
 fi
 
 echo "cli: $passed passed, $failed failed"
