@@ -176,7 +176,8 @@ Options parse(int argc, char** argv) {
     else if (a == "--density-bounds") {
       bounds_given = true;
       const double lo = parse_double(a, value()), hi = parse_double(a, value());
-      if (!(lo > 0) || !(hi >= lo)) throw Usage_error("--density-bounds needs 0 < MIN <= MAX");
+      if (!Renka::internal::valid_density_bounds(lo, hi))
+        throw Usage_error("--density-bounds needs 0 < MIN <= MAX, MIN finite");
       o.s.density_bounds = std::make_pair(lo, hi);
     }
     else if (a == "--write-density") o.write_density = true;

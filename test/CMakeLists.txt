@@ -38,7 +38,7 @@ endif()
 # CGAL's include folders, with the generator expressions CGAL's target carries
 set(RENKA_COMPILE_CHECK ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
     "-I$<JOIN:$<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
-foreach(case epeck_points geom_traits_not_a_kernel float_points const_mesh)
+foreach(case epeck_points geom_traits_not_a_kernel float_points const_mesh bool_count)
   add_test(NAME compile_refuses_${case}
            COMMAND ${RENKA_COMPILE_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/${case}.cpp COMMAND_EXPAND_LISTS)
   set_tests_properties(compile_refuses_${case} PROPERTIES

@@ -1376,7 +1376,7 @@ TEST(Driver, BadDensityBoundsAreRefusedWhateverTheMethod) {
   const Mesh in = Renka_test::random_sphere(100, 2);
   for (Method meth : {Method::uniform_area, Method::hybrid, Method::laplacian, Method::curvature_density}) {
     for (auto bounds : {std::make_pair(-1.0, 1.0), std::make_pair(2.0, 1.0), std::make_pair(0.0, 0.0),
-                        std::make_pair(1.0, std::nan(""))}) {
+                        std::make_pair(1.0, std::nan("")), std::make_pair(HUGE_VAL, HUGE_VAL)}) {
       Mesh m = in;
       EXPECT_THROW(Renka::smooth_mesh(m, Renka::parameters::method(meth).density_bounds(bounds)), std::invalid_argument)
           << method_name(meth) << " " << bounds.first << " " << bounds.second;

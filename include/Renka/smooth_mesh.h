@@ -270,8 +270,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{density_bounds}
-///     \cgalParamDescription{(min, max) clamp of computed densities; refused unless 0 < min <= max,
-///       whatever the method.}
+///     \cgalParamDescription{(min, max) clamp of computed densities; refused unless 0 < min <= max
+///       and min is finite, whatever the method.}
 ///     \cgalParamType{`std::pair<double, double>`}
 ///     \cgalParamDefault{none (density.h: (1e-5 / D, inf) for curvature, (1 / D^2, inf) for feature
 ///       size, D the bounding-box diagonal)}

@@ -361,8 +361,8 @@ double hausdorff(const py::object& v1, const py::object& f1, const py::object& v
 template <Renka::Method M>
 py::array_t<double> densities(const py::object& vertices, const py::object& faces,
                               std::optional<std::pair<double, double>> bounds) {
-  if (bounds && !(bounds->first > 0 && bounds->second >= bounds->first))
-    throw Bad_argument("density_bounds must be (min, max) with 0 < min <= max");
+  if (bounds && !Renka::internal::valid_density_bounds(bounds->first, bounds->second))
+    throw Bad_argument("density_bounds must be (min, max) with 0 < min <= max, min finite");
   renka_cli::Settings st;
   st.method = M;
   st.density_bounds = bounds;

@@ -168,6 +168,8 @@ def test_bad_arrays_raise_value_error():
         renka.smooth(v, f, feature_detection="edges")
     with pytest.raises(ValueError, match="density_bounds"):
         renka.curvature_density(v, f, density_bounds=(2.0, 1.0))
+    with pytest.raises(ValueError, match="min finite"):
+        renka.curvature_density(v, f, density_bounds=(float("inf"), float("inf")))
     with pytest.raises(TypeError):
         renka.smooth(v, f, 5)  # options are keywords only
 

@@ -95,9 +95,14 @@ inline std::pair<double, double> bounds_in_frame(std::pair<double, double> b, co
   return b;
 }
 
+/// The rule for density_bounds (min, max): 0 < min <= max, and min finite
+/// (max may be infinite: no upper clamp; an infinite min would clamp every
+/// density to one value).
+inline bool valid_density_bounds(double lo, double hi) { return lo > 0 && lo < HUGE_VAL && hi >= lo; }
+
 inline void check_bounds(const std::pair<double, double>& b) {
-  if (!(b.first > 0) || !(b.second >= b.first) || std::isnan(b.second))
-    throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
+  if (!valid_density_bounds(b.first, b.second))
+    throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max, min finite");
 }
 
 /// A density in user units beyond the doubles (a feature size of 1e-300 has

@@ -3,6 +3,7 @@
 #ifndef RENKA_INTERNAL_SETTINGS_H
 #define RENKA_INTERNAL_SETTINGS_H
 
+#include <Renka/internal/densities.h>
 #include <Renka/internal/relocation.h>
 #include <Renka/parameters.h>
 #include <Renka/types.h>
@@ -69,9 +70,12 @@ struct Settings {
 
 /// `x`, the value of the int parameter `name`, as an int: std::invalid_argument
 /// for a number that is not whole or lies beyond int (number_of_iterations(1e10)
-/// overflowed into "must be >= 0", and 2.9 ran 2 iterations).
+/// overflowed into "must be >= 0", and 2.9 ran 2 iterations); a bool does not
+/// compile (number_of_iterations(true) ran one iteration).
 template <typename V>
 int whole_number(const V& x, const char* name) {
+  static_assert(!std::is_same_v<V, bool>,
+                "Renka::smooth_mesh: a count parameter (number_of_iterations, sweeps_per_iteration, ...) given a bool");
   bool whole = true;
   if constexpr (std::is_floating_point_v<V>)  // against 2^31 exactly: float(INT_MAX) rounds up to it
     whole = double(x) >= -2147483648.0 && double(x) < 2147483648.0 && x == std::trunc(x);
@@ -151,7 +155,7 @@ inline void check_settings(const Settings& s) {
 #endif
   if (s.density_bounds) {
     const auto [lo, hi] = *s.density_bounds;
-    if (!(lo > 0) || !(hi >= lo) || std::isnan(hi)) fail("density_bounds must satisfy 0 < min <= max");
+    if (!valid_density_bounds(lo, hi)) fail("density_bounds must satisfy 0 < min <= max, min finite");
   }
 }
 
