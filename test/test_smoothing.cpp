@@ -1383,6 +1383,15 @@ TEST(Driver, BadDensityBoundsAreRefusedWhateverTheMethod) {
       EXPECT_EQ(m.points()[*m.vertices().begin()], in.points()[*in.vertices().begin()]);  // refused before moving
     }
   }
+  // the density functions refuse the same bounds
+  Mesh m = in;
+  auto d = m.add_property_map<V, double>("v:d", 0.0).first;
+  for (auto bounds : {std::make_pair(HUGE_VAL, HUGE_VAL), std::make_pair(2.0, 1.0)}) {
+    EXPECT_THROW(Renka::curvature_density(m, d, Renka::parameters::density_bounds(bounds)), std::invalid_argument);
+    EXPECT_THROW(Renka::feature_size_density(m, d, Renka::parameters::density_bounds(bounds)), std::invalid_argument);
+  }
+  Renka::curvature_density(m, d, Renka::parameters::density_bounds(std::make_pair(1.0, HUGE_VAL)));
+  for (V v : m.vertices()) EXPECT_GE(d[v], 1.0);
 }
 
 TEST(Driver, FrozenWorstTriangleDoesNotHoldTheRunBack) {

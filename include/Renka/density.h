@@ -273,11 +273,14 @@ inline const bool feature_size_registered = (registered_feature_size() = &local_
 /// at any scale. Every density written is finite: one
 /// beyond the doubles (or infinite, where the upper bound lets it be) is
 /// the largest double. @throws Invalid_input for a face that is not a
-/// triangle or a non-finite coordinate, with `density` unchanged.
+/// triangle or a non-finite coordinate, with `density` unchanged;
+/// std::invalid_argument for `density_bounds` other than 0 < min <= max with
+/// min finite.
 template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void curvature_density(const TriangleMesh& tmesh, VertexDensityMap density,
                        const NamedParameters& np = parameters::default_values()) {
+  internal::check_given_bounds_of(np);
   internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri, const auto& frame) {
     const auto bounds = CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),
@@ -301,6 +304,7 @@ template <typename TriangleMesh, typename VertexDensityMap,
           typename NamedParameters = parameters::Default_named_parameters>
 void feature_size_density(const TriangleMesh& tmesh, VertexDensityMap density,
                           const NamedParameters& np = parameters::default_values()) {
+  internal::check_given_bounds_of(np);
   internal::write_densities(tmesh, density, np, [&](const auto& pos, const auto& tri, const auto& frame) {
     const auto bounds = CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag),

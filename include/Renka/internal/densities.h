@@ -95,14 +95,32 @@ inline std::pair<double, double> bounds_in_frame(std::pair<double, double> b, co
   return b;
 }
 
-/// The rule for density_bounds (min, max): 0 < min <= max, and min finite
-/// (max may be infinite: no upper clamp; an infinite min would clamp every
-/// density to one value).
+/// The rule for the density_bounds (min, max) a caller gives: 0 < min <= max,
+/// and min finite (max may be infinite: no upper clamp; an infinite min
+/// would clamp every density to one value).
 inline bool valid_density_bounds(double lo, double hi) { return lo > 0 && lo < HUGE_VAL && hi >= lo; }
 
-inline void check_bounds(const std::pair<double, double>& b) {
+inline void check_given_bounds(const std::pair<double, double>& b) {
   if (!valid_density_bounds(b.first, b.second))
     throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max, min finite");
+}
+
+/// check_given_bounds for the density_bounds of `np`, when given.
+template <typename NP>
+void check_given_bounds_of(const NP& np) {
+  if constexpr (!CGAL::parameters::is_default_parameter<NP, internal_np::density_bounds_t>::value) {
+    const auto b = CGAL::parameters::get_parameter(np, internal_np::density_bounds_tag);
+    check_given_bounds({double(b.first), double(b.second)});
+  }
+}
+
+/// The bounds a density function clamps to, the caller's or the defaults:
+/// positive and ordered. A default lower bound in user units may be
+/// infinite (1 / D^2 of a surface 1e-300 across), and clamps every density
+/// to the largest double (finite_in_user_units).
+inline void check_bounds(const std::pair<double, double>& b) {
+  if (!(b.first > 0) || !(b.second >= b.first) || std::isnan(b.second))
+    throw std::invalid_argument("Renka: density_bounds must satisfy 0 < min <= max");
 }
 
 /// A density in user units beyond the doubles (a feature size of 1e-300 has
