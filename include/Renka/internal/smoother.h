@@ -162,7 +162,7 @@ class Smoother {
     frame_ = Unit_frame::of(m_.pos, [this](std::size_t i) { return on_face(i); });
     require_frame_resolution();
     for (Vec3& p : m_.pos) p = frame_.to_unit(p);
-    start_ = m_.pos;
+    start_.assign(m_.pos.begin(), m_.pos.end());
     fopt_.guard = st.flip_guard;
     fopt_.fold_bound = fold_bound_from_degrees(st.flip_dihedral_bound);
     fopt_.cos_bend_bound = std::cos(std::min(st.flip_dihedral_bound, 180.0) * 3.14159265358979323846 / 180.0);
@@ -280,9 +280,10 @@ class Smoother {
   /// Writes the positions of the vertices that moved, back in user units (a
   /// vertex that did not move keeps its coordinates to the bit).
   void write_positions() {
+    const Big_vector<Vec3>& start = model_ ? model_->positions() : start_;
     for (Index i : region_->movers()) {
       const Vec3& p = m_.pos[i];
-      if (p.x == start_[i].x && p.y == start_[i].y && p.z == start_[i].z) continue;
+      if (p.x == start[i].x && p.y == start[i].y && p.z == start[i].z) continue;
       const Vec3 u = frame_.to_user(p);
       put(vpm_, verts_[i], Point(u.x, u.y, u.z));
     }
@@ -544,7 +545,8 @@ class Smoother {
   /// The input surface for the projections, and each mover's place on it.
   void keep_input_surface() {
     input_diagonal_ = surface_diagonal();
-    model_.emplace(m_.pos, m_.tri, region_->feature_segments(), !input_number_.empty());
+    // the model keeps the input positions, start_'s: m_.pos has not moved yet
+    model_.emplace(std::move(start_), m_.tri, region_->feature_segments(), !input_number_.empty());
     home_.assign(verts_.size(), no_index);
     for (Index i : region_->movers())
       home_[i] = region_->role(i) == Vertex_category::crease ? model_->segment_at(i) : model_->face_at(i);
@@ -961,7 +963,7 @@ class Smoother {
   std::vector<Index> home_;              // by vertex: its triangle or segment of model_
   double input_diagonal_ = 0;
   Unit_frame frame_;        // the run computes in it (m_.pos)
-  std::vector<Vec3> start_;  // the input positions in the frame
+  Big_vector<Vec3> start_;  // the input positions in the frame (in the model, once there is one)
   bool cad_part_ = false;                 // looks_like_cad_part()
   std::vector<std::uint8_t> curved_;     // by vertex: mark_curved()
   std::vector<double> tolerance_;        // by vertex: mark_curved()

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace Renka {
@@ -99,7 +100,11 @@ class Surface_model {
   /// large meshes along a Morton curve), whatever the face order.
   Surface_model(const std::vector<Vec3>& pos, const std::vector<std::array<Index, 3>>& tri,
                 const std::vector<std::array<Index, 2>>& segments, bool by_vertex = false)
-      : pos_(pos.begin(), pos.end()), seg_(segments.begin(), segments.end()) {
+      : Surface_model(Big_vector<Vec3>(pos.begin(), pos.end()), tri, segments, by_vertex) {}
+  /// The same, keeping `pos` itself (the run's input positions: no second copy).
+  Surface_model(Big_vector<Vec3>&& pos, const std::vector<std::array<Index, 3>>& tri,
+                const std::vector<std::array<Index, 2>>& segments, bool by_vertex = false)
+      : pos_(std::move(pos)), seg_(segments.begin(), segments.end()) {
     if (by_vertex) sort_by_smallest_vertex(tri);
     else tri_.assign(tri.begin(), tri.end());
     incident_elements(tri_, pos_.size(), tri_begin_, tri_of_);
@@ -107,6 +112,9 @@ class Surface_model {
     make_balls();
     mark_flat();
   }
+
+  /// The input's positions, by vertex.
+  const Big_vector<Vec3>& positions() const { return pos_; }
 
   /// A triangle, and a feature segment, at vertex i of the input (else no_index).
   Index face_at(Index i) const { return tri_begin_[i] < tri_begin_[i + 1] ? tri_of_[tri_begin_[i]] : no_index; }
