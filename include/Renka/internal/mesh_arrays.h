@@ -83,7 +83,7 @@ Unresolved_part unresolved_part(const std::vector<Vec3>& pos, const Unit_frame& 
   // too (its box's bounds are its points' coordinates, and a rounded
   // difference grows with the exact one): when the frame resolves every
   // triangle, it resolves every part, and the parts need not be found (on
-  // a 1M sphere stored in random order, 0.49 -> 0.1 s)
+  // a 1M sphere stored in random order, 0.44-0.46 -> 0.22-0.23 s)
   bool every_triangle_resolved = true;
   each_triangle([&](Index a, Index b, Index c) {
     const Vec3 &p = pos[a], &q = pos[b], &r = pos[c];
