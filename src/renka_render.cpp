@@ -165,13 +165,11 @@ std::string convert_to_png(const std::string& svg, int png) {
   if (child > 0) renka_cli::running_child = child;
   ::sigprocmask(SIG_SETMASK, &before, nullptr);
   if (child < 0) return std::string("cannot start rsvg-convert: ") + std::strerror(fork_error);
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0)
-    if (errno != EINTR) {
-      renka_cli::running_child = 0;
-      return std::string("cannot wait for rsvg-convert: ") + std::strerror(errno);
-    }
+  int status = 0, wait_error = 0;
+  while (!wait_error && ::waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) wait_error = errno;
   renka_cli::running_child = 0;
+  if (wait_error) return std::string("cannot wait for rsvg-convert: ") + std::strerror(wait_error);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "rsvg-convert is not installed (Debian's librsvg2-bin)";
   if (WIFSIGNALED(status)) return "rsvg-convert was killed by signal " + std::to_string(WTERMSIG(status));

@@ -79,19 +79,16 @@ template <typename EachTriangle>
 Unresolved_part unresolved_part(const std::vector<Vec3>& pos, const Unit_frame& frame, const EachTriangle& each_triangle) {
   // the frame's spacing near its unit, in user units: 2^-52 / scale (scale a power of two)
   const double spacing = std::ldexp(1.0, -52) / frame.scale;
-  // a part is at least as large as each of its triangles, in floating point
-  // too (its box's bounds are its points' coordinates, and a rounded
-  // difference grows with the exact one): when the frame resolves every
-  // triangle, it resolves every part, and the parts need not be found (on
-  // a 1M sphere stored in random order, 0.44-0.46 -> 0.22-0.23 s)
+  // a part is at least as large as each of its triangles (Box3::largest_side),
+  // in floating point too (its box's bounds are its points' coordinates, and
+  // a rounded difference grows with the exact one): when the frame resolves
+  // every triangle, it resolves every part, and the parts need not be found
+  // (on a 1M sphere stored in random order, 0.44-0.46 -> 0.22-0.23 s)
   bool every_triangle_resolved = true;
   each_triangle([&](Index a, Index b, Index c) {
-    const Vec3 &p = pos[a], &q = pos[b], &r = pos[c];
-    auto extent = [](double x, double y, double z) {
-      return std::fmax(x, std::fmax(y, z)) - std::fmin(x, std::fmin(y, z));
-    };
-    const double size = std::fmax(extent(p.x, q.x, r.x), std::fmax(extent(p.y, q.y, r.y), extent(p.z, q.z, r.z)));
-    every_triangle_resolved = every_triangle_resolved && spacing / size <= part_resolution;
+    Box3 box;
+    for (const Index v : {a, b, c}) box.add(pos[v]);
+    every_triangle_resolved = every_triangle_resolved && spacing / box.largest_side() <= part_resolution;
   });
   if (every_triangle_resolved) return {};
   std::vector<Index> parent(pos.size());
@@ -110,26 +107,22 @@ Unresolved_part unresolved_part(const std::vector<Vec3>& pos, const Unit_frame& 
   });
   // each part's box, by its root's slot
   std::vector<Index> slot(pos.size(), no_index);
-  std::vector<std::array<Vec3, 2>> box;
+  std::vector<Box3> box;
   std::vector<Index> root_of;
   each_triangle([&](Index a, Index b, Index c) {
     for (const Index v : {a, b, c}) {
       const Index r = find(v);
       if (slot[r] == no_index) {
         slot[r] = Index(box.size());
-        box.push_back({pos[v], pos[v]});
+        box.emplace_back();
         root_of.push_back(r);
       }
-      std::array<Vec3, 2>& bx = box[slot[r]];
-      const Vec3& p = pos[v];
-      bx[0] = Vec3(std::fmin(bx[0].x, p.x), std::fmin(bx[0].y, p.y), std::fmin(bx[0].z, p.z));
-      bx[1] = Vec3(std::fmax(bx[1].x, p.x), std::fmax(bx[1].y, p.y), std::fmax(bx[1].z, p.z));
+      box[slot[r]].add(pos[v]);
     }
   });
   Unresolved_part worst;
   for (std::size_t k = 0; k < box.size(); ++k) {
-    const Vec3 d = box[k][1] - box[k][0];
-    const double size = std::fmax(d.x, std::fmax(d.y, d.z));
+    const double size = box[k].largest_side();
     if (!(size > 0)) continue;  // one point: the frame keeps it one point
     const double r = spacing / size;
     if (r > part_resolution && r > worst.resolution) worst = {root_of[k], size, r};

@@ -816,19 +816,19 @@ class Smoother {
       rings_from_table_ = false;
     }
     auto movable = [this](Index i) { return category_[i] == Vertex_category::smooth; };
-    // the new edge's midpoint stays within surface_tolerance() of the input;
-    // the projection ends no farther than the triangle it starts from, so that
-    // triangle within the tolerance settles it (the usual case on a fine mesh),
-    // or before it c's input position, a corner of that triangle (on the 1M
-    // sphere, whose half edges are a third of the tolerance, nearly always)
+    // the new edge's midpoint stays within surface_tolerance() of the input:
+    // within it of c's input position, a corner of the input triangle at c
+    // (on the 1M sphere, whose half edges are a third of the tolerance,
+    // nearly always), or of that triangle, since the projection ends no
+    // farther than the triangle it starts from, or of the projection
     auto near_input = [this](Index c, Index d) {
       if (!model_) return true;
       const Vec3 mid = 0.5 * (m_.pos[c] + m_.pos[d]);
+      const double tol = surface_tolerance() * input_diagonal_;
+      if (norm(mid - model_->positions()[c]) <= tol) return true;
       Index face = model_->face_at(c);
       if (face == no_index) return true;
-      const double tol = surface_tolerance() * input_diagonal_;
-      return norm(mid - model_->positions()[c]) <= tol || model_->distance_bound(mid, face) <= tol ||
-             norm(model_->project_to_surface(mid, face) - mid) <= tol;
+      return model_->distance_bound(mid, face) <= tol || norm(model_->project_to_surface(mid, face) - mid) <= tol;
     };
     // the flips reach the mesh in the order made (Mesh_flips)
     Mesh_flips<TriangleMesh> on_mesh(tmesh_, verts_, st_.protect_smallest_angle ? &best_.flips_since : nullptr);

@@ -67,6 +67,11 @@ struct Box3 {
     add(b.hi);
   }
   double diagonal() const { return empty() ? 0 : norm(hi - lo); }
+  /// The box's largest extent along an axis.
+  double largest_side() const {
+    const Vec3 d = hi - lo;
+    return std::fmax(d.x, std::fmax(d.y, d.z));
+  }
   /// The squared distance from p to the box (0 inside).
   double squared_distance(const Vec3& p) const {
     auto gap = [](double t, double a, double b) { return std::max({a - t, 0.0, t - b}); };
