@@ -395,6 +395,61 @@ TEST(Categorization, CubeCornerEdgeAndFace) {
   }
 }
 
+TEST(Categorization, ShortcutAndGuardsNeedNoUnitNormals) {
+  // On random stars, flat to steep: a star measured without its unit normals
+  // has the same area vectors; surely_smooth (which reads only those) never
+  // calls smooth a star that the structure tensor, built from the unit
+  // normals, would not; the category and the orientation guard are the same
+  // with or without the normals
+  Rng rng(41);
+  Categorization_figures f;
+  f.inv_area_max = 1.0;
+  f.inv_mean_edge = 1.0;
+  std::size_t shortcut = 0, full = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Test_star t = random_star(rng, 3 + trial % 9, std::pow(10.0, rng.uniform(-4, 0.5)));
+    const Measured_star with(t.p0, t.ring);
+    std::vector<Vec3> pos = t.ring;
+    pos.push_back(t.p0);
+    std::vector<Index> ids(t.ring.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = Index(k);
+    std::vector<Star_entry> scratch(t.ring.size());
+    Star without;
+    const bool ok = measure_star(pos, ids.data(), t.n(), Index(t.n()), scratch.data(), without, true, false);
+    ASSERT_EQ(ok, with.ok) << "trial " << trial;
+    if (!ok) continue;
+    for (int k = 0; k < t.n(); ++k) {
+      ASSERT_EQ(norm2(without.tri[k].area - with.star.tri[k].area), 0.0) << "trial " << trial;
+      ASSERT_EQ(without.tri[k].area2, with.star.tri[k].area2) << "trial " << trial;
+    }
+    for (const auto det : {Renka::Feature_detection::structure_tensor, Renka::Feature_detection::shape_weighted}) {
+      f.detection = det;
+      Sym3 tensor;
+      for (int k = 0; k < t.n(); ++k) {
+        const Star_entry& e = with.star.tri[k];
+        if (!(e.twice_area > 0)) continue;
+        const Vec3 g = (1.0 / 3.0) * (t.ring[k] + t.ring[(k + 1) % t.n()]) - (2.0 / 3.0) * t.p0;
+        tensor.add_outer(e.unit_normal, tensor_weight(e.twice_area, norm(g), e.sum_sq_sides, f));
+      }
+      const Star_category by_tensor = categorize_tensor(tensor, f);
+      if (surely_smooth(without, f)) {
+        ++shortcut;
+        ASSERT_EQ(by_tensor.category, Renka::Vertex_category::smooth) << "trial " << trial;
+      } else {
+        ++full;
+      }
+      const Star_category c = categorize_star(without, f);
+      ASSERT_EQ(c.category, by_tensor.category) << "trial " << trial;
+      ASSERT_EQ(norm2(c.crease_direction - by_tensor.crease_direction), 0.0) << "trial " << trial;
+    }
+    const double reach = std::pow(10.0, rng.uniform(-4, 0.3));
+    const Vec3 v = t.p0 + reach * Vec3(rng.normal(), rng.normal(), 0.5 * rng.normal());
+    ASSERT_EQ(keeps_orientation(without, v), keeps_orientation(with.star, v)) << "trial " << trial;
+  }
+  EXPECT_GT(shortcut, std::size_t(5000));
+  EXPECT_GT(full, std::size_t(5000));
+}
+
 // --- the input surface and its features -------------------------------------------
 
 TEST(SurfaceModel, ClosestPointOnTriangleBeatsEverySample) {

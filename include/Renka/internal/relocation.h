@@ -174,8 +174,12 @@ inline Vec3 sodt_step_line(const Vec3& p0, const Ring& ring, const Vec3& nrm, co
 
 /// Per-triangle data of the star being relocated (a per-sweep scratch buffer).
 struct Star_entry {
-  Vec3 unit_normal;         // A_k(v0) / |A_k(v0)|, zero for a flat triangle
-  double twice_area = 0;    // |A_k(v0)|
+  Vec3 area;                // A_k(v0), twice the triangle's area vector
+  double area2 = 0;         // |A_k(v0)|^2
+  // with_normals (measure_star) only: A_k(v0) / |A_k(v0)|, zero for a flat
+  // triangle, and |A_k(v0)|
+  Vec3 unit_normal;
+  double twice_area = 0;
   double sum_sq_sides = 0;  // sum of the squared sides
   // stays_on_input: the distance of the triangle's centroid at v0 from the
   // input, measured at the first trial that needs it (negative: not yet)
@@ -203,9 +207,13 @@ struct Star {
 /// (fewer than three neighbours, or A_k summing to zero: seed 2.2, the vertex stays).
 /// `scratch` holds at least as many entries as the ring. The diameter sum
 /// (six square roots on a regular star) only `with_diameters`: only the local
-/// step cap reads it.
+/// step cap reads it. The triangles' unit normals and areas (a square root
+/// and a division each) only `with_normals`: the sign tests of the guards
+/// read the area vectors, and only the sharp-side rule and the
+/// worst-triangle stage read the normals (categorize_star makes its own
+/// where it needs them).
 RENKA_HOT_INLINE bool measure_star(const std::vector<Vec3>& pos, const Index* ring_ids, int n, Index i, Star_entry* scratch,
-                         Star& s, bool with_diameters = true) {
+                         Star& s, bool with_diameters = true, bool with_normals = true) {
   // locals, not members of s, in the loop: the stores into scratch cannot
   // alias them; read from pos, not back from s.p0 (a load that the stores
   // just made could not forward)
@@ -226,9 +234,14 @@ RENKA_HOT_INLINE bool measure_star(const std::vector<Vec3>& pos, const Index* ri
     nsum += ak;
     const double lb = k + 1 == n ? l_first : norm2(b - p0), lab = norm2(b - a);
     if (with_diameters) diameter_sum += std::sqrt(std::max(la, std::max(lb, lab)));
-    const double len = norm(ak);
-    scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
-    scratch[k].twice_area = len;
+    const double a2 = norm2(ak);
+    scratch[k].area = ak;
+    scratch[k].area2 = a2;
+    if (with_normals) {
+      const double len = std::sqrt(a2);
+      scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
+      scratch[k].twice_area = len;
+    }
     scratch[k].sum_sq_sides = la + lb + lab;
     scratch[k].input_distance = -1;
     la = lb;
@@ -245,13 +258,15 @@ RENKA_HOT_INLINE bool measure_star(const std::vector<Vec3>& pos, const Index* ri
 /// (W = sum of weights), so with (1 - 2 s) > max(eps, eps eta) s the vertex
 /// is smooth whatever the weights; a 10% margin keeps rounding out of it.
 inline bool surely_smooth(const Star& s, const Categorization_figures& f) {
-  double s_max = 0;
-  for (int k = 0; k < s.ring.n; ++k)
-    if (s.tri[k].twice_area > 0) {
-      const double c = dot(s.tri[k].unit_normal, s.normal);
-      s_max = std::max(s_max, c > 0 ? 1.0 - c * c : 1.0);
-    }
-  return s_max < 0.9 / (2.0 + std::max(f.epsilon, f.epsilon * f.eta));
+  // sin^2 = 1 - <A_k, n>^2 / |A_k|^2, compared times |A_k|^2: no root, no division
+  const double bound = 0.9 / (2.0 + std::max(f.epsilon, f.epsilon * f.eta));
+  for (int k = 0; k < s.ring.n; ++k) {
+    const double a2 = s.tri[k].area2;
+    if (!(a2 > 0)) continue;
+    const double c = dot(s.tri[k].area, s.normal);
+    if (!(c > 0) || !(a2 - c * c < bound * a2)) return false;
+  }
+  return true;
 }
 
 /// Categorizes a measured star by its normal structure tensor (seed 2.1).
@@ -259,9 +274,10 @@ RENKA_HOT_INLINE Star_category categorize_star(const Star& s, const Categorizati
   if (surely_smooth(s, f)) return {};
   Sym3 tensor;
   for (int k = 0; k < s.ring.n; ++k) {
-    if (!(s.tri[k].twice_area > 0)) continue;
+    const double len = std::sqrt(s.tri[k].area2);
+    if (!(len > 0)) continue;
     const double g = norm((1.0 / 3.0) * (s.ring(k) + s.ring(s.ring.next(k))) - (2.0 / 3.0) * s.p0);
-    tensor.add_outer(s.tri[k].unit_normal, tensor_weight(s.tri[k].twice_area, g, s.tri[k].sum_sq_sides, f));
+    tensor.add_outer((1.0 / len) * s.tri[k].area, tensor_weight(len, g, s.tri[k].sum_sq_sides, f));
   }
   return categorize_tensor(tensor, f);
 }
@@ -294,6 +310,9 @@ struct Sweep_context {
   Sharp_side sharp;  // with the model: every edge of the star keeps its side (keeps_sides)
   const Facing* input_facing = nullptr;  // by vertex: the input's unit normal there (keeps_orientation_of)
   const double* density = nullptr;
+  /// Whether a move reads the star's unit normals (Star_entry::unit_normal):
+  /// the worst-triangle stage's, and the sharp-side rule's (keeps_sides).
+  bool reads_normals() const { return rule == Step_rule::lift || (model && safety && sharp.active()); }
 };
 
 struct Move_result {
@@ -433,7 +452,7 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
   return is_finite(d);
 }
 
-/// A triangle of unit normal `was` that faced along `input` (the sum of the
+/// A triangle of normal `was` (of any length) that faced along `input` (the sum of the
 /// input's normals at its corners) still does with area vector `after`.
 inline bool faces_as_before(const Vec3& was, const Vec3& after, const Vec3& input) {
   return !(dot(was, input) > 0 && !(dot(after, input) > 0));
@@ -449,12 +468,12 @@ inline bool faces_as_before(const Vec3& was, const Vec3& after, const Vec3& inpu
 /// left armadillo.off 12 triangles facing against the input, homer.off 5).
 inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after, const Facing* facing = nullptr,
                                  Index i = 0) {
-  const Vec3& ref = s.tri[k].twice_area > 0 ? s.tri[k].unit_normal : s.normal;
+  const Vec3& ref = s.tri[k].area2 > 0 ? s.tri[k].area : s.normal;
   if (!(dot(ref, after) > 0)) return false;
   if (dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0)) return false;
   if (!facing) return true;
   const Vec3 input = facing[i].vec() + facing[s.ring.id[k]].vec() + facing[s.ring.id[s.ring.next(k)]].vec();
-  return faces_as_before(s.tri[k].unit_normal, after, input);
+  return faces_as_before(s.tri[k].area, after, input);
 }
 
 /// No triangle of the star of vertex i folds, flattens or (with `facing`)
@@ -482,7 +501,7 @@ inline bool keeps_orientation(const Star& s, const Vec3& v, const Facing* facing
     if (!keeps_orientation_of(s, k, after)) return false;
     if (facing) {
       const Vec3 next_facing = last ? first_facing : facing[s.ring.id[k + 1]].vec();
-      if (!faces_as_before(s.tri[k].unit_normal, after, centre + here_facing + next_facing)) return false;
+      if (!faces_as_before(s.tri[k].area, after, centre + here_facing + next_facing)) return false;
       here_facing = next_facing;
     }
     here = next;
@@ -645,7 +664,8 @@ template <typename Arrays>
 RENKA_HOT_INLINE bool movable_star(const Arrays& m, Index i, const Sweep_context& ctx, Star_entry* scratch, Star& s,
                                    Star_category& sc, Move_result& out) {
   const Index b = m.ring_begin[i];
-  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s, ctx.local_cap))
+  if (!measure_star(m.pos, m.ring.data() + b, int(m.ring_begin[i + 1] - b), i, scratch, s, ctx.local_cap,
+                    ctx.reads_normals()))
     return false;
   s.outer = m.outer.empty() ? nullptr : m.outer.data() + b;
   sc = star_category(s, i, ctx);
