@@ -1295,72 +1295,76 @@ TEST(Lawson, CornerTableAndRingsTheSameOnTwoThreads) {
 
 TEST(Lawson, RingsOfTheTouchedVerticesAnewAreAllRingsAnew) {
   // after a Lawson pass, the rings walked only where the flips touched and
-  // copied elsewhere are the rings walked everywhere; then the colouring of
-  // the sweeps is found broken exactly when two blocks of one colour meet
-  Mesh m = Renka_test::jittered_torus(200, 100, 0.9, 11);
-  std::vector<Vec3> pos = positions_of(m);
-  auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
-  auto vd = [](Index i) { return Mesh::Vertex_index(i); };
-  auto movable = [](std::size_t i) { return i % 5 != 0; };
-  std::vector<Index> movers;
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    if (movable(i)) movers.push_back(Index(i));
-  for (int threads : {1, 2}) {
-    Corner_table ct;
-    std::vector<std::array<Index, 3>> tri;
-    build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, true, tri, ct);
-    Mesh_arrays kept;
-    kept.pos = pos;
-    kept.with_outer = true;
-    rings_from_corners(ct, movable, kept, threads);
-    const Colouring col = colour_movers(kept, movers, threads);
-    if (threads > 1) {  // the same colouring as one thread's
-      const Colouring seq = colour_movers(kept, movers, 1);
-      EXPECT_TRUE(col.order == seq.order && col.block == seq.block && col.colour == seq.colour &&
-                  col.block_of == seq.block_of && col.colour_of == seq.colour_of);
+  // copied elsewhere are the rings walked everywhere, with the apexes
+  // across the outer edges and without (the flips then mark no apex); then
+  // the colouring of the sweeps is found broken exactly when two blocks of
+  // one colour meet
+  for (const bool outer : {true, false}) {
+    Mesh m = Renka_test::jittered_torus(200, 100, 0.9, 11);
+    std::vector<Vec3> pos = positions_of(m);
+    auto vi = [](Mesh::Vertex_index v) { return Index(v.idx()); };
+    auto vd = [](Index i) { return Mesh::Vertex_index(i); };
+    auto movable = [](std::size_t i) { return i % 5 != 0; };
+    std::vector<Index> movers;
+    for (std::size_t i = 0; i < pos.size(); ++i)
+      if (movable(i)) movers.push_back(Index(i));
+    for (int threads : {1, 2}) {
+      Corner_table ct;
+      std::vector<std::array<Index, 3>> tri;
+      build_corner_table(m, vi, pos.size(), [](auto) { return true; }, [](auto) { return true; }, true, tri, ct);
+      Mesh_arrays kept;
+      kept.pos = pos;
+      kept.with_outer = outer;
+      rings_from_corners(ct, movable, kept, threads);
+      const Colouring col = colour_movers(kept, movers, threads);
+      if (threads > 1) {  // the same colouring as one thread's
+        const Colouring seq = colour_movers(kept, movers, 1);
+        EXPECT_TRUE(col.order == seq.order && col.block == seq.block && col.colour == seq.colour &&
+                    col.block_of == seq.block_of && col.colour_of == seq.colour_of);
+      }
+      Rng rng(5);
+      std::size_t passes_touching_some = 0;
+      for (int pass = 0; pass < 3; ++pass) {
+        std::vector<std::uint8_t> touched(pos.size(), 0);
+        const std::size_t flips = lawson_flips(
+            ct, kept.pos, Flip_options(), [](Index) { return true; }, [](Index, Index) { return true; },
+            [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
+            [&](Index a, Index b, Index) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); }, threads,
+            &touched, outer);
+        const auto marked = std::size_t(std::count(touched.begin(), touched.end(), 1));
+        EXPECT_EQ(flips == 0, marked == 0);
+        passes_touching_some += marked > 0 && marked < pos.size() / 2;
+        Mesh_arrays all;
+        all.pos = kept.pos;
+        all.with_outer = outer;
+        rings_from_corners(ct, movable, all, threads);
+        rings_from_corners(ct, movable, kept, threads, &touched);
+        ASSERT_EQ(kept.ring_begin, all.ring_begin) << "pass " << pass;
+        EXPECT_EQ(kept.ring, all.ring);
+        EXPECT_EQ(kept.outer, all.outer);
+        EXPECT_EQ(kept.max_ring, all.max_ring);
+        // what colouring_holds says, against the reads of every mover the
+        // flips touched; for the sweeps' colouring, and for one colour for all
+        // blocks, which breaks wherever a touched mover reads another block
+        auto holds = [&](const Colouring& c) {
+          bool ok = true;
+          for (Index i : movers)
+            for (Index e = all.ring_begin[i]; touched[i] && e < all.ring_begin[i + 1]; ++e)
+              for (Index j : {all.ring[e], outer ? all.outer[e] : no_index})
+                if (j != no_index && c.block_of[j] != no_index && c.block_of[j] != c.block_of[i])
+                  ok = ok && c.colour_of[c.block_of[j]] != c.colour_of[c.block_of[i]];
+          return ok;
+        };
+        Colouring one = col;
+        std::fill(one.colour_of.begin(), one.colour_of.end(), 0);
+        EXPECT_EQ(colouring_holds(all, col, touched, threads), holds(col)) << "pass " << pass;
+        EXPECT_EQ(colouring_holds(all, one, touched, threads), holds(one)) << "pass " << pass;
+        EXPECT_NE(flips > 0, holds(one));
+        // a small move after the first pass: a few flips, most rings copied
+        for (Vec3& p : kept.pos) p += 0.002 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+      }
+      EXPECT_GT(passes_touching_some, 0u);  // the copying path ran
     }
-    Rng rng(5);
-    std::size_t passes_touching_some = 0;
-    for (int pass = 0; pass < 3; ++pass) {
-      std::vector<std::uint8_t> touched(pos.size(), 0);
-      const std::size_t flips = lawson_flips(
-          ct, kept.pos, Flip_options(), [](Index) { return true; }, [](Index, Index) { return true; },
-          [&](Index c, Index d) { return CGAL::halfedge(vd(c), vd(d), m).second; },
-          [&](Index a, Index b, Index) { CGAL::Euler::flip_edge(CGAL::halfedge(vd(a), vd(b), m).first, m); }, threads,
-          &touched);
-      const auto marked = std::size_t(std::count(touched.begin(), touched.end(), 1));
-      EXPECT_EQ(flips == 0, marked == 0);
-      passes_touching_some += marked > 0 && marked < pos.size() / 2;
-      Mesh_arrays all;
-      all.pos = kept.pos;
-      all.with_outer = true;
-      rings_from_corners(ct, movable, all, threads);
-      rings_from_corners(ct, movable, kept, threads, &touched);
-      ASSERT_EQ(kept.ring_begin, all.ring_begin) << "pass " << pass;
-      EXPECT_EQ(kept.ring, all.ring);
-      EXPECT_EQ(kept.outer, all.outer);
-      EXPECT_EQ(kept.max_ring, all.max_ring);
-      // what colouring_holds says, against the reads of every mover the
-      // flips touched; for the sweeps' colouring, and for one colour for all
-      // blocks, which breaks wherever a touched mover reads another block
-      auto holds = [&](const Colouring& c) {
-        bool ok = true;
-        for (Index i : movers)
-          for (Index e = all.ring_begin[i]; touched[i] && e < all.ring_begin[i + 1]; ++e)
-            for (Index j : {all.ring[e], all.outer[e]})
-              if (j != no_index && c.block_of[j] != no_index && c.block_of[j] != c.block_of[i])
-                ok = ok && c.colour_of[c.block_of[j]] != c.colour_of[c.block_of[i]];
-        return ok;
-      };
-      Colouring one = col;
-      std::fill(one.colour_of.begin(), one.colour_of.end(), 0);
-      EXPECT_EQ(colouring_holds(all, col, touched, threads), holds(col)) << "pass " << pass;
-      EXPECT_EQ(colouring_holds(all, one, touched, threads), holds(one)) << "pass " << pass;
-      EXPECT_NE(flips > 0, holds(one));
-      // a small move after the first pass: a few flips, most rings copied
-      for (Vec3& p : kept.pos) p += 0.002 * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
-    }
-    EXPECT_GT(passes_touching_some, 0u);  // the copying path ran
   }
 }
 

@@ -484,9 +484,10 @@ inline std::vector<Index> star_blocks(const Corner_table& ct, int threads) {
 /// for each flip of edge ab, in an order in which the flips can be made, h the
 /// number of its halfedge from a to b (Corner_table::side) or no_index.
 /// Returns the number of flips. With `touched` (by vertex, all 0 on entry),
-/// marks every vertex whose 1-ring, or the apex across one of its star's
-/// outer edges, a flip changed: the quad's four corners and the apexes across
-/// its four sides.
+/// marks every vertex whose 1-ring a flip changed, the quad's four corners,
+/// and with `apexes` (for rings that keep the apexes across their outer
+/// edges, Mesh_arrays::outer) every vertex for which the apex across one of
+/// its star's outer edges changed: the apexes across the quad's four sides.
 ///
 /// On more than one thread the loop runs in two passes. First the blocks of
 /// flip_block_size triangles (patches of the mesh in a renumbered run) run it
@@ -501,7 +502,7 @@ inline std::vector<Index> star_blocks(const Corner_table& ct, int threads) {
 template <typename Movable, typename NewEdgeAllowed, typename EdgeExists, typename OnFlip>
 std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const Flip_options& opt, const Movable& movable,
                          const NewEdgeAllowed& new_edge_allowed, const EdgeExists& edge_exists, const OnFlip& on_flip,
-                         int threads = 1, std::vector<std::uint8_t>* touched = nullptr) {
+                         int threads = 1, std::vector<std::uint8_t>* touched = nullptr, bool apexes = true) {
   using CT = Corner_table;
   const Index nc_all = Index(ct.opp.size());
   // whether the edge opposite corner c (its first corner) is to flip, by the quad alone
@@ -582,8 +583,11 @@ std::size_t lawson_flips(Corner_table& ct, const std::vector<Vec3>& pos, const F
         else w.marks.push_back(v);  // an apex may be another block's
       };
       for (Index v : {A, B, C, D}) mark(v);
-      for (Index k : {t, t + 2, u, u + 2})
-        if (const Index x = ct.across(k); x != no_index) mark(x);
+      // an apex across a side keeps its ring: only rings that keep the
+      // apexes across their outer edges (Mesh_arrays::outer) change there
+      if (apexes)
+        for (Index k : {t, t + 2, u, u + 2})
+          if (const Index x = ct.across(k); x != no_index) mark(x);
     }
     auto queue = [&](Index k) {
       if (!queued[k]) {

@@ -839,7 +839,8 @@ class Smoother {
     };
     touched_.assign(verts_.size(), 0);
     const std::size_t flips =
-        lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_, &touched_);
+        lawson_flips(corners_, m_.pos, fopt_, movable, near_input, edge_exists, on_flip, threads_, &touched_,
+                     m_.with_outer);
     // the rings of the vertices the flips touched anew, when the others are
     // the table's already (else all, each starting where the table's does),
     // read from the table while the flips left reach the mesh
