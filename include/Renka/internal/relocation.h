@@ -455,7 +455,8 @@ RENKA_HOT_INLINE bool take_step(const Star& s, Index i, const Star_category& sc,
 /// A triangle of normal `was` (of any length) that faced along `input` (the sum of the
 /// input's normals at its corners) still does with area vector `after`.
 inline bool faces_as_before(const Vec3& was, const Vec3& after, const Vec3& input) {
-  return !(dot(was, input) > 0 && !(dot(after, input) > 0));
+  // the new side first: it nearly always faces along, and settles the test
+  return dot(after, input) > 0 || !(dot(was, input) > 0);
 }
 
 /// Triangle k of the star of vertex i, whose area vector with the centre
@@ -470,7 +471,7 @@ inline bool keeps_orientation_of(const Star& s, int k, const Vec3& after, const 
                                  Index i = 0) {
   const Vec3& ref = s.tri[k].area2 > 0 ? s.tri[k].area : s.normal;
   if (!(dot(ref, after) > 0)) return false;
-  if (dot(ref, s.normal) > 0 && !(dot(after, s.normal) > 0)) return false;
+  if (!(dot(after, s.normal) > 0) && dot(ref, s.normal) > 0) return false;  // the new side first, as faces_as_before
   if (!facing) return true;
   const Vec3 input = facing[i].vec() + facing[s.ring.id[k]].vec() + facing[s.ring.id[s.ring.next(k)]].vec();
   return faces_as_before(s.tri[k].area, after, input);
