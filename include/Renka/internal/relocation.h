@@ -172,6 +172,9 @@ inline Vec3 sodt_step_line(const Vec3& p0, const Ring& ring, const Vec3& nrm, co
 
 // --- the star kernel ------------------------------------------------------------
 
+/// a / len, the unit vector of a vector `a` of length `len`; zero when len is not positive.
+inline Vec3 unit_or_zero(const Vec3& a, double len) { return len > 0 ? (1.0 / len) * a : Vec3(); }
+
 /// Per-triangle data of the star being relocated (a per-sweep scratch buffer).
 struct Star_entry {
   Vec3 area;                // A_k(v0), twice the triangle's area vector
@@ -239,7 +242,7 @@ RENKA_HOT_INLINE bool measure_star(const std::vector<Vec3>& pos, const Index* ri
     scratch[k].area2 = a2;
     if (with_normals) {
       const double len = std::sqrt(a2);
-      scratch[k].unit_normal = len > 0 ? (1.0 / len) * ak : Vec3();
+      scratch[k].unit_normal = unit_or_zero(ak, len);
       scratch[k].twice_area = len;
     }
     scratch[k].sum_sq_sides = la + lb + lab;
@@ -277,7 +280,7 @@ RENKA_HOT_INLINE Star_category categorize_star(const Star& s, const Categorizati
     const double len = std::sqrt(s.tri[k].area2);
     if (!(len > 0)) continue;
     const double g = norm((1.0 / 3.0) * (s.ring(k) + s.ring(s.ring.next(k))) - (2.0 / 3.0) * s.p0);
-    tensor.add_outer((1.0 / len) * s.tri[k].area, tensor_weight(len, g, s.tri[k].sum_sq_sides, f));
+    tensor.add_outer(unit_or_zero(s.tri[k].area, len), tensor_weight(len, g, s.tri[k].sum_sq_sides, f));
   }
   return categorize_tensor(tensor, f);
 }
@@ -534,8 +537,7 @@ inline Index surface_face(const Sweep_context& ctx, Index i, Index home) {
 /// passed (Star_entry::moved: keeps_orientation, keeps_orientation_and_bends).
 inline bool keeps_sides(const Star& s, Index i, const Sharp_side& sharp) {
   if (!sharp.active()) return true;
-  auto unit_of = [](const Vec3& a, double l) { return l > 0 ? (1.0 / l) * a : Vec3(); };
-  auto unit = [&](const Vec3& a) { return unit_of(a, norm(a)); };
+  auto unit = [&](const Vec3& a) { return unit_or_zero(a, norm(a)); };
   auto has_normal = [&](int k) { return Sharp_side::has_normal(s.tri[k].twice_area, s.tri[k].sum_sq_sides); };
   Vec3 prev_new = unit(s.tri[s.ring.n - 1].moved);
   int prev = s.ring.n - 1;
@@ -550,7 +552,7 @@ inline bool keeps_sides(const Star& s, Index i, const Sharp_side& sharp) {
       const Vec3& x = s.ring.pos[s.outer[k]];
       const Vec3 area = cross(a - b, x - b);
       const double l = norm(area);
-      const Vec3 beyond = unit_of(area, l);
+      const Vec3 beyond = unit_or_zero(area, l);
       if (Sharp_side::has_normal(l, norm2(a - b) + norm2(x - b) + norm2(x - a)) &&
           !sharp.keeps(dot(old, beyond), dot(n, beyond), s.ring.id[k], s.ring.id[s.ring.next(k)]))
         return false;
