@@ -3,7 +3,9 @@
 # (SIZES="100000 1000000 10000000" for more), each configuration in its own
 # process (build/benchmarks/scale_benchmark): ours with uniform area and with
 # the defaults, on 1 and 2 threads, beside CGAL's tangential_relaxation and
-# angle_and_area_smoothing (angle only) on the same sphere; the vertex order
+# angle_and_area_smoothing (angle only) on the same sphere, uniform area with
+# the seed's settings and the floor of an iteration (what none can do
+# without: the bare area step, its projection, the Delaunay test); the vertex order
 # random (as the sphere's points were drawn) and along a Hilbert curve. Prints
 # one JSON line per run, then a table of seconds per iteration and the ratios
 # that "speed at scale" asks for. With perf installed, instructions per vertex
@@ -19,7 +21,8 @@ out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 for n in ${SIZES:-100000 1000000}; do
   for order in random hilbert; do
-    for cfg in "area 3 1" "area 3 2" "defaults 3 1" "defaults 3 2" "cgal-relax 1 1" "cgal-angle 1 1"; do
+    for cfg in "area 3 1" "area 3 2" "defaults 3 1" "defaults 3 2" "cgal-relax 1 1" "cgal-angle 1 1" \
+      "area-seed 3 1" "floor 3 1"; do
       $bin "$n" $cfg "$order" | tee -a "$out"
     done
     if command -v perf > /dev/null && perf stat -x, -e instructions true 2>&1 | grep -q '^[0-9]'; then
@@ -61,6 +64,17 @@ for n in sorted({r['vertices'] for r in rows if 'what' in r}):
             n, order, a1['per_iteration'], a2['per_iteration'], a1['per_iteration'] / a2['per_iteration'],
             rx['per_iteration'], a1['per_iteration'] / rx['per_iteration'], d['seconds'], d['setup'], d['alpha_min'],
             d2['seconds'], d2['alpha_min'], d['peak_bytes'] / 2**20, d['bytes_per_vertex_beyond_mesh']))
+# where a uniform-area iteration goes, beside its floor
+floor = ["| vertices | order | area s/it | seed settings s/it | floor: bare step (2 sweeps) | with projection | Delaunay test | floor s/it | area / floor |",
+         "|---|---|---|---|---|---|---|---|---|"]
+for n in sorted({r['vertices'] for r in rows if 'what' in r}):
+    for order in ("random", "hilbert"):
+        a1, sd, fl = get(n, 'area', 1, order), get(n, 'area-seed', 1, order), get(n, 'floor', 1, order)
+        if not (a1 and sd and fl): continue
+        floor.append("| %d | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f |" % (
+            n, order, a1['per_iteration'], sd['per_iteration'], fl['sweeps_bare'], fl['sweeps_projected'],
+            fl['delaunay_test'], fl['per_iteration'], a1['per_iteration'] / fl['per_iteration']))
+table += ["", "Where a uniform-area iteration goes (one thread):", ""] + floor
 print("\n" + "\n".join(table))
 instructions = [r for r in rows if any(k.endswith('instructions_per_vertex_per_area_iteration') for k in r)]
 if len(sys.argv) > 2 and sys.argv[2]:
@@ -75,7 +89,14 @@ if len(sys.argv) > 2 and sys.argv[2]:
             "on one thread, its set-up and the result's smallest angle alpha (degrees); then the same call on two",
             "threads. Its sweeps move in colour order there, not in storage order, so that it is another run, whose",
             "worst-triangle stage may have more or less to do: compare the seconds with the angles. *peak MB* and",
-            "*bytes/vertex*: the one-thread call's peak resident memory and that beyond the mesh, per vertex.", ""] + table + [""]
+            "*bytes/vertex*: the one-thread call's peak resident memory and that beyond the mesh, per vertex.", "",
+            "The second table sets the uniform-area iteration beside the same call with the seed's settings",
+            "(`do_project(false)`, `use_safety_constraints(false)`) and beside its floor: what no such iteration can",
+            "do without, timed alone on flat arrays in the run's Morton order (`scale_benchmark N floor`): the",
+            "seed's area step (eq. (1) normal, the minimiser of section 2.2, the move capped at 0.05 mean",
+            "diameters) in two Gauss-Seidel sweeps, the same sweeps with each move projected onto the input as the",
+            "defaults do, and the exact Delaunay test of every edge once; no categorisation, guard, flip, ring or",
+            "figure. *floor s/it* is the projected sweeps and the test.", ""] + table + [""]
     for r in instructions:
         for k, v in r.items():
             if k.endswith('instructions_per_vertex_per_area_iteration'):

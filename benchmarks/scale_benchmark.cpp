@@ -7,6 +7,13 @@
 //
 //   scale_benchmark N WHAT [iterations=3] [threads=1] [order=random]
 //     WHAT: defaults | area (uniform area, no angle or worst-triangle stage) |
+//           area-seed (the same with the seed's settings: no projection onto
+//           the input, no safety constraints) |
+//           floor (what no uniform-area iteration can do without, on flat
+//           arrays in Morton order: the seed's bare area step in two sweeps,
+//           with and without each move's projection onto the input, and the
+//           exact Delaunay test of every edge once; no categorization, step
+//           cap, guard, flip or bookkeeping) |
 //           cgal-relax (tangential_relaxation) | cgal-angle (angle_and_area_smoothing, angle only)
 //     order: random (the sphere's points in the order drawn) or hilbert (the
 //            vertices renumbered along a Hilbert curve, faces by first vertex)
@@ -16,6 +23,10 @@
 // sets the ratios side by side.
 #include "support/generators.h"
 
+#include <Renka/internal/mesh_arrays.h>
+#include <Renka/internal/predicates.h>
+#include <Renka/internal/relocation.h>
+#include <Renka/internal/surface_model.h>
 #include <Renka/quality.h>
 #include <Renka/smooth_mesh.h>
 
@@ -88,11 +99,102 @@ Mesh hilbert_ordered(const Mesh& in) {
   return out;
 }
 
+/// The floor of a uniform-area iteration (WHAT = floor): seconds per
+/// iteration, over `iterations`, of two Gauss-Seidel sweeps of the seed's area step alone (eq. (1) normal, the
+/// minimiser of section 2.2 in the tangent plane, the move capped as in
+/// section 3 at 0.05 times the mean triangle diameter), of the same sweeps
+/// with each move projected onto the input (Surface_model, as the defaults
+/// do), and of one exact Delaunay test (the filtered predicate of Lawson's
+/// flips) of every interior edge at the positions the projected sweeps left
+/// (one pass).
+/// The vertices in Morton order, as the run numbers a large mesh. Prints
+/// one JSON line.
+int run_floor(const Mesh& in, int iterations, const std::string& order_name) {
+  namespace RI = Renka::internal;
+  std::vector<RI::Vec3> pos0;
+  for (auto v : in.vertices()) pos0.push_back(RI::Vec3(in.point(v).x(), in.point(v).y(), in.point(v).z()));
+  const std::vector<RI::Index> order = RI::morton_order(pos0);
+  std::vector<RI::Index> rank(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = RI::Index(k);
+  std::vector<RI::Vec3> pos(pos0.size());
+  for (std::size_t k = 0; k < order.size(); ++k) pos[k] = pos0[order[k]];
+  // the 1-rings, outward, and the triangles, in the new numbers
+  std::vector<RI::Index> ring_begin(pos.size() + 1, 0), ring;
+  std::vector<std::vector<RI::Index>> rings(pos.size());
+  for (auto v : in.vertices()) {
+    std::vector<RI::Index>& r = rings[rank[v.idx()]];
+    for (auto h : CGAL::halfedges_around_target(in.halfedge(v), in)) r.push_back(rank[in.source(h).idx()]);
+    std::reverse(r.begin(), r.end());
+  }
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    ring.insert(ring.end(), rings[i].begin(), rings[i].end());
+    ring_begin[i + 1] = RI::Index(ring.size());
+  }
+  std::vector<std::array<RI::Index, 3>> tri;
+  for (auto f : in.faces()) {
+    std::array<RI::Index, 3> t;
+    int k = 0;
+    for (auto v : vertices_around_face(in.halfedge(f), in)) t[k++] = rank[v.idx()];
+    tri.push_back(t);
+  }
+  std::vector<std::array<RI::Index, 4>> quads;  // edge ab, apexes c (beside a, b) and d
+  for (auto e : in.edges()) {
+    const auto h = in.halfedge(e), g = in.opposite(h);
+    if (in.is_border(h) || in.is_border(g)) continue;
+    quads.push_back({rank[in.source(h).idx()], rank[in.target(h).idx()], rank[in.target(in.next(h)).idx()],
+                     rank[in.target(in.next(g)).idx()]});
+  }
+  // in space order, as the flips' corner table holds them
+  std::sort(quads.begin(), quads.end(), [](const auto& x, const auto& y) {
+    return std::min(x[0], x[1]) < std::min(y[0], y[1]);
+  });
+  const RI::Surface_model model(pos, tri, {}, true);
+  double diameters = 0;
+  for (const auto& t : tri)
+    diameters += std::sqrt(std::max({RI::norm2(pos[t[0]] - pos[t[1]]), RI::norm2(pos[t[1]] - pos[t[2]]),
+                                     RI::norm2(pos[t[2]] - pos[t[0]])}));
+  const double cap = 0.05 * diameters / double(std::max<std::size_t>(1, tri.size()));
+  std::vector<RI::Vec3> p;
+  auto sweeps = [&](bool projected) {
+    p = pos;
+    std::vector<RI::Index> home(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) home[i] = model.face_at(RI::Index(i));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int sweep = 0; sweep < 2 * iterations; ++sweep)
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const RI::Ring r{p.data(), ring.data() + ring_begin[i], int(ring_begin[i + 1] - ring_begin[i])};
+        const RI::Vec3 p0 = p[i];
+        RI::Vec3 nsum;
+        for (int k = 0; k < r.n; ++k) nsum += RI::area_vector(p0, r(k), r(r.next(k)));
+        const double l = RI::norm(nsum);
+        if (!(l > 0)) continue;
+        RI::Vec3 e1, e2;
+        RI::normal_basis((1.0 / l) * nsum, e1, e2);
+        RI::Vec3 d = RI::area_step_plane(p0, r, e1, e2, RI::Unit_weight{});
+        const double len = RI::norm(d);
+        if (len > cap) d *= cap / len;
+        const RI::Vec3 v = p0 + d;
+        p[i] = projected && home[i] != RI::no_index ? model.project_to_surface(v, home[i]) : v;
+      }
+    return seconds_since(t0) / iterations;
+  };
+  const double bare = sweeps(false), projected = sweeps(true);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t bad = 0;
+  for (const auto& q : quads) bad += RI::should_flip(p[q[0]], p[q[1]], p[q[2]], p[q[3]]);
+  const double delaunay = seconds_since(t0);
+  std::printf(
+      "{\"vertices\": %zu, \"what\": \"floor\", \"order\": \"%s\", \"threads\": 1, \"iterations\": %d, \"sweeps_bare\": %.4f, \"sweeps_projected\": %.4f, "
+      "\"delaunay_test\": %.4f, \"per_iteration\": %.4f, \"edges\": %zu, \"not_delaunay\": %zu}\n",
+      pos.size(), order_name.c_str(), iterations, bare, projected, delaunay, projected + delaunay, quads.size(), bad);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: scale_benchmark N defaults|area|cgal-relax|cgal-angle [iterations] [threads]\n");
+    std::fprintf(stderr, "usage: scale_benchmark N defaults|area|area-seed|floor|cgal-relax|cgal-angle [iterations] [threads]\n");
     return 1;
   }
   const std::size_t n = std::strtoul(argv[1], nullptr, 10);
@@ -115,6 +217,7 @@ int main(int argc, char** argv) {
   reset_peak();
   const double rss_mesh = status_bytes("VmRSS");
 
+  if (what == "floor") return run_floor(m, std::max(1, iterations), order);
   Renka::Smoothing_report r;
   t0 = std::chrono::steady_clock::now();
   if (what == "defaults") {
@@ -125,6 +228,15 @@ int main(int argc, char** argv) {
                                   .lift_iterations(0)
                                   .convergence_tolerance(0.0)
                                   .stall_iterations(0)
+                                  .number_of_threads(threads));
+  } else if (what == "area-seed") {
+    r = Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area)
+                                  .number_of_iterations(iterations)
+                                  .lift_iterations(0)
+                                  .convergence_tolerance(0.0)
+                                  .stall_iterations(0)
+                                  .do_project(false)
+                                  .use_safety_constraints(false)
                                   .number_of_threads(threads));
   } else if (what == "cgal-relax") {
     PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(iterations));
@@ -141,7 +253,7 @@ int main(int argc, char** argv) {
   const double alpha = Renka::mesh_quality(m).alpha_min;
   const double setup = r.seconds_total - r.seconds_density - r.seconds_smoothing - r.seconds_flips;
   // ours: the sweeps, flips and densities of one outer iteration, set-up apart; CGAL's: the whole call
-  const bool ours = what == "defaults" || what == "area";
+  const bool ours = what == "defaults" || what == "area" || what == "area-seed";
   const double per_iteration =
       ours ? (r.seconds_smoothing + r.seconds_flips + r.seconds_density) / std::max(1, r.iterations) : total / iterations;
   std::printf(
@@ -149,7 +261,7 @@ int main(int argc, char** argv) {
       "\"per_iteration\": %.4f, \"sweeps\": %.4f, \"flips\": %.4f, \"density\": %.4f, \"setup\": %.4f, "
       "\"order\": \"%s\", \"generate\": %.2f, \"peak_bytes\": %.0f, \"bytes_per_vertex_beyond_mesh\": %.1f, "
       "\"alpha_min\": %.2f}\n",
-      m.number_of_vertices(), what.c_str(), iterations, ours ? r.iterations : iterations, threads, total,
+      std::size_t(m.number_of_vertices()), what.c_str(), iterations, ours ? r.iterations : iterations, threads, total,
       per_iteration, r.seconds_smoothing, r.seconds_flips,
       r.seconds_density, setup, order.c_str(), generate, peak, (peak - rss_mesh) / double(n), alpha);
   return 0;
