@@ -254,12 +254,37 @@ int main(int argc, char** argv) {
                                Renka::internal::cross(Vec3(0, 0, 1), dir)
                          : Vec3(1, 0, 0);
   const Vec3 up = Renka::internal::cross(dir, right);
+  // the picture is made of the points in a frame of their own, centred on
+  // their box and scaled by its largest half side, each formed without
+  // overflow: at 1e308 the sides and normals became infinite and the picture
+  // NaN; at 1e-308 the normals rounded to zero
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (V v : mesh.vertices())
+    for (int k = 0; k < 3; ++k) {
+      const double c = mesh.point(v)[k];
+      if (!std::isfinite(c)) {
+        std::cerr << "renka-render: " << o.input << ": vertex " << v.idx() << " has a coordinate that is not finite\n";
+        return 2;
+      }
+      lo[k] = std::min(lo[k], c);
+      hi[k] = std::max(hi[k], c);
+    }
+  double half = 0, mid[3] = {0, 0, 0};
+  for (int k = 0; k < 3 && !mesh.is_empty(); ++k) {
+    half = std::max(half, 0.5 * hi[k] - 0.5 * lo[k]);
+    mid[k] = 0.5 * lo[k] + 0.5 * hi[k];
+  }
+  if (!(half > 0)) half = 1;
+  // |c - mid| is at most about half: no overflow
+  auto framed = [&](const Mesh::Point& p) {
+    return Vec3((p[0] - mid[0]) / half, (p[1] - mid[1]) / half, (p[2] - mid[2]) / half);
+  };
   std::vector<Vec3> P(mesh.number_of_vertices());
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (V v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
+    const Vec3 p = framed(mesh.point(v));
     // the model's up axis becomes z: a rotation, so normals and lighting stay right
-    const Vec3 q = o.up == 'y' ? Vec3(p.x(), -p.z(), p.y()) : o.up == 'x' ? Vec3(p.y(), p.z(), p.x()) : Vec3(p.x(), p.y(), p.z());
+    const Vec3 q = o.up == 'y' ? Vec3(p.x, -p.z, p.y) : o.up == 'x' ? Vec3(p.y, p.z, p.x) : p;
     P[v.idx()] = Vec3(Renka::internal::dot(q, right), -Renka::internal::dot(q, up), Renka::internal::dot(q, dir));
     xmin = std::min(xmin, P[v.idx()].x); xmax = std::max(xmax, P[v.idx()].x);
     ymin = std::min(ymin, P[v.idx()].y); ymax = std::max(ymax, P[v.idx()].y);
@@ -286,10 +311,7 @@ int main(int argc, char** argv) {
     int k = 0;
     for (V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) vs[k++] = v;
     const Vec3 &a = P[vs[0].idx()], &b = P[vs[1].idx()], &c = P[vs[2].idx()];
-    const auto& pa = mesh.point(vs[0]);
-    const auto& pb = mesh.point(vs[1]);
-    const auto& pc = mesh.point(vs[2]);
-    const Vec3 A(pa.x(), pa.y(), pa.z()), B(pb.x(), pb.y(), pb.z()), C(pc.x(), pc.y(), pc.z());
+    const Vec3 A = framed(mesh.point(vs[0])), B = framed(mesh.point(vs[1])), C = framed(mesh.point(vs[2]));
     // lighting from the camera in the rotated frame: rotate the normal alike
     auto rot = [&](const Vec3& q) {
       return o.up == 'y' ? Vec3(q.x, -q.z, q.y) : o.up == 'x' ? Vec3(q.y, q.z, q.x) : q;

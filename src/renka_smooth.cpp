@@ -359,6 +359,13 @@ int main(int argc, char** argv) {
     if (with_h)
       h = Renka::internal::hausdorff_percent_of(std::move(original_points), std::move(original_triangles), mesh,
                                                 o.s.number_of_threads, &h_input);
+  } catch (const Renka::internal::Too_many_cells& e) {
+    // the feature-size density refused the result's points for lying near a
+    // few lines, as the input's lay: the input's fault (with --iterations 0,
+    // which computes no density in the run, they are the input's own points)
+    std::cerr << "renka-smooth: " << o.input << ": the densities of the result cannot be measured, nothing is written: "
+              << e.what() << "\n";
+    return 2;
   } catch (const Renka::Invalid_input& e) {
     std::cerr << "renka-smooth: the result of the run is not a valid mesh, nothing is written: " << e.what() << "\n";
     return 4;

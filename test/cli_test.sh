@@ -125,6 +125,20 @@ done
 # a density beyond the doubles (feature size 1e-300) is written as the largest double, never inf
 "$tool" "$data/accepted/tiny_coordinates.off" "$work/tiny.ply" --method feature-size --write-density --quiet
 check "--write-density writes finite densities" "[ $? -eq 0 ] && ! grep -qi 'inf\\|nan' '$work/tiny.ply'"
+# two thin strips along skew lines (9600 vertices), whose feature-size
+# triangulation grows with the square: refused as the input's fault, also
+# with --iterations 0, where only the result's figures compute the densities
+awk 'BEGIN { n = 2400; print "OFF"; print 4 * n, 4 * (n - 1), 0
+  for (i = 0; i < n; ++i) { t = i / (n - 1); print t, 0, 0; print t, 0.001, 0 }
+  for (i = 0; i < n; ++i) { t = i / (n - 1); print 0, t, 1; print 0, t, 1.001 }
+  for (s = 0; s < 2; ++s) for (i = 0; i < n - 1; ++i) { a = 2 * n * s + 2 * i
+    print 3, a, a + 2, a + 3; print 3, a, a + 3, a + 1 } }' > "$work/skew.off"
+for its in 0 1; do
+  rm -f "$work/skew_out.off"
+  "$tool" "$work/skew.off" "$work/skew_out.off" --method feature-size --iterations $its 2> "$work/err"
+  check "skew lines with feature-size, --iterations $its, exit 2 naming the input" \
+    "[ $? -eq 2 ] && [ ! -e '$work/skew_out.off' ] && grep -q 'skew.off: ' '$work/err' && grep -q 'curvature density' '$work/err'"
+done
 "$tool" "$data/sphere162.off" "$work/d.off" --method curvature --density-bounds 0.5 2 --quiet
 check "--density-bounds accepted" "[ $? -eq 0 ]"
 "$tool" "$data/sphere162.off" "$work/d2.off" --method curvature --density-bounds 2 1 2>/dev/null
@@ -457,6 +471,12 @@ if [ -n "$render" ]; then
     rm -f "$work/rbad.png"
     "$render" "$data/sphere162.off" "$work/rbad.png" $bad 2> "$work/err"
     check "render refuses $bad" "[ $? -eq 1 ] && [ ! -e '$work/rbad.png' ] && grep -q -- '${bad%% *}' '$work/err'"
+  done
+  # at the ends of the doubles' range: a picture, without NaN or infinity
+  for scale in 1e308 1e-308; do
+    awk -v s=$scale 'NR <= 2 || NF != 3 { print; next } { print $1 * s, $2 * s, $3 * s }' "$data/sphere162.off" > "$work/sc.off"
+    "$render" "$work/sc.off" "$work/sc.svg"
+    check "render at scale $scale" "[ $? -eq 0 ] && grep -q '<polygon' '$work/sc.svg' && ! grep -qi 'nan\|inf\|-2147483648' '$work/sc.svg'"
   done
   "$render" "$data/sphere162.off" "$work/rbad.svg" --title "$(printf 'a\001b')" 2> "$work/err"
   check "render refuses a control character in the title" "[ $? -eq 1 ] && [ ! -e '$work/rbad.svg' ]"

@@ -1766,6 +1766,51 @@ TEST(Density, AQuadraticTriangulationIsRefusedBeforeItIsBuilt) {
   EXPECT_NO_THROW(Renka::internal::check_pole_triangulation_size(Pole_triangulation::input(sphere), 1e8));
 }
 
+TEST(Density, TheSizeCheckSamplesTheSamePointsInAnyOrder) {
+  // a sphere of 18 000 points and two skew lines of 1024 each: the whole
+  // triangulation is small (the lines are a tenth of the points), but a file
+  // that put the lines' points at every (n / 2048)-th place made a sample of
+  // the lines alone, refused as growing with the square; the same points in
+  // their natural order passed. The sample is now chosen by the points.
+  using Renka::internal::Pole_triangulation;
+  using Renka::internal::Vec3;
+  Renka_test::Rng rng(17);
+  std::vector<Vec3> sphere, lines;
+  for (std::size_t i = 0; i < 18000; ++i) {
+    const Vec3 p(rng.normal(), rng.normal(), rng.normal());
+    sphere.push_back((1.0 / norm(p)) * p);
+  }
+  for (std::size_t i = 0; i < 1024; ++i) {
+    lines.push_back(Vec3(-2 + 4.0 * double(i) / 1024, 0, 1.5));
+    lines.push_back(Vec3(0, -2 + 4.0 * double(i) / 1024, -1.5));
+  }
+  const std::size_t n = sphere.size() + lines.size(), stride = n / 2048;
+  std::vector<Vec3> natural = sphere, aimed;
+  natural.insert(natural.end(), lines.begin(), lines.end());
+  std::size_t next_sphere = 0, next_line = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    aimed.push_back((i % stride == 0 && next_line < lines.size()) || next_sphere == sphere.size() ? lines[next_line++]
+                                                                                                  : sphere[next_sphere++]);
+  std::vector<Vec3> shuffled = natural;
+  for (std::size_t i = shuffled.size() - 1; i > 0; --i) std::swap(shuffled[i], shuffled[std::size_t(rng.engine() % (i + 1))]);
+  auto sample_of = [](const std::vector<Vec3>& pos) {
+    std::vector<std::array<double, 3>> out;
+    for (const auto& p : Renka::internal::pole_sample(Pole_triangulation::input(pos), 2048))
+      out.push_back({p.first.x(), p.first.y(), p.first.z()});
+    return out;
+  };
+  const auto sample = sample_of(natural);
+  ASSERT_EQ(sample.size(), std::size_t(2048));
+  EXPECT_EQ(sample_of(aimed), sample);
+  EXPECT_EQ(sample_of(shuffled), sample);
+  std::size_t on_lines = 0;
+  for (const auto& p : sample) on_lines += std::abs(std::abs(p[2]) - 1.5) < 1e-12;
+  EXPECT_GT(on_lines, 50u);   // about a tenth of the points, a tenth of the sample
+  EXPECT_LT(on_lines, 400u);
+  for (const auto* pos : {&natural, &aimed, &shuffled})
+    EXPECT_NO_THROW(Renka::internal::check_pole_triangulation_size(Pole_triangulation::input(*pos), 1e8));
+}
+
 TEST(Density, AQuadraticTriangulationIsRefusedWhateverTheOrderAndSize) {
   // the sample of the check above is taken at fixed places of the input: a
   // file that puts a sphere's points there, and the skew lines everywhere

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
@@ -39,6 +40,14 @@
 
 namespace Renka {
 namespace internal {
+/// local_feature_size() refuses points whose triangulation would not fit
+/// (points near a few lines): a fault of the points' geometry, told apart
+/// from the other faults of an input.
+class Too_many_cells : public Invalid_input {
+ public:
+  using Invalid_input::Invalid_input;
+};
+
 /// The triangulation behind local_feature_size(): vertices carry their input
 /// index, cells cache their circumcentre. Built sequentially: CGAL's parallel
 /// insertion makes a different triangulation of the cospherical points of a CAD
@@ -77,7 +86,7 @@ struct Pole_triangulation {
       hint = dt.insert(points[order[k]], hint);
       if (hint != DT::Vertex_handle()) hint->info() = pts[order[k]].second;
       if (k % 1024 == 1023 && dt.number_of_cells() > max_cells)
-        throw Invalid_input("the feature-size density's Delaunay triangulation of these " + std::to_string(pts.size()) +
+        throw Too_many_cells("the feature-size density's Delaunay triangulation of these " + std::to_string(pts.size()) +
                             " vertices grew past " + std::to_string(max_cells) + " cells after " +
                             std::to_string(k + 1) + " of them (vertices near a few lines make one that grows " +
                             "with the square of their number): use the curvature density");
@@ -113,28 +122,68 @@ inline double physical_memory_bytes() {
 #endif
 }
 
+/// A 64-bit hash of a point's coordinates (their bits, mixed by the
+/// finaliser of SplitMix64): the same point, the same hash, wherever it lies
+/// in the input.
+inline std::uint64_t point_hash(const Pole_triangulation::K::Point_3& p) {
+  auto bits = [](double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  return mix(bits(p.x()) ^ mix(bits(p.y()) ^ mix(bits(p.z()))));
+}
+
+/// `sample` of the points, chosen by their coordinates alone (the smallest
+/// point_hash(), ties by the coordinates): a spread over the input that is
+/// the same set, in the same order, whatever the order of the points. A
+/// choice by place in the input let a file whose every (n / sample)-th
+/// vertex lay on a few lines be refused, and the same mesh in another order
+/// pass.
+inline Pole_triangulation::Input pole_sample(const Pole_triangulation::Input& pts, std::size_t sample) {
+  using Key = std::pair<std::uint64_t, std::size_t>;  // hash, place in pts
+  std::vector<Key> keys(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) keys[k] = {point_hash(pts[k].first), k};
+  auto before = [&](const Key& a, const Key& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return CGAL::compare_xyz(pts[a.second].first, pts[b.second].first) == CGAL::SMALLER;
+  };
+  sample = std::min(sample, keys.size());
+  std::nth_element(keys.begin(), keys.begin() + std::ptrdiff_t(sample), keys.end(), before);
+  keys.resize(sample);
+  std::sort(keys.begin(), keys.end(), before);
+  Pole_triangulation::Input few;
+  few.reserve(sample);
+  for (const Key& k : keys) few.push_back(pts[k.second]);
+  return few;
+}
+
 /// Refuses (Invalid_input) points whose Delaunay triangulation would take
 /// more than `budget` bytes: points near a few lines make one that grows with
 /// the square of their number (two skew lines of 16 000 points: tens of GB,
 /// which no error would have stopped before the system ended the program).
-/// The triangulation of `sample` points spread over the input tells: a
-/// surface's has some seven cells a point at any size; one of more than 30
-/// is taken to grow with the square. Nothing else depends on it: the
-/// densities are those of the whole triangulation, built after it.
+/// The triangulation of `sample` points spread over the input (pole_sample:
+/// the same whatever the points' order) tells: a surface's has some seven
+/// cells a point at any size; one of more than 30 is taken to grow with the
+/// square. Nothing else depends on it: the densities are those of the whole
+/// triangulation, built after it.
 inline void check_pole_triangulation_size(const Pole_triangulation::Input& pts, double budget,
                                           std::size_t sample = 2048) {
   const std::size_t n = pts.size();
   if (!(budget > 0) || n < 8 * sample) return;
-  Pole_triangulation::Input few;
-  few.reserve(sample);
-  for (std::size_t k = 0; k < sample; ++k) few.push_back(pts[k * (n / sample)]);
+  const Pole_triangulation::Input few = pole_sample(pts, sample);
   Pole_triangulation::DT dt;
   Pole_triangulation::build(dt, few);
   const double per_point = double(dt.number_of_finite_cells()) / double(sample);
   if (per_point <= 30) return;
   const double bytes = per_point * double(n) * (double(n) / double(sample)) * pole_cell_bytes;
   if (bytes > budget)
-    throw Invalid_input("the feature-size density's Delaunay triangulation of these " + std::to_string(n) +
+    throw Too_many_cells("the feature-size density's Delaunay triangulation of these " + std::to_string(n) +
                         " vertices would take some " + std::to_string(int(bytes / 1e9)) + " GB, more than the " +
                         std::to_string(int(budget / 1e9)) + " GB there are (vertices near a few lines make one " +
                         "that grows with the square of their number): use the curvature density");
