@@ -60,8 +60,8 @@ Smoothing_report smooth_mesh_impl(const FaceRange& face_range, bool whole_mesh, 
 ///      `Surface_mesh` a removed face or one beyond its faces, throw Invalid_input
 ///      (a face of another mesh is not detected on other face graphs)
 /// @throws std::invalid_argument for an out-of-range option (an enum value outside
-///      its enumerators too) or bad density bounds
-///      (before anything changes). An exception that escapes the run itself (one the
+///      its enumerators too), bad density bounds, or a `vertex_density_map` value
+///      that is not positive and finite (before anything changes). An exception that escapes the run itself (one the
 ///      iteration visitor throws, `std::bad_alloc`) leaves the positions as they were
 ///      but the edge flips of the iterations done in the mesh: the connectivity is a
 ///      valid triangulation of the input's vertices, not the input's. Stop a run by

@@ -197,6 +197,8 @@ void mark_vertices(const py::object& selection, Mesh& mesh, renka_cli::Vertex_fl
   const py::array sel = as_array(selection);
   const std::size_t n = mesh.number_of_vertices();
   if (sel.ndim() != 1) throw Bad_argument("constrained_vertices must be a 1-D array of indices or a boolean mask");
+  // no indices: an empty list, which numpy reads as floats
+  if (sel.size() == 0 && sel.dtype().kind() != 'b') return;
   if (sel.dtype().kind() == 'b') {
     if (std::size_t(sel.shape(0)) != n)
       throw Bad_argument("constrained_vertices as a mask needs one entry per vertex (" + std::to_string(n) + "), got " +
@@ -218,8 +220,10 @@ void mark_vertices(const py::object& selection, Mesh& mesh, renka_cli::Vertex_fl
 /// Marks the edges of `pairs` ((k, 2) vertex indices, each an edge of the mesh) in `flags`.
 void mark_edges(const py::object& pairs, Mesh& mesh, renka_cli::Edge_flags flags) {
   const std::size_t n = mesh.number_of_vertices();
+  const py::array a = as_array(pairs);
+  if (a.size() == 0 && a.ndim() == 1) return;  // no pairs: an empty list, which numpy reads as shape (0,)
   std::size_t k = 0;
-  for (const auto& e : read_indices<2>(as_array(pairs), "constrained_edges")) {
+  for (const auto& e : read_indices<2>(a, "constrained_edges")) {
     const std::string which = "constrained_edges[" + std::to_string(k++) + "] = (" + std::to_string(e[0]) + ", " +
                               std::to_string(e[1]) + ")";
     if (e[0] >= n || e[1] >= n) throw Bad_argument(which + " names a vertex beyond the " + std::to_string(n));

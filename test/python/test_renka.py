@@ -224,6 +224,12 @@ def test_constraints():
         renka.smooth(v, f, constrained_vertices=[162])
     with pytest.raises(ValueError, match="one entry per vertex"):
         renka.smooth(v, f, constrained_vertices=np.zeros(3, dtype=bool))
+    # empty lists (floats of shape (0,) to numpy) constrain nothing
+    free_v, free_f, _ = renka.smooth(v, f)
+    for none in ({"constrained_vertices": []}, {"constrained_edges": []}, {"constrained_edges": np.zeros((0, 2), int)}):
+        got_v, got_f, _ = renka.smooth(v, f, **none)
+        assert np.array_equal(got_v, free_v) and np.array_equal(got_f, free_f), none
+    assert np.array_equal(renka.categorize(v, f, constrained_vertices=[]), renka.categorize(v, f))
     # constrained edges never flip: those a free run flips away are kept
     tv, tf = torus(30, 15, 0.8)
     _, free_f, _ = renka.smooth(tv, tf)
