@@ -118,42 +118,25 @@ int run_floor(const Mesh& in, int iterations, const std::string& order_name) {
   for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = RI::Index(k);
   std::vector<RI::Vec3> pos(pos0.size());
   for (std::size_t k = 0; k < order.size(); ++k) pos[k] = pos0[order[k]];
-  // the 1-rings, outward, and the triangles, in the new numbers
-  std::vector<RI::Index> ring_begin(pos.size() + 1, 0), ring;
-  std::vector<std::vector<RI::Index>> rings(pos.size());
-  for (auto v : in.vertices()) {
-    std::vector<RI::Index>& r = rings[rank[v.idx()]];
-    for (auto h : CGAL::halfedges_around_target(in.halfedge(v), in)) r.push_back(rank[in.source(h).idx()]);
-    std::reverse(r.begin(), r.end());
-  }
-  for (std::size_t i = 0; i < pos.size(); ++i) {
-    ring.insert(ring.end(), rings[i].begin(), rings[i].end());
-    ring_begin[i + 1] = RI::Index(ring.size());
-  }
-  std::vector<std::array<RI::Index, 3>> tri;
-  for (auto f : in.faces()) {
-    std::array<RI::Index, 3> t;
-    int k = 0;
-    for (auto v : vertices_around_face(in.halfedge(f), in)) t[k++] = rank[v.idx()];
-    tri.push_back(t);
-  }
-  std::vector<std::array<RI::Index, 4>> quads;  // edge ab, apexes c (beside a, b) and d
-  for (auto e : in.edges()) {
-    const auto h = in.halfedge(e), g = in.opposite(h);
-    if (in.is_border(h) || in.is_border(g)) continue;
-    quads.push_back({rank[in.source(h).idx()], rank[in.target(h).idx()], rank[in.target(in.next(h)).idx()],
-                     rank[in.target(in.next(g)).idx()]});
-  }
-  // in space order, as the flips' corner table holds them
-  std::sort(quads.begin(), quads.end(), [](const auto& x, const auto& y) {
-    return std::min(x[0], x[1]) < std::min(y[0], y[1]);
-  });
-  const RI::Surface_model model(pos, tri, {}, true);
-  double diameters = 0;
-  for (const auto& t : tri)
-    diameters += std::sqrt(std::max({RI::norm2(pos[t[0]] - pos[t[1]]), RI::norm2(pos[t[1]] - pos[t[2]]),
-                                     RI::norm2(pos[t[2]] - pos[t[0]])}));
-  const double cap = 0.05 * diameters / double(std::max<std::size_t>(1, tri.size()));
+  // the 1-rings, outward, and the triangles, in the new numbers, as the run makes them
+  struct Whole {
+    bool selected(Mesh::Face_index) const { return true; }
+    bool movable(std::size_t) const { return true; }
+  };
+  std::vector<Mesh::Vertex_index> verts(order.size());
+  for (auto v : in.vertices()) verts[rank[v.idx()]] = v;
+  RI::Mesh_arrays m;
+  m.pos = pos;
+  RI::build_connectivity(in, [&](Mesh::Vertex_index v) { return rank[v.idx()]; }, verts, Whole(), m);
+  const auto &ring_begin = m.ring_begin, &ring = m.ring;
+  // each edge once, from its smaller end, in space order as the flips' corner
+  // table holds them: ab with the apexes before and after b in a's ring
+  std::vector<std::array<RI::Index, 4>> quads;
+  for (RI::Index a = 0; a < RI::Index(pos.size()); ++a)
+    for (RI::Index e = ring_begin[a], n = ring_begin[a + 1] - e, k = 0; k < n; ++k)
+      if (ring[e + k] > a) quads.push_back({a, ring[e + k], ring[e + (k + n - 1) % n], ring[e + (k + 1) % n]});
+  const RI::Surface_model model(pos, m.tri, {}, true);
+  const double cap = 0.05 * RI::compute_figures(m, nullptr).mean_diameter;
   std::vector<RI::Vec3> p;
   auto sweeps = [&](bool projected) {
     p = pos;
@@ -222,22 +205,15 @@ int main(int argc, char** argv) {
   t0 = std::chrono::steady_clock::now();
   if (what == "defaults") {
     r = Renka::smooth_mesh(m, Renka::parameters::number_of_iterations(iterations).number_of_threads(threads));
-  } else if (what == "area") {
-    r = Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area)
-                                  .number_of_iterations(iterations)
-                                  .lift_iterations(0)
-                                  .convergence_tolerance(0.0)
-                                  .stall_iterations(0)
-                                  .number_of_threads(threads));
-  } else if (what == "area-seed") {
-    r = Renka::smooth_mesh(m, Renka::parameters::method(Renka::Method::uniform_area)
-                                  .number_of_iterations(iterations)
-                                  .lift_iterations(0)
-                                  .convergence_tolerance(0.0)
-                                  .stall_iterations(0)
-                                  .do_project(false)
-                                  .use_safety_constraints(false)
-                                  .number_of_threads(threads));
+  } else if (what == "area" || what == "area-seed") {
+    const auto area = Renka::parameters::method(Renka::Method::uniform_area)
+                          .number_of_iterations(iterations)
+                          .lift_iterations(0)
+                          .convergence_tolerance(0.0)
+                          .stall_iterations(0)
+                          .number_of_threads(threads);
+    r = what == "area" ? Renka::smooth_mesh(m, area)
+                       : Renka::smooth_mesh(m, area.do_project(false).use_safety_constraints(false));
   } else if (what == "cgal-relax") {
     PMP::tangential_relaxation(m, CGAL::parameters::number_of_iterations(iterations));
   } else if (what == "cgal-angle") {
