@@ -254,30 +254,17 @@ int main(int argc, char** argv) {
                                Renka::internal::cross(Vec3(0, 0, 1), dir)
                          : Vec3(1, 0, 0);
   const Vec3 up = Renka::internal::cross(dir, right);
-  // the picture is made of the points in a frame of their own, centred on
-  // their box and scaled by its largest half side, each formed without
-  // overflow: at 1e308 the sides and normals became infinite and the picture
-  // NaN; at 1e-308 the normals rounded to zero
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (V v : mesh.vertices())
-    for (int k = 0; k < 3; ++k) {
-      const double c = mesh.point(v)[k];
-      if (!std::isfinite(c)) {
-        std::cerr << "renka-render: " << o.input << ": vertex " << v.idx() << " has a coordinate that is not finite\n";
-        return 2;
-      }
-      lo[k] = std::min(lo[k], c);
-      hi[k] = std::max(hi[k], c);
-    }
-  double half = 0, mid[3] = {0, 0, 0};
-  for (int k = 0; k < 3 && !mesh.is_empty(); ++k) {
-    half = std::max(half, 0.5 * hi[k] - 0.5 * lo[k]);
-    mid[k] = 0.5 * lo[k] + 0.5 * hi[k];
-  }
-  if (!(half > 0)) half = 1;
-  // |c - mid| is at most about half: no overflow
+  // the picture is made of the points centred on their box and divided by
+  // its largest half side, each step without overflow (the readers refuse a
+  // coordinate that is not finite): at 1e308 the sides and normals became
+  // infinite and the picture NaN; at 1e-308 the normals rounded to zero
+  Renka::internal::Box3 box;
+  for (V v : mesh.vertices()) box.add(Vec3(mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()));
+  const Vec3 mid = 0.5 * box.lo + 0.5 * box.hi, halves = 0.5 * box.hi - 0.5 * box.lo;
+  double half = std::fmax(halves.x, std::fmax(halves.y, halves.z));
+  if (!(half > 0)) half = 1;  // a single point, or none
   auto framed = [&](const Mesh::Point& p) {
-    return Vec3((p[0] - mid[0]) / half, (p[1] - mid[1]) / half, (p[2] - mid[2]) / half);
+    return Vec3((p.x() - mid.x) / half, (p.y() - mid.y) / half, (p.z() - mid.z) / half);
   };
   std::vector<Vec3> P(mesh.number_of_vertices());
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
